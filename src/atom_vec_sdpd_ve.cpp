@@ -1,0 +1,215 @@
+/* ----------------------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "atom_vec_sdpd_ve.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "sdpd_ve_eigenpairs.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// property/atom keywords, in index order
+const char *const PROPERTY_NAMES[] = {
+    "density", "energy", "cxx", "cyy", "czz", "cxy", "cxz", "cyz", "lambda1", "lambda2", "lambda3",
+    "u1x", "u1y", "u1z", "u2x", "u2y", "u2z", "u3x", "u3y", "u3z",
+    "kxx", "kxy", "kxz", "kyx", "kyy", "kyz", "kzx", "kzy", "kzz"};
+constexpr int NPROPERTY = sizeof(PROPERTY_NAMES) / sizeof(PROPERTY_NAMES[0]);
+enum { P_DENSITY, P_ENERGY, P_CXX, P_CYY, P_CZZ, P_CXY, P_CXZ, P_CYZ, P_LAMBDA1, P_U1X = 11,
+       P_KXX = 20 };
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
+    AtomVec(lmp), density(nullptr), energy(nullptr), lambda(nullptr), evec(nullptr),
+    kappa(nullptr)
+{
+  molecular = Atom::ATOMIC;
+  mass_type = PER_TYPE;
+
+  register_peratom("sdpdve_density", &density, 0);
+  register_peratom("sdpdve_energy", &energy, 0);
+  register_peratom("sdpdve_lambda", &lambda, 3);
+  register_peratom("sdpdve_evec", &evec, SDPDVE::NEVEC);
+  register_peratom("sdpdve_kappa", &kappa, 9);
+
+  // The conformation and energy move with the positions every step (the pair needs them on
+  // ghosts); the density is forward-communicated by the pair style once it has computed it.
+  fields_grow = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec",
+                 "sdpdve_kappa"};
+  fields_copy = fields_grow;
+  fields_comm = {"sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
+  fields_comm_vel = fields_comm;
+  fields_border = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
+  fields_border_vel = fields_border;
+  fields_exchange = fields_grow;
+  fields_restart = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
+  fields_create = fields_grow;
+  // Data file: read_data truncates lines at 256 characters, so the eigenvectors travel in the
+  // Velocities section: Atoms "id type energy lambda1 lambda2 lambda3 x y z",
+  // Velocities "id vx vy vz u1x u1y u1z u2x u2y u2z" (u3 = u1 x u2).
+  fields_data_atom = {"id", "type", "sdpdve_energy", "sdpdve_lambda", "x"};
+  fields_data_vel = {"id", "v", "sdpdve_evec"};
+
+  setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   Atom::create_avec() deletes and re-creates the style on the same Atom (atom_style again,
+   read_restart): an entry of an earlier instance is pointed at this one, never duplicated.
+------------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::register_peratom(const char *name, void *address, int cols)
+{
+  auto match = std::find_if(atom->peratom.begin(), atom->peratom.end(),
+                            [name](const Atom::PerAtom &p) { return p.name == name; });
+  if (match == atom->peratom.end())
+    atom->add_peratom(name, address, Atom::DOUBLE, cols);
+  else
+    match->address = address;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::create_atom_post(int ilocal)
+{
+  SDPDVE::set_identity(lambda[ilocal], evec[ilocal]);
+}
+
+/* ----------------------------------------------------------------------
+   validate the conformation read from the Atoms section
+------------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::data_atom_post(int ilocal)
+{
+  density[ilocal] = 0.0;
+  for (int k = 0; k < 9; ++k) kappa[ilocal][k] = 0.0;
+  // eigenvectors default to the axes; a Velocities section may give them
+  const double given[3] = {lambda[ilocal][0], lambda[ilocal][1], lambda[ilocal][2]};
+  SDPDVE::set_identity(lambda[ilocal], evec[ilocal]);
+  for (int a = 0; a < 3; ++a) lambda[ilocal][a] = given[a];
+  const std::string problem = eigenvalue_problem(ilocal);
+  if (!problem.empty())
+    error->one(FLERR, "Atom style sdpd/ve: atom {} in the Atoms section has {}", atom->tag[ilocal],
+               problem);
+}
+
+void AtomVecSDPDVE::data_vel(int ilocal, const std::vector<std::string> &values)
+{
+  AtomVec::data_vel(ilocal, values);
+  const std::string problem = eigenvector_problem(ilocal);
+  if (!problem.empty())
+    error->one(FLERR, "Atom style sdpd/ve: atom {} in the Velocities section has {}",
+               atom->tag[ilocal], problem);
+}
+
+std::string AtomVecSDPDVE::eigenvalue_problem(int i) const
+{
+  for (int a = 0; a < 3; ++a)
+    if (!(lambda[i][a] > 0.0) || !std::isfinite(lambda[i][a]))
+      return fmt::format("eigenvalue lambda{} = {} (must be > 0)", a + 1, lambda[i][a]);
+  if (domain->dimension == 2 && lambda[i][2] != 1.0)
+    return fmt::format("lambda3 = {} in 2D (the out-of-plane eigenvalue must be 1)",
+                       lambda[i][2]);
+  return {};
+}
+
+std::string AtomVecSDPDVE::eigenvector_problem(int i) const
+{
+  const double ortho = SDPDVE::orthonormality_error(evec[i]);
+  if (!(ortho <= SDPDVE::ORTHONORMAL_TOLERANCE))
+    return fmt::format("eigenvectors u1, u2 that are not orthonormal (max |u_a.u_b - delta_ab| = "
+                       "{:.3g} > {:.1g})", ortho, SDPDVE::ORTHONORMAL_TOLERANCE);
+  if (domain->dimension == 2) {
+    const double off = SDPDVE::out_of_plane_error(lambda[i], evec[i]);
+    if (!(off <= SDPDVE::ORTHONORMAL_TOLERANCE))
+      return fmt::format("out-of-plane conformation components in 2D (u1z, u2z up to {:.3g}; in "
+                         "2D u1 and u2 must lie in the xy plane)", off);
+  }
+  return {};
+}
+
+/* ----------------------------------------------------------------------
+   as AtomVec::write_data, but the energy with all the digits it needs to read back exactly
+   (the base class prints scalar fields with 16 significant digits)
+------------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::write_data(FILE *fp, int n, double **buf)
+{
+  // type labels are private to LabelMap's friends: the base class writes those files
+  if (atom->types_style == Atom::LABELS) {
+    AtomVec::write_data(fp, n, buf);
+    return;
+  }
+  // buf columns: id type energy lambda1..3 x y z ix iy iz (the order of fields_data_atom)
+  for (int i = 0; i < n; i++) {
+    const double *b = buf[i];
+    utils::print(fp, "{} {}", ubuf(b[0]).i, ubuf(b[1]).i);
+    for (int k = 2; k < 9; k++) utils::print(fp, " {}", b[k]);
+    utils::print(fp, " {} {} {}\n", ubuf(b[9]).i, ubuf(b[10]).i, ubuf(b[11]).i);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   general triclinic boxes would need the tensor rotated as well: refuse
+------------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::read_data_general_to_restricted(int, int)
+{
+  error->all(FLERR, "Atom style sdpd/ve does not support general triclinic data files: the "
+             "conformation tensor is not rotated");
+}
+
+void AtomVecSDPDVE::write_data_restricted_to_general()
+{
+  error->all(FLERR, "Atom style sdpd/ve does not support write_data with the triclinic/general "
+             "keyword: the conformation tensor is not rotated");
+}
+
+/* ---------------------------------------------------------------------- */
+
+int AtomVecSDPDVE::property_atom(const std::string &name)
+{
+  for (int n = 0; n < NPROPERTY; ++n)
+    if (name == PROPERTY_NAMES[n]) return n;
+  return -1;
+}
+
+void AtomVecSDPDVE::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  static constexpr int tensor_row[] = {0, 1, 2, 0, 0, 1};
+  static constexpr int tensor_col[] = {0, 1, 2, 1, 2, 2};
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) {
+    if (!(mask[i] & groupbit)) {
+      buf[n] = 0.0;
+      continue;
+    }
+    if (index == P_DENSITY)
+      buf[n] = density[i];
+    else if (index == P_ENERGY)
+      buf[n] = energy[i];
+    else if (index < P_LAMBDA1) {
+      const int p = index - P_CXX;
+      buf[n] = SDPDVE::tensor_from_eigenpairs(lambda[i], evec[i])(tensor_row[p], tensor_col[p]);
+    } else if (index < P_U1X)
+      buf[n] = lambda[i][index - P_LAMBDA1];
+    else if (index < P_U1X + SDPDVE::NEVEC)
+      buf[n] = evec[i][index - P_U1X];
+    else if (index < P_KXX) {
+      double u2[3];
+      SDPDVE::third_eigenvector(evec[i], u2);
+      buf[n] = u2[index - P_U1X - SDPDVE::NEVEC];
+    }
+    else
+      buf[n] = kappa[i][index - P_KXX];
+  }
+}

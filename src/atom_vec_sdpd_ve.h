@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef ATOM_CLASS
+// clang-format off
+AtomStyle(sdpd/ve,AtomVecSDPDVE);
+// clang-format on
+#else
+
+#ifndef LMP_ATOM_VEC_SDPD_VE_H
+#define LMP_ATOM_VEC_SDPD_VE_H
+
+#include "atom_vec.h"
+
+namespace LAMMPS_NS {
+
+// Fluid particle of viscoelastic SDPD: number density, internal energy, conformation tensor as
+// eigen-pairs (see sdpd_ve_eigenpairs.h) and the velocity gradient the pair style computes.
+// The per-atom arrays are members of this class, registered with Atom::add_peratom() under the
+// names below; Atom::extract() and `set` cannot see them, compute property/atom can.
+class AtomVecSDPDVE : virtual public AtomVec {
+ public:
+  AtomVecSDPDVE(class LAMMPS *);
+
+  void create_atom_post(int) override;
+  void data_atom_post(int) override;
+  void data_vel(int, const std::vector<std::string> &) override;
+  void write_data(FILE *, int, double **) override;
+  void read_data_general_to_restricted(int, int) override;
+  void write_data_restricted_to_general() override;
+  int property_atom(const std::string &) override;
+  void pack_property_atom(int, double *, int, int) override;
+
+  // checks one atom's eigenvalues / eigenvectors; an empty string or what is wrong with them
+  std::string eigenvalue_problem(int i) const;
+  std::string eigenvector_problem(int i) const;
+
+  double *density;      // number density d_i = sum_j W(r_ij), self term included
+  double *energy;       // internal energy E_i
+  double **lambda;      // conformation eigenvalues
+  double **evec;        // eigenvectors u_0, u_1 (evec[i][3*a+k] = u_a,k); u_2 = u_0 x u_1
+  double **kappa;       // velocity gradient kappa[i][3*mu+nu] = dv^mu/dx^nu
+
+ private:
+  void register_peratom(const char *name, void *address, int cols);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,199 @@
+/* ----------------------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "fix_sdpd_ve.h"
+
+#include "atom.h"
+#include "atom_vec_sdpd_ve.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "pair_sdpd_ve.h"
+#include "update.h"
+
+#include "sdpd_ve_conformation.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   fix ID group sdpd/ve [rotation jacobi|cayley]
+------------------------------------------------------------------------- */
+
+FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), rotation(Rotation::JACOBI), dtv(0.0), dtf(0.0), nrepairs(0.0),
+    nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
+{
+  time_integrate = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) error->all(FLERR, "Fix sdpd/ve: missing value after {}", key);
+    if (key == "rotation") {
+      const std::string r = arg[iarg + 1];
+      if (r == "jacobi") rotation = Rotation::JACOBI;
+      else if (r == "cayley") rotation = Rotation::CAYLEY;
+      else error->all(FLERR, "Fix sdpd/ve: rotation must be jacobi or cayley (got {})", r);
+    } else
+      error->all(FLERR, "Fix sdpd/ve: unknown keyword {} (allowed: rotation)", key);
+  }
+}
+
+int FixSDPDVE::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::init()
+{
+  avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
+  if (!avec) error->all(FLERR, "Fix sdpd/ve requires atom style sdpd/ve");
+  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("^sdpd/ve", 0));
+  if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+}
+
+/* ----------------------------------------------------------------------
+   half a step of the conformation: explicit with the velocity gradient at the start of the
+   step, implicit with the one at its end (trapezoidal rule, sdpd_ve_conformation.h)
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::conformation_half_step(bool implicit)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const int dimension = domain->dimension;
+  const double half = 0.5 * dtv;
+  double **lambda = avec->lambda;
+  double **evec = avec->evec;
+  double **kappa = avec->kappa;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
+    if (!p.active()) continue;
+    SDPDVE::StepStatus s;
+    if (rotation == Rotation::CAYLEY)
+      s = SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension);
+    else if (implicit)
+      s = SDPDVE::implicit_step(lambda[i], evec[i], kappa[i], half, p, dimension);
+    else
+      s = SDPDVE::explicit_step(lambda[i], evec[i], kappa[i], half, p, dimension);
+    if (s == SDPDVE::StepStatus::REPAIRED) nrepairs += 1.0;
+    else if (s == SDPDVE::StepStatus::NOT_FINITE)
+      error->one(FLERR, "Fix sdpd/ve: conformation of atom {} is not finite at step {} (velocity "
+                 "gradient or timestep too large?)", atom->tag[i], update->ntimestep);
+    else if (s == SDPDVE::StepStatus::OVEREXTENDED)
+      error->one(FLERR, "Fix sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
+                 "(tr c >= b + D; reduce the timestep or the flow rate)", atom->tag[i],
+                 update->ntimestep);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::initial_integrate(int)
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / mass[type[i]];
+    for (int k = 0; k < 3; k++) {
+      v[i][k] += dtfm * f[i][k];
+      x[i][k] += dtv * v[i][k];
+    }
+  }
+  conformation_half_step(false);
+}
+
+void FixSDPDVE::final_integrate()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / mass[type[i]];
+    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+    if (!std::isfinite(v[i][0] + v[i][1] + v[i][2]))
+      error->one(FLERR, "Fix sdpd/ve: velocity of atom {} is not finite at step {} (timestep too "
+                 "large for the sound speed or viscosity?)", atom->tag[i], update->ntimestep);
+  }
+  conformation_half_step(true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::post_run()
+{
+  double total = 0.0;
+  MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (total > nrepairs_reported && comm->me == 0)
+    error->warning(FLERR, "Fix sdpd/ve: {} conformation eigenvalue(s) fell to <= {} and were "
+                   "reset (positive-definiteness repairs); reduce the timestep",
+                   total - nrepairs_reported, SDPDVE::EIGENVALUE_FLOOR);
+  nrepairs_reported = total;
+}
+
+/* ----------------------------------------------------------------------
+   0: largest orthonormality error max|u_a.u_b - delta_ab| in the group
+   1: cumulative count of positive-definiteness repairs
+------------------------------------------------------------------------- */
+
+double FixSDPDVE::compute_vector(int n)
+{
+  if (n == 1) {
+    double total = 0.0;
+    MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total;
+  }
+  double local = 0.0;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) local = std::fmax(local, SDPDVE::orthonormality_error(avec->evec[i]));
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, world);
+  return global;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::write_restart(FILE *fp)
+{
+  double total = 0.0;
+  MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&total, sizeof(double), 1, fp);
+  }
+}
+
+void FixSDPDVE::restart(char *buf)
+{
+  // the whole count is kept by rank 0
+  const double total = reinterpret_cast<double *>(buf)[0];
+  nrepairs = (comm->me == 0) ? total : 0.0;
+  nrepairs_reported = total;
+}

@@ -1,0 +1,620 @@
+/* ----------------------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "pair_sdpd_ve.h"
+
+#include "atom.h"
+#include "atom_vec_sdpd_ve.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "sdpd_ve_eigenpairs.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+enum { STAGE_DENSITY, STAGE_KAPPA };
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
+    Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
+    eta(nullptr),
+    zeta(nullptr), coef_a(nullptr), coef_b(nullptr), comm_stage(STAGE_DENSITY), nmax(0),
+    stress_d2(nullptr), avec(nullptr)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  one_coeff = 0;
+  manybody_flag = 1;    // forces depend on the density of all neighbours
+  comm_forward = 1;
+  comm_reverse = 9;
+}
+
+PairSDPDVE::~PairSDPDVE()
+{
+  memory->destroy(stress_d2);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(h);
+    memory->destroy(eta);
+    memory->destroy(zeta);
+    memory->destroy(coef_a);
+    memory->destroy(coef_b);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDVE::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(cut, n, n, "pair:cut");
+  memory->create(h, n, n, "pair:h");
+  memory->create(eta, n, n, "pair:eta");
+  memory->create(zeta, n, n, "pair:zeta");
+  memory->create(coef_a, n, n, "pair:coef_a");
+  memory->create(coef_b, n, n, "pair:coef_b");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      h[i][j] = eta[i][j] = zeta[i][j] = coef_a[i][j] = coef_b[i][j] = cut[i][j] = 0.0;
+    }
+  solvent.assign(n, Solvent());
+  polymer_.assign(n, SDPDVE::PolymerParams());
+  kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sdpd/ve temperature kT [kernel quintic|wendland]
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::settings(int narg, char **arg)
+{
+  bool have_temperature = false;
+  for (int iarg = 0; iarg < narg;) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
+    if (key == "temperature") {
+      kT = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(kT > 0.0))
+        error->all(FLERR, "Pair style sdpd/ve: temperature must be > 0 (got {})", kT);
+      have_temperature = true;
+    } else if (key == "kernel") {
+      const std::string k = arg[iarg + 1];
+      if (k == "quintic") kernel_type = SDPDVE::KernelType::QUINTIC;
+      else if (k == "wendland") kernel_type = SDPDVE::KernelType::WENDLAND_C2;
+      else error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
+    } else
+      error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel)",
+                 key);
+    iarg += 2;
+  }
+  if (!have_temperature)
+    error->all(FLERR, "Pair style sdpd/ve: keyword temperature (kB T > 0) is required");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J h keyword values ...
+     viscosity eta | bulk zeta | eos ideal cs | eos tait rho0 cs gamma
+     | polymer none | polymer hookean Np tau | polymer fenep Np tau b
+   eos and polymer are properties of a type: they are applied to the I == J entries in range
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::coeff(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sdpd/ve", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double h_one = utils::numeric(FLERR, arg[2], false, lmp);
+  if (!(h_one > 0.0))
+    error->all(FLERR, "Pair_coeff sdpd/ve: smoothing length h must be > 0 (got {})", h_one);
+
+  double eta_one = -1.0, zeta_one = 0.0;
+  Solvent solvent_one;
+  SDPDVE::PolymerParams polymer_one;
+  bool have_polymer = false;
+
+  for (int iarg = 3; iarg < narg;) {
+    const std::string key = arg[iarg];
+    auto need = [&](int n) {
+      if (iarg + n >= narg)
+        error->all(FLERR, "Pair_coeff sdpd/ve: keyword {} needs {} value(s)", key, n);
+    };
+    auto positive = [&](const char *what, const char *s) {
+      const double v = utils::numeric(FLERR, s, false, lmp);
+      if (!(v > 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
+      return v;
+    };
+    if (key == "viscosity") {
+      need(1);
+      eta_one = positive("viscosity", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "bulk") {
+      need(1);
+      zeta_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(zeta_one >= 0.0))
+        error->all(FLERR, "Pair_coeff sdpd/ve: bulk viscosity must be >= 0 (got {})", zeta_one);
+      iarg += 2;
+    } else if (key == "eos") {
+      need(1);
+      const std::string e = arg[iarg + 1];
+      if (e == "ideal") {
+        need(2);
+        solvent_one.eos = EOS::IDEAL;
+        solvent_one.sound_speed = positive("eos ideal sound speed", arg[iarg + 2]);
+        iarg += 3;
+      } else if (e == "tait") {
+        need(4);
+        solvent_one.eos = EOS::TAIT;
+        solvent_one.rho0 = positive("eos tait rho0", arg[iarg + 2]);
+        solvent_one.sound_speed = positive("eos tait sound speed", arg[iarg + 3]);
+        solvent_one.gamma = positive("eos tait gamma", arg[iarg + 4]);
+        iarg += 5;
+      } else
+        error->all(FLERR, "Pair_coeff sdpd/ve: eos must be ideal or tait (got {})", e);
+      solvent_one.set = true;
+    } else if (key == "polymer") {
+      need(1);
+      const std::string m = arg[iarg + 1];
+      have_polymer = true;
+      if (m == "none") {
+        polymer_one = SDPDVE::PolymerParams();
+        iarg += 2;
+      } else if (m == "hookean" || m == "fenep") {
+        const bool fene = (m == "fenep");
+        need(fene ? 4 : 3);
+        polymer_one.model = fene ? SDPDVE::PolymerModel::FENE_P : SDPDVE::PolymerModel::HOOKEAN;
+        polymer_one.n_polymers = positive("polymer N_p", arg[iarg + 2]);
+        polymer_one.tau = positive("polymer relaxation time tau", arg[iarg + 3]);
+        if (fene) polymer_one.b = positive("polymer fenep extensibility b", arg[iarg + 4]);
+        iarg += fene ? 5 : 4;
+      } else
+        error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})",
+                   m);
+    } else
+      error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
+                 "polymer)", key);
+  }
+  if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
+
+  int count = 0, ndiagonal = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      h[i][j] = h_one;
+      eta[i][j] = eta_one;
+      zeta[i][j] = zeta_one;
+      setflag[i][j] = 1;
+      count++;
+      if (i == j) {
+        ndiagonal++;
+        if (solvent_one.set) solvent[i] = solvent_one;
+        if (have_polymer) polymer_[i] = polymer_one;
+      }
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+  if ((solvent_one.set || have_polymer) && ndiagonal == 0)
+    error->all(FLERR, "Pair_coeff sdpd/ve: eos and polymer are per-type properties; give them "
+               "with pair_coeff I I (or a wildcard range that includes I I)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDVE::init_style()
+{
+  avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
+  if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
+  if (!atom->tag_enable)
+    error->all(FLERR, "Pair style sdpd/ve requires atom IDs (atom_modify id yes)");
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (!solvent[i].set)
+      error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
+                 "{} {} ... eos ideal|tait ...)", i, i, i);
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDVE::set_friction_coefficients(int i, int j)
+{
+  // model.md section 4: a = (D+2) eta / D - zeta, b = (D+2) (zeta + (D-2) eta / D)
+  const double d = domain->dimension;
+  coef_a[i][j] = (d + 2.0) * eta[i][j] / d - zeta[i][j];
+  coef_b[i][j] = (d + 2.0) * (zeta[i][j] + (d - 2.0) * eta[i][j] / d);
+}
+
+double PairSDPDVE::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    // unset cross pair: arithmetic means of the like pairs
+    if (!setflag[i][i] || !setflag[j][j])
+      error->all(FLERR, "Pair sdpd/ve: coefficients for types {} {} are not set", i, j);
+    h[i][j] = 0.5 * (h[i][i] + h[j][j]);
+    eta[i][j] = 0.5 * (eta[i][i] + eta[j][j]);
+    zeta[i][j] = 0.5 * (zeta[i][i] + zeta[j][j]);
+  }
+  h[j][i] = h[i][j];
+  eta[j][i] = eta[i][j];
+  zeta[j][i] = zeta[i][j];
+  set_friction_coefficients(i, j);
+  coef_a[j][i] = coef_a[i][j];
+  coef_b[j][i] = coef_b[i][j];
+  if (coef_a[i][j] < 0.0)
+    error->all(FLERR, "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
+               "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
+  kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
+  cut[i][j] = cut[j][i] = kernel[i][j].cutoff();
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSDPDVE::pressure(int type, double rho) const
+{
+  const Solvent &s = solvent[type];
+  const double c2 = s.sound_speed * s.sound_speed;
+  if (s.eos == EOS::IDEAL) return c2 * rho;    // the paper's isothermal ideal gas P = cs^2 rho
+  // Tait: P = (rho0 cs^2 / gamma) [(rho/rho0)^gamma - 1]
+  return s.rho0 * c2 / s.gamma * (std::pow(rho / s.rho0, s.gamma) - 1.0);
+}
+
+/* ----------------------------------------------------------------------
+   stage 1: d_i = sum_j W(r_ij), self term included (Eq. 11)
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_density()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nall = nlocal + atom->nghost;
+  double *density = avec->density;
+
+  const int nclear = newton_pair ? nall : nlocal;
+  for (int i = 0; i < nclear; i++) density[i] = 0.0;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    double di = kernel[itype][itype].value(0.0);
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int jtype = type[j];
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double w = kernel[itype][jtype].value(std::sqrt(rsq));
+      di += w;
+      if (newton_pair || j < nlocal) density[j] += w;
+    }
+    density[i] += di;
+  }
+
+  comm_stage = STAGE_DENSITY;
+  if (newton_pair) comm->reverse_comm(this, 1);
+  comm->forward_comm(this, 1);
+}
+
+/* ----------------------------------------------------------------------
+   stage 2: S_i = Pi_i / d_i^2 with Pi = P 1 - Np d kT (f c - 1) (model.md section 3)
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_stress_over_density()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(stress_d2);
+    memory->create(stress_d2, nmax, 6, "pair:stress_d2");
+  }
+  const int dimension = domain->dimension;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  const double *density = avec->density;
+  double **lambda = avec->lambda;
+  double **evec = avec->evec;
+  for (int i = 0; i < nall; i++) {
+    const int itype = type[i];
+    const double d = density[i];
+    const double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
+    double *s = stress_d2[i];
+    s[0] = s[1] = s[2] = p_over_d2;
+    s[3] = s[4] = s[5] = 0.0;
+    const SDPDVE::PolymerParams &pp = polymer_[itype];
+    if (!pp.active()) continue;
+    const double *l = lambda[i];
+    const double trace = l[0] + l[1] + (dimension == 3 ? l[2] : 0.0);
+    if (pp.overextended(trace, dimension) && i < atom->nlocal)
+      error->one(FLERR, "Pair sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
+                 "(tr c = {} >= b + D = {})", atom->tag[i], update->ntimestep, trace,
+                 pp.b + dimension);
+    const double f = pp.peterlin(trace, dimension);
+    // polymer part over d^2: -Np kT (f c - 1) / d, with c = sum_a lambda_a u_a u_a^T
+    const double g = -pp.n_polymers * kT / d;
+    double u[9];
+    for (int k = 0; k < SDPDVE::NEVEC; k++) u[k] = evec[i][k];
+    SDPDVE::third_eigenvector(evec[i], u + 6);
+    double c[6] = {0, 0, 0, 0, 0, 0};
+    for (int a = 0; a < dimension; a++) {    // 2D: the out-of-plane pair carries no stress
+      const double *ua = u + 3 * a;
+      c[0] += l[a] * ua[0] * ua[0];
+      c[1] += l[a] * ua[1] * ua[1];
+      c[2] += l[a] * ua[2] * ua[2];
+      c[3] += l[a] * ua[0] * ua[1];
+      c[4] += l[a] * ua[0] * ua[2];
+      c[5] += l[a] * ua[1] * ua[2];
+    }
+    for (int k = 0; k < dimension; k++) s[k] += g * (f * c[k] - 1.0);
+    s[3] += g * f * c[3];
+    s[4] += g * f * c[4];
+    s[5] += g * f * c[5];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   stage 3: forces (Eqs. 49/91) and the velocity gradient (Eq. 26)
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  compute_density();
+  compute_stress_over_density();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nall = nlocal + atom->nghost;
+  const double *density = avec->density;
+  double **kappa = avec->kappa;
+
+  const int nclear = newton_pair ? nall : nlocal;
+  for (int i = 0; i < nclear; i++)
+    for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double *si = stress_d2[i];
+    const double di = density[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fix_ = 0.0, fiy = 0.0, fiz = 0.0;
+    double *ki = kappa[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const int jtype = type[j];
+      if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
+
+      const double r = std::sqrt(rsq);
+      const double fr = kernel[itype][jtype].gradient_factor(r);    // F_ij = -W'/r
+      // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
+      const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
+      const double *sj = stress_d2[j];
+
+      // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij
+      const double sxx = si[0] + sj[0], syy = si[1] + sj[1], szz = si[2] + sj[2];
+      const double sxy = si[3] + sj[3], sxz = si[4] + sj[4], syz = si[5] + sj[5];
+      double fx = sxx * wx + sxy * wy + sxz * wz;
+      double fy = sxy * wx + syy * wy + syz * wz;
+      double fz = sxz * wx + syz * wy + szz * wz;
+
+      // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]
+      const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
+      const double fric = fr / (di * density[j]);
+      const double a = coef_a[itype][jtype];
+      const double bproj = coef_b[itype][jtype] * (dx * vx + dy * vy + dz * vz) / rsq;
+      fx -= fric * (a * vx + bproj * dx);
+      fy -= fric * (a * vy + bproj * dy);
+      fz -= fric * (a * vz + bproj * dz);
+
+      fix_ += fx;
+      fiy += fy;
+      fiz += fz;
+
+      // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
+      const double vw[9] = {vx * wx, vx * wy, vx * wz, vy * wx, vy * wy,
+                            vy * wz, vz * wx, vz * wy, vz * wz};
+      for (int k = 0; k < 9; k++) ki[k] += vw[k];
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        double *kj = kappa[j];
+        for (int k = 0; k < 9; k++) kj[k] += vw[k];
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    }
+    f[i][0] += fix_;
+    f[i][1] += fiy;
+    f[i][2] += fiz;
+  }
+
+  comm_stage = STAGE_KAPPA;
+  if (newton_pair) comm->reverse_comm(this, 9);
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 9; k++) kappa[i][k] /= density[i];
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  const double *density = avec->density;
+  for (int k = 0; k < n; k++) buf[k] = density[list[k]];
+  return n;
+}
+
+void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *density = avec->density;
+  for (int k = 0; k < n; k++) density[first + k] = buf[k];
+}
+
+int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  if (comm_stage == STAGE_DENSITY) {
+    for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
+  } else {
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
+  }
+  return m;
+}
+
+void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  if (comm_stage == STAGE_DENSITY) {
+    for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
+  } else {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPDVE::write_restart_settings(FILE *fp)
+{
+  const int ktype = static_cast<int>(kernel_type);
+  fwrite(&kT, sizeof(double), 1, fp);
+  fwrite(&ktype, sizeof(int), 1, fp);
+}
+
+void PairSDPDVE::read_restart_settings(FILE *fp)
+{
+  int ktype = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &ktype, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&ktype, 1, MPI_INT, 0, world);
+  kernel_type = static_cast<SDPDVE::KernelType>(ktype);
+}
+
+void PairSDPDVE::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    const Solvent &s = solvent[i];
+    const SDPDVE::PolymerParams &p = polymer_[i];
+    const double per_type[9] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
+                                s.set ? 1.0 : 0.0, static_cast<double>(p.model), p.n_polymers,
+                                p.tau, p.b};
+    fwrite(per_type, sizeof(double), 9, fp);
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&h[i][j], sizeof(double), 1, fp);
+        fwrite(&eta[i][j], sizeof(double), 1, fp);
+        fwrite(&zeta[i][j], sizeof(double), 1, fp);
+      }
+    }
+  }
+}
+
+void PairSDPDVE::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    double per_type[9];
+    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 9, fp, nullptr, error);
+    MPI_Bcast(per_type, 9, MPI_DOUBLE, 0, world);
+    solvent[i].eos = static_cast<EOS>(static_cast<int>(per_type[0]));
+    solvent[i].sound_speed = per_type[1];
+    solvent[i].rho0 = per_type[2];
+    solvent[i].gamma = per_type[3];
+    solvent[i].set = per_type[4] != 0.0;
+    polymer_[i].model = static_cast<SDPDVE::PolymerModel>(static_cast<int>(per_type[5]));
+    polymer_[i].n_polymers = per_type[6];
+    polymer_[i].tau = per_type[7];
+    polymer_[i].b = per_type[8];
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        double v[3];
+        if (me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
+        MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
+        h[i][j] = v[0];
+        eta[i][j] = v[1];
+        zeta[i][j] = v[2];
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   fix adapt: viscosity and bulk (per type pair), temperature (global)
+------------------------------------------------------------------------- */
+
+void *PairSDPDVE::extract(const char *str, int &dim)
+{
+  if (strcmp(str, "viscosity") == 0) {
+    dim = 2;
+    return (void *) eta;
+  }
+  if (strcmp(str, "bulk") == 0) {
+    dim = 2;
+    return (void *) zeta;
+  }
+  if (strcmp(str, "temperature") == 0) {
+    dim = 0;
+    return (void *) &kT;
+  }
+  return nullptr;
+}
+
+double PairSDPDVE::memory_usage()
+{
+  return Pair::memory_usage() + 6.0 * nmax * sizeof(double);
+}

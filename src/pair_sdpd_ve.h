@@ -1,0 +1,89 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sdpd/ve,PairSDPDVE);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SDPD_VE_H
+#define LMP_PAIR_SDPD_VE_H
+
+#include "pair.h"
+
+#include "sdpd_ve_kernel.h"
+#include "sdpd_ve_polymer.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Viscoelastic SDPD forces (model.md sections 1-4): summation density, reversible stress
+// Pi = P 1 - n kB T (f c - 1), dimension-general viscous friction, velocity gradient per particle.
+// The computation runs in explicit stages, each followed by its communication:
+//   1. number density d_i      -> reverse comm (newton on), forward comm to ghosts
+//   2. Pi_i / d_i^2 per atom   (owned and ghost: c and d are on the ghosts)
+//   3. pair forces and the sum for kappa_i -> reverse comm (newton on); kappa_i /= d_i
+class PairSDPDVE : public Pair {
+ public:
+  enum class EOS { IDEAL, TAIT };
+  struct Solvent {
+    EOS eos = EOS::IDEAL;
+    double sound_speed = 0.0;    // c_s
+    double rho0 = 1.0;           // Tait reference density
+    double gamma = 7.0;          // Tait exponent
+    bool set = false;
+  };
+
+  PairSDPDVE(class LAMMPS *);
+  ~PairSDPDVE() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // what the fix and the computes read
+  const SDPDVE::PolymerParams &polymer(int type) const { return polymer_[type]; }
+  double temperature() const { return kT; }
+  // solvent pressure P(rho) of the equation of state of a type
+  double pressure(int type, double rho) const;
+
+ protected:
+  double kT;                          // kB T, energy units (isothermal)
+  SDPDVE::KernelType kernel_type;
+  std::vector<Solvent> solvent;           // per type
+  std::vector<SDPDVE::PolymerParams> polymer_;    // per type
+  double **cut;                       // per type pair cutoff = kernel support
+  double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
+  double **coef_a, **coef_b;          // friction coefficients a, b of model.md section 4
+  std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
+
+  int comm_stage;                     // which array the comm calls pack
+  int nmax;
+  double **stress_d2;                 // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
+  class AtomVecSDPDVE *avec;
+
+  void allocate();
+  void compute_density();
+  void compute_stress_over_density();
+  void set_friction_coefficients(int, int);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

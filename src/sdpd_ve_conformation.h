@@ -1,0 +1,179 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// Time step of the conformation tensor in its stored eigen-representation (model.md section 4):
+//   dc/dt = kappa c + c kappa^T + (1/tau)(1 - f c).
+// Written in the eigenbasis of the current state (rows u_a of U), c is diag(lambda) and kappa is
+// K = U kappa U^T, K_ab = u_a . kappa . u_b (Eq. 81). One step forms the new tensor M in that
+// basis and rediagonalises it: M = Q diag(lambda') Q^T, U' = Q^T U. The diagonal of the increment
+// is Eq. (84) for the eigenvalues; the off-diagonal part, rotated away by Q, is the eigenvector
+// motion of Eqs. (82)-(83) without its 1/(lambda_a - lambda_b): the scheme stays exact at the
+// degenerate state c = 1, where H is singular.
+//
+// The fix uses a trapezoidal pair of half steps: an explicit half step with the velocity gradient
+// at the start of the step (initial_integrate) and an implicit half step with the one at its end
+// (final_integrate); together second order in dt. The Cayley alternative (Appendix C) moves U with
+// the orthogonal map cay(dt H) and the eigenvalues by Eq. (84); it is first order and regularises H
+// near degeneracy.
+
+#ifndef SDPD_VE_CONFORMATION_H
+#define SDPD_VE_CONFORMATION_H
+
+#include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_polymer.h"
+
+#include <cmath>
+
+namespace SDPDVE {
+
+enum class StepStatus { OK, REPAIRED, OVEREXTENDED, NOT_FINITE };
+
+// Eigenvalues at or below this are reset to it (and counted): discrete steps may leave the
+// positive-definite cone although the exact dynamics cannot.
+constexpr double EIGENVALUE_FLOOR = 1.0e-8;
+
+// velocity gradient in the eigenbasis, K = U kappa U^T
+inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
+{
+  const Mat3 u = eigenvector_matrix(evec);
+  Mat3 k;
+  for (int m = 0; m < 3; ++m)
+    for (int n = 0; n < 3; ++n) k(m, n) = kappa[3 * m + n];
+  return u * k * u.transpose();
+}
+
+// dc/dt in a fixed basis: K M + M K^T + (1/tau)(1 - f M) (model.md section 4)
+inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams &p, int dimension)
+{
+  const double trace = (dimension == 2) ? m(0, 0) + m(1, 1) : m.trace();
+  const double f = p.peterlin(trace, dimension);
+  Mat3 one = Mat3::Identity();
+  Mat3 rate = k * m + m * k.transpose() + (one - f * m) / p.tau;
+  if (dimension == 2) {
+    rate.row(2).setZero();
+    rate.col(2).setZero();
+  }
+  return rate;
+}
+
+// Diagonalise M (given in the basis of the rows of evec) into new eigen-pairs. Eigen-pairs keep
+// the order and sign closest to the old basis, so that at rest nothing is relabelled.
+inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
+{
+  if (!m.allFinite()) return StepStatus::NOT_FINITE;
+  const int d = dimension;
+  Mat3 q = Mat3::Identity();
+  Vec3 w(1.0, 1.0, 1.0);
+  if (d == 2) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m.topLeftCorner<2, 2>());
+    q.topLeftCorner<2, 2>() = es.eigenvectors();
+    w.head<2>() = es.eigenvalues();
+    w(2) = 1.0;
+  } else {
+    Eigen::SelfAdjointEigenSolver<Mat3> es(m);
+    q = es.eigenvectors();
+    w = es.eigenvalues();
+  }
+  // match new eigenvectors (columns of q) to old axes greedily by overlap
+  int column_of[3] = {0, 1, 2};
+  bool taken[3] = {false, false, false};
+  for (int a = 0; a < d; ++a) {
+    int best = -1;
+    for (int c = 0; c < d; ++c)
+      if (!taken[c] && (best < 0 || std::fabs(q(a, c)) > std::fabs(q(a, best)))) best = c;
+    taken[best] = true;
+    column_of[a] = best;
+  }
+  const Mat3 u = eigenvector_matrix(evec);
+  Mat3 unew = u;
+  StepStatus status = StepStatus::OK;
+  for (int a = 0; a < d; ++a) {
+    Vec3 col = q.col(column_of[a]);
+    if (col(a) < 0.0) col = -col;
+    unew.row(a) = col.transpose() * u;    // u'_a = sum_b Q_ba u_b
+    lambda[a] = w(column_of[a]);
+    if (!(lambda[a] > EIGENVALUE_FLOOR)) {
+      lambda[a] = EIGENVALUE_FLOOR;
+      status = StepStatus::REPAIRED;
+    }
+  }
+  store_eigenvectors(unew, evec);
+  return status;
+}
+
+inline StepStatus check_extension(const double *lambda, const PolymerParams &p, int dimension,
+                                  StepStatus status)
+{
+  const double trace = lambda[0] + lambda[1] + (dimension == 3 ? lambda[2] : 0.0);
+  if (p.overextended(trace, dimension)) return StepStatus::OVEREXTENDED;
+  return status;
+}
+
+// Explicit (forward Euler) step of length dt with velocity gradient kappa (row-major 3x3).
+inline StepStatus explicit_step(double *lambda, double *evec, const double *kappa, double dt,
+                                const PolymerParams &p, int dimension)
+{
+  const Mat3 k = gradient_in_eigenbasis(evec, kappa);
+  const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
+  const Mat3 m = m0 + dt * conformation_rate(m0, k, p, dimension);
+  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+}
+
+// Implicit (backward Euler) step: solves M = Lambda + dt rate(M) by fixed-point iteration, which
+// contracts by a factor ~ dt (2|K| + f/tau) per sweep (small under the timestep limits of the doc).
+inline StepStatus implicit_step(double *lambda, double *evec, const double *kappa, double dt,
+                                const PolymerParams &p, int dimension)
+{
+  const Mat3 k = gradient_in_eigenbasis(evec, kappa);
+  const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
+  Mat3 m = m0;
+  for (int iter = 0; iter < 50; ++iter) {
+    const Mat3 next = m0 + dt * conformation_rate(m, k, p, dimension);
+    const double change = (next - m).cwiseAbs().maxCoeff();
+    m = next;
+    if (!(change > 1.0e-15 * (1.0 + m.cwiseAbs().maxCoeff()))) break;
+  }
+  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+}
+
+// Cayley step (Appendix C): eigenvalues by Eq. (84) with the Peterlin factor, eigenvectors by
+// U' = (1 - dt H/2)^{-1} (1 + dt H/2) U with H of Eq. (83), antisymmetric, so U' is orthogonal
+// to round-off. Where |lambda_a - lambda_b| <= gap the ratio in Eq. (83) is replaced by the
+// rotation rate (K_ab - K_ba)/2, which keeps H finite and antisymmetric.
+inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa, double dt,
+                              const PolymerParams &p, int dimension, double gap = 1.0e-6)
+{
+  const int d = dimension;
+  const Mat3 k = gradient_in_eigenbasis(evec, kappa);
+  const double trace = lambda[0] + lambda[1] + (d == 3 ? lambda[2] : 0.0);
+  const double f = p.peterlin(trace, d);
+  Mat3 h = Mat3::Zero();
+  for (int a = 0; a < d; ++a)
+    for (int b = 0; b < d; ++b) {
+      if (a == b) continue;
+      const double diff = lambda[a] - lambda[b];
+      h(a, b) = (std::fabs(diff) > gap) ? (lambda[a] * k(a, b) + lambda[b] * k(b, a)) / diff
+                                        : 0.5 * (k(a, b) - k(b, a));
+    }
+  // du_a/dt = sum_b H_ab u_b: with eigenvectors as rows, dU/dt = H U (Eq. C1)
+  const Mat3 one = Mat3::Identity();
+  const Mat3 rot = (one - 0.5 * dt * h).inverse() * (one + 0.5 * dt * h);
+  const Mat3 unew = rot * eigenvector_matrix(evec);
+  StepStatus status = StepStatus::OK;
+  for (int a = 0; a < d; ++a) {
+    lambda[a] += dt * (2.0 * lambda[a] * k(a, a) + (1.0 - f * lambda[a]) / p.tau);
+    if (!std::isfinite(lambda[a])) return StepStatus::NOT_FINITE;
+    if (!(lambda[a] > EIGENVALUE_FLOOR)) {
+      lambda[a] = EIGENVALUE_FLOOR;
+      status = StepStatus::REPAIRED;
+    }
+  }
+  if (!unew.allFinite()) return StepStatus::NOT_FINITE;
+  store_eigenvectors(unew, evec);
+  return check_extension(lambda, p, d, status);
+}
+
+}    // namespace SDPDVE
+
+#endif

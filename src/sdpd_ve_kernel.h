@@ -1,0 +1,93 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// Smoothing kernels W(r) and F(r) = -W'(r)/r (model.md section 1), normalised in 1D, 2D and 3D.
+// Header-only: the pair style and the unit tests call these directly.
+
+#ifndef SDPD_VE_KERNEL_H
+#define SDPD_VE_KERNEL_H
+
+#include <cmath>
+
+namespace SDPDVE {
+
+enum class KernelType { QUINTIC, WENDLAND_C2 };
+
+// Support radius in units of h.
+inline double kernel_support(KernelType type)
+{
+  return type == KernelType::QUINTIC ? 3.0 : 2.0;
+}
+
+class Kernel {
+ public:
+  Kernel() = default;
+  Kernel(KernelType type, int dimension, double h) : type_(type), h_(h), inv_h_(1.0 / h)
+  {
+    constexpr double pi = 3.14159265358979323846;
+    if (type == KernelType::QUINTIC) {
+      // Eq. (13) with the normalisation of model.md section 1 (checked by quadrature in tests):
+      // 1D 1/(120 h), 2D 7/(478 pi h^2), 3D 1/(120 pi h^3)
+      if (dimension == 1) w0_ = 1.0 / (120.0 * h);
+      else if (dimension == 2) w0_ = 7.0 / (478.0 * pi * h * h);
+      else w0_ = 1.0 / (120.0 * pi * h * h * h);
+    } else {
+      // Wendland C2 on support 2h, W = w0 (1 - q/2)^4 (1 + 2q), q = r/h (the 2D/3D form; in 1D
+      // the same polynomial is normalised but is not positive definite, which SDPD does not need)
+      if (dimension == 1) w0_ = 3.0 / (4.0 * h);
+      else if (dimension == 2) w0_ = 7.0 / (4.0 * pi * h * h);
+      else w0_ = 21.0 / (16.0 * pi * h * h * h);
+    }
+  }
+
+  double h() const { return h_; }
+  double cutoff() const { return kernel_support(type_) * h_; }
+
+  // W(r); zero beyond the support
+  double value(double r) const
+  {
+    const double s = r * inv_h_;
+    if (type_ == KernelType::QUINTIC) {
+      double w = 0.0;
+      if (s < 3.0) w += pow5(3.0 - s);
+      if (s < 2.0) w -= 6.0 * pow5(2.0 - s);
+      if (s < 1.0) w += 15.0 * pow5(1.0 - s);
+      return w0_ * w;
+    }
+    if (s >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * s;
+    return w0_ * t * t * t * t * (1.0 + 2.0 * s);
+  }
+
+  // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
+  double gradient_factor(double r) const
+  {
+    const double s = r * inv_h_;
+    if (type_ == KernelType::QUINTIC) {
+      // -W'(r) = (5 w0/h) [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]; the bracket vanishes at s = 0 with
+      // slope 24, so F(0) = 120 w0 / h^2; below s = 1e-8 that limit replaces 0/0.
+      if (s >= 3.0) return 0.0;
+      if (s < 1.0e-8) return 120.0 * w0_ * inv_h_ * inv_h_;
+      double d = pow4(3.0 - s);
+      if (s < 2.0) d -= 6.0 * pow4(2.0 - s);
+      if (s < 1.0) d += 15.0 * pow4(1.0 - s);
+      return 5.0 * w0_ * inv_h_ * d / r;
+    }
+    // Wendland C2: -W'(r) = w0 (5/h) s (1 - s/2)^3, so F = 5 w0 (1 - s/2)^3 / h^2
+    if (s >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * s;
+    return 5.0 * w0_ * inv_h_ * inv_h_ * t * t * t;
+  }
+
+ private:
+  static double pow4(double x) { return (x * x) * (x * x); }
+  static double pow5(double x) { return pow4(x) * x; }
+
+  KernelType type_ = KernelType::QUINTIC;
+  double h_ = 1.0, inv_h_ = 1.0, w0_ = 0.0;
+};
+
+}    // namespace SDPDVE
+
+#endif

@@ -1,0 +1,50 @@
+# sdpd-ve tests: GoogleTest executables registered with ctest.
+# Labels: unit (fast, serial), mpi (1 and 2 ranks), validation (physics against closed forms).
+#   ctest -L unit        the fast subset
+find_package(GTest REQUIRED)
+
+# mpirun on a 2-core machine, possibly as root: decided once, here.
+set(SDPD_VE_MPIEXEC_FLAGS --oversubscribe)
+execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(_uid STREQUAL "0")
+  list(APPEND SDPD_VE_MPIEXEC_FLAGS --allow-run-as-root)
+endif()
+
+set(_lammps_src ${LAMMPS_SOURCE_DIR}/src)
+
+# sdpd_ve_add_test(NAME SOURCES... [LAMMPS] [LABELS ...] [NPROCS n...])
+#   LAMMPS: links liblammps and the MPI main; NPROCS: registers one ctest per rank count.
+function(sdpd_ve_add_test name)
+  cmake_parse_arguments(T "LAMMPS" "" "SOURCES;LABELS;NPROCS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE sdpd_ve_physics GTest::gtest)
+  if(T_LAMMPS)
+    target_sources(${name} PRIVATE mpi_main.cpp)
+    target_include_directories(${name} PRIVATE ${_lammps_src} ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE lammps MPI::MPI_CXX)
+  else()
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  endif()
+  if(NOT T_NPROCS)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}"
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    foreach(np ${T_NPROCS})
+      add_test(NAME ${name}_np${np}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np}
+                       ${SDPD_VE_MPIEXEC_FLAGS} $<TARGET_FILE:${name}>)
+      set_tests_properties(${name}_np${np} PROPERTIES LABELS "${T_LABELS}" PROCESSORS ${np}
+                           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    endforeach()
+  endif()
+endfunction()
+
+sdpd_ve_add_test(test_eigenpairs SOURCES test_eigenpairs.cpp LABELS unit)
+sdpd_ve_add_test(test_atom_style LAMMPS SOURCES test_atom_style.cpp LABELS unit)
+sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
+
+# the executable lists the new styles
+add_test(NAME lmp_lists_styles COMMAND $<TARGET_FILE:lmp> -h)
+set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "Atom styles:[^:]* sdpd/ve ")
