@@ -6,6 +6,8 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SDPD_VE_BUILD:-$top/build}
 "$top/tools/setup.sh"
+# ccache: paths below the checkout are hashed relative to it, so another clone (CI) reuses them
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$top}
 if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S "$top" -B "$build" -G Ninja "$@"
 elif (( $# )); then
