@@ -98,6 +98,11 @@ inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, do
       status = StepStatus::REPAIRED;
     }
   }
+  // Gram-Schmidt on u_0, u_1: products of rotations would otherwise drift from orthonormality by
+  // ~1e-16 per step; exact unit vectors (the state at rest) pass through unchanged
+  unew.row(0).normalize();
+  unew.row(1) -= unew.row(1).dot(unew.row(0)) * unew.row(0);
+  unew.row(1).normalize();
   store_eigenvectors(unew, evec);
   return status;
 }
@@ -139,22 +144,31 @@ inline StepStatus implicit_step(double *lambda, double *evec, const double *kapp
 
 // Cayley step (Appendix C): eigenvalues by Eq. (84) with the Peterlin factor, eigenvectors by
 // U' = (1 - dt H/2)^{-1} (1 + dt H/2) U with H of Eq. (83), antisymmetric, so U' is orthogonal
-// to round-off. Where |lambda_a - lambda_b| <= gap the ratio in Eq. (83) is replaced by the
-// rotation rate (K_ab - K_ba)/2, which keeps H finite and antisymmetric.
+// to round-off. H_ab ~ K/(lambda_a - lambda_b) is singular at degeneracy, and the eigen-ODE cannot
+// leave an exactly degenerate state (at c = 1 under shear it would keep c = 1): wherever
+// |lambda_a - lambda_b| <= 10 dt (|K_ab| + |K_ba|) max(lambda), i.e. where dt |H| is not small,
+// the step is taken by rediagonalisation (explicit_step) instead.
 inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa, double dt,
-                              const PolymerParams &p, int dimension, double gap = 1.0e-6)
+                              const PolymerParams &p, int dimension)
 {
   const int d = dimension;
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
   const double trace = lambda[0] + lambda[1] + (d == 3 ? lambda[2] : 0.0);
   const double f = p.peterlin(trace, d);
+  const double lmax = std::fmax(std::fmax(lambda[0], lambda[1]), d == 3 ? lambda[2] : 0.0);
   Mat3 h = Mat3::Zero();
   for (int a = 0; a < d; ++a)
     for (int b = 0; b < d; ++b) {
       if (a == b) continue;
       const double diff = lambda[a] - lambda[b];
-      h(a, b) = (std::fabs(diff) > gap) ? (lambda[a] * k(a, b) + lambda[b] * k(b, a)) / diff
-                                        : 0.5 * (k(a, b) - k(b, a));
+      const double coupling = std::fabs(k(a, b)) + std::fabs(k(b, a));
+      if (!(std::fabs(diff) > 10.0 * dt * coupling * lmax)) {
+        if (coupling == 0.0) continue;    // no coupling: nothing rotates this pair
+        return explicit_step(lambda, evec, kappa, dt, p, dimension);
+      }
+      // Eq. (83) written for kappa^{mu nu} = dv^mu/dx^nu (model.md section 2); the paper's
+      // kappa is the transpose, hence lambda_a K_ba + lambda_b K_ab here (see doc/status.md)
+      h(a, b) = (lambda[a] * k(b, a) + lambda[b] * k(a, b)) / diff;
     }
   // du_a/dt = sum_b H_ab u_b: with eigenvectors as rows, dU/dt = H U (Eq. C1)
   const Mat3 one = Mat3::Identity();

@@ -41,6 +41,8 @@ function(sdpd_ve_add_test name)
 endfunction()
 
 sdpd_ve_add_test(test_eigenpairs SOURCES test_eigenpairs.cpp LABELS unit)
+sdpd_ve_add_test(test_kernel SOURCES test_kernel.cpp LABELS unit)
+sdpd_ve_add_test(test_conformation SOURCES test_conformation.cpp LABELS unit)
 sdpd_ve_add_test(test_atom_style LAMMPS SOURCES test_atom_style.cpp LABELS unit)
 sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
 

@@ -1,0 +1,160 @@
+// Conformation step (sdpd_ve_conformation.h) for a prescribed velocity gradient, against the
+// closed forms of model.md section 6 (no particles involved).
+#include "sdpd_ve_conformation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace SDPDVE;
+
+namespace {
+
+// simple shear v_x = rate * y: kappa^{xy} = dv_x/dy = rate
+void shear_gradient(double rate, double *kappa)
+{
+  for (int k = 0; k < 9; ++k) kappa[k] = 0.0;
+  kappa[1] = rate;
+}
+
+// integrate to time t with the fix's trapezoidal pair of half steps
+Mat3 integrate(double t, double dt, const double *kappa, const PolymerParams &p, int dim,
+               bool cayley = false)
+{
+  double lambda[3], evec[NEVEC];
+  set_identity(lambda, evec);
+  const int n = static_cast<int>(std::lround(t / dt));
+  for (int s = 0; s < n; ++s) {
+    if (cayley) {
+      cayley_step(lambda, evec, kappa, 0.5 * dt, p, dim);
+      cayley_step(lambda, evec, kappa, 0.5 * dt, p, dim);
+    } else {
+      EXPECT_EQ(explicit_step(lambda, evec, kappa, 0.5 * dt, p, dim), StepStatus::OK);
+      EXPECT_EQ(implicit_step(lambda, evec, kappa, 0.5 * dt, p, dim), StepStatus::OK);
+    }
+  }
+  EXPECT_LT(orthonormality_error(evec), 1e-13);
+  return tensor_from_eigenpairs(lambda, evec);
+}
+
+PolymerParams hookean(double tau)
+{
+  PolymerParams p;
+  p.model = PolymerModel::HOOKEAN;
+  p.n_polymers = 10;
+  p.tau = tau;
+  return p;
+}
+
+// model.md 6.2: start-up of shear from c = 1
+void startup_exact(double wi, double t_over_tau, double &cxy, double &cxx)
+{
+  const double e = std::exp(-t_over_tau);
+  cxy = wi * (1.0 - e);
+  cxx = 1.0 + 2.0 * wi * wi * (1.0 - (1.0 + t_over_tau) * e);
+}
+
+}    // namespace
+
+TEST(Conformation, RestStaysExactlyAtIdentity)
+{
+  double lambda[3], evec[NEVEC], kappa[9] = {0};
+  set_identity(lambda, evec);
+  const PolymerParams p = hookean(1.0);
+  for (int s = 0; s < 100; ++s) {
+    explicit_step(lambda, evec, kappa, 0.005, p, 3);
+    implicit_step(lambda, evec, kappa, 0.005, p, 3);
+  }
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(lambda[a], 1.0);
+  EXPECT_EQ(evec[0], 1.0);
+  EXPECT_EQ(evec[4], 1.0);
+}
+
+class ShearStartup : public ::testing::TestWithParam<int> {};
+
+TEST_P(ShearStartup, MatchesClosedFormAtSecondOrder)
+{
+  const int dim = GetParam();
+  const double tau = 1.0;
+  for (double wi : {0.1, 0.5, 1.0}) {
+    double kappa[9];
+    shear_gradient(wi / tau, kappa);
+    double cxy, cxx;
+    startup_exact(wi, 2.0, cxy, cxx);
+    const Mat3 c1 = integrate(2.0 * tau, 0.02 * tau, kappa, hookean(tau), dim);
+    const Mat3 c2 = integrate(2.0 * tau, 0.01 * tau, kappa, hookean(tau), dim);
+    const double e1 = std::fabs(c1(0, 1) - cxy) + std::fabs(c1(0, 0) - cxx);
+    const double e2 = std::fabs(c2(0, 1) - cxy) + std::fabs(c2(0, 0) - cxx);
+    // trapezoidal rule: error ~ (dt/tau)^2 (1 + Wi)^2 / 12, below 1e-4 at dt = 0.01 tau
+    EXPECT_LT(e2, 1e-4 * (1 + wi) * (1 + wi)) << "Wi " << wi;
+    // second order: halving dt divides the error by 4 (3.5 .. 4.5 allows the next order)
+    EXPECT_NEAR(e1 / e2, 4.0, 0.5) << "Wi " << wi;
+    EXPECT_NEAR(c2(1, 1), 1.0, 1e-12);    // c_yy stays 1
+    // N1 sign: c_xx - c_yy = 2 Wi^2 [...] > 0 (a transposed kappa gives the opposite sign)
+    EXPECT_GT(c2(0, 0) - c2(1, 1), 0.0);
+    if (dim == 3) EXPECT_NEAR(c2(2, 2), 1.0, 1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, ShearStartup, ::testing::Values(2, 3));
+
+TEST(Conformation, FenePSteadyShear)
+{
+  // model.md 6.3: c_yy = 1/f, c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, f = 1/(1 - (tr c - D)/b)
+  const int dim = 3;
+  const double wi = 2.0, b = 10.0;
+  PolymerParams p = hookean(1.0);
+  p.model = PolymerModel::FENE_P;
+  p.b = b;
+  // tr c = 3/f + 2 Wi^2/f^3 and f = 1/(1 - (tr c - 3)/b): one scalar root, found by bisection
+  double lo = 1.0, hi = 100.0;
+  for (int it = 0; it < 200; ++it) {
+    const double f = 0.5 * (lo + hi);
+    const double tr = 3.0 / f + 2.0 * wi * wi / (f * f * f);
+    // residual of f (1 - (tr c - D)/b) = 1: negative below the root, positive above it
+    const double g = f * (1.0 - (tr - 3.0) / b) - 1.0;
+    (g < 0 ? lo : hi) = f;
+  }
+  const double f = 0.5 * (lo + hi);
+  double kappa[9];
+  shear_gradient(wi, kappa);
+  const Mat3 c = integrate(30.0, 0.005, kappa, p, dim);
+  EXPECT_NEAR(c(1, 1), 1.0 / f, 1e-5);
+  EXPECT_NEAR(c(0, 1), wi / (f * f), 1e-5);
+  EXPECT_NEAR(c(0, 0), 1.0 / f + 2 * wi * wi / (f * f * f), 1e-5);
+  EXPECT_GT(f, 1.0);
+}
+
+TEST(Conformation, CayleyKeepsOrthonormalityAndAgreesAwayFromDegeneracy)
+{
+  // first order: at dt = 0.001 tau it agrees with the closed form to ~1e-3
+  double kappa[9];
+  shear_gradient(0.5, kappa);
+  const Mat3 c = integrate(2.0, 0.001, kappa, hookean(1.0), 3, true);
+  double cxy, cxx;
+  startup_exact(0.5, 2.0, cxy, cxx);
+  EXPECT_NEAR(c(0, 1), cxy, 2e-3);
+  EXPECT_NEAR(c(0, 0), cxx, 2e-3);
+}
+
+TEST(Conformation, RepairCountedWhenStepLeavesTheCone)
+{
+  // a compressive gradient with a step far beyond the stability limit drives an eigenvalue < 0
+  double lambda[3], evec[NEVEC], kappa[9] = {0};
+  set_identity(lambda, evec);
+  kappa[0] = -10.0;    // dv_x/dx = -10: lambda_x += dt (2 lambda_x kappa_xx), dt = 0.1
+  EXPECT_EQ(explicit_step(lambda, evec, kappa, 0.1, hookean(1.0), 3), StepStatus::REPAIRED);
+  EXPECT_EQ(lambda[0], EIGENVALUE_FLOOR);
+}
+
+TEST(Conformation, OverextensionAndNaNReported)
+{
+  PolymerParams p = hookean(1.0);
+  p.model = PolymerModel::FENE_P;
+  p.b = 2.0;
+  double lambda[3] = {4.0, 1.0, 1.0}, evec[NEVEC] = {1, 0, 0, 0, 1, 0}, kappa[9] = {0};
+  EXPECT_EQ(explicit_step(lambda, evec, kappa, 1e-6, p, 3), StepStatus::OVEREXTENDED);
+  double l2[3] = {1, 1, 1}, e2[NEVEC] = {1, 0, 0, 0, 1, 0}, k2[9] = {0};
+  k2[1] = NAN;
+  EXPECT_EQ(explicit_step(l2, e2, k2, 0.01, hookean(1.0), 3), StepStatus::NOT_FINITE);
+}
