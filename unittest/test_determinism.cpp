@@ -1,0 +1,186 @@
+// [mpi] Momentum conservation to round-off, and identical trajectories for 1 vs 2 ranks, newton
+// on vs off, and a run split by write_restart/read_restart.
+#include "lammps_fixture.h"
+
+#include "variable.h"
+
+#include <cmath>
+#include <map>
+
+using namespace SDPDVETest;
+using LAMMPS_NS::tagint;
+
+namespace {
+
+// 2D periodic Oldroyd-B fluid with random (decomposition-independent) velocities and a perturbed
+// conformation; polymer modulus G = Np d kT = 0.144, sound speed 1, dt = 0.001 well inside the
+// CFL limit 0.25 h / c = 0.03
+std::vector<std::string> system_commands(const std::string &newton)
+{
+  const int n = 12;
+  const double dr = 1.0 / n;
+  return {"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+          "comm_modify vel yes", "newton " + newton,
+          fmt::format("lattice sq {}", 1.0 / (dr * dr)),
+          fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
+          "create_box 1 box", "create_atoms 1 box", fmt::format("mass 1 {}", dr * dr),
+          "pair_style sdpd/ve temperature 1.0e-4",
+          fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean "
+                      "10 0.5", 1.5 * dr),
+          fmt::format("neighbor {} bin", 0.3 * dr), "velocity all create 0.002 87287 loop geom",
+          "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
+          "sdpd/ve/set all conformation v_a 1.0 v_s", "fix integrate all sdpd/ve",
+          "fix plane all enforce2d", "timestep 0.001"};
+}
+
+// tag -> x, v, lambda, evec of all atoms (gathered on every rank)
+std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_Comm comm)
+{
+  auto atom = lmp->atom;
+  auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(atom->avec);
+  const int stride = 1 + 3 + 3 + 3 + 6;
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    mine.push_back(atom->tag[i]);
+    for (int k = 0; k < 3; ++k) mine.push_back(atom->x[i][k]);
+    for (int k = 0; k < 3; ++k) mine.push_back(atom->v[i][k]);
+    for (int k = 0; k < 3; ++k) mine.push_back(av->lambda[i][k]);
+    for (int k = 0; k < 6; ++k) mine.push_back(av->evec[i][k]);
+  }
+  int np;
+  MPI_Comm_size(comm, &np);
+  int n = mine.size();
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, comm);
+  std::map<tagint, std::vector<double>> s;
+  for (size_t k = 0; k < all.size(); k += stride)
+    s[static_cast<tagint>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
+  return s;
+}
+
+// create_atoms numbers atoms rank by rank, so the same lattice site has different IDs on 1 and 2
+// ranks: key the final state by each atom's initial lattice site instead
+std::map<tagint, std::vector<double>> by_site(const std::map<tagint, std::vector<double>> &initial,
+                                              const std::map<tagint, std::vector<double>> &final_)
+{
+  std::map<tagint, std::vector<double>> s;
+  for (const auto &kv : initial) {
+    const tagint site = std::lround(kv.second[0] * 12) * 1000 + std::lround(kv.second[1] * 12);
+    s[site] = final_.at(kv.first);
+  }
+  return s;
+}
+
+// largest difference between two states (x differences taken modulo the unit box)
+double max_difference(const std::map<tagint, std::vector<double>> &a,
+                      const std::map<tagint, std::vector<double>> &b)
+{
+  double m = 0.0;
+  for (const auto &kv : a) {
+    const auto &u = kv.second, &w = b.at(kv.first);
+    for (size_t k = 0; k < u.size(); ++k) {
+      double d = std::fabs(u[k] - w[k]);
+      if (k < 3) d = std::fmin(d, std::fabs(d - 1.0));
+      m = std::fmax(m, d);
+    }
+  }
+  return m;
+}
+
+LAMMPS_NS::LAMMPS *make_lammps(MPI_Comm comm)
+{
+  const char *args[] = {"test", "-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+  return new LAMMPS_NS::LAMMPS(8, const_cast<char **>(args), comm);
+}
+
+void run_commands(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &c)
+{
+  for (const auto &l : c) lmp->input->one(l);
+}
+
+// Trajectory differences are round-off (summation order) grown over 40 steps: below 1e-12 in
+// absolute terms for velocities ~0.05 and positions ~1.
+constexpr double ROUNDOFF = 1e-12;
+}    // namespace
+
+TEST(Determinism, MomentumConservedToRoundoff)
+{
+  for (const char *newton : {"on", "off"}) {
+    auto lmp = make_lammps(MPI_COMM_WORLD);
+    run_commands(lmp, system_commands(newton));
+    run_commands(lmp, {"variable px atom mass*vx", "variable py atom mass*vy",
+                       "compute p all reduce sum v_px v_py", "variable px0 equal c_p[1]",
+                       "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
+                       "compute pa all reduce sum v_pabs", "thermo_style custom step c_p[1] c_p[2] c_pa",
+                       "run 0"});
+    const auto s0 = gather_state(lmp, MPI_COMM_WORLD);
+    const double scale = lmp->input->variable->compute_equal("c_pa");
+    const double px0 = lmp->input->variable->compute_equal("c_p[1]");
+    const double py0 = lmp->input->variable->compute_equal("c_p[2]");
+    run_commands(lmp, {"run 40"});
+    const double px1 = lmp->input->variable->compute_equal("c_p[1]");
+    const double py1 = lmp->input->variable->compute_equal("c_p[2]");
+    // each pair force is applied with opposite signs: the sum changes by round-off of the
+    // summation of ~N terms of size ~|p|, i.e. ~1e-16 * N * scale
+    EXPECT_NEAR(px1, px0, 1e-13 * scale) << "newton " << newton;
+    EXPECT_NEAR(py1, py0, 1e-13 * scale) << "newton " << newton;
+    EXPECT_GT(max_difference(s0, gather_state(lmp, MPI_COMM_WORLD)), 1e-6);    // it did move
+    delete lmp;
+  }
+}
+
+TEST(Determinism, NewtonOnOffAndRankCountAgree)
+{
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  auto reference = make_lammps(MPI_COMM_WORLD);
+  run_commands(reference, system_commands("on"));
+  const auto s_ref0 = gather_state(reference, MPI_COMM_WORLD);
+  run_commands(reference, {"run 40"});
+  const auto s_ref = by_site(s_ref0, gather_state(reference, MPI_COMM_WORLD));
+  delete reference;
+
+  auto off = make_lammps(MPI_COMM_WORLD);
+  run_commands(off, system_commands("off"));
+  const auto s_off0 = gather_state(off, MPI_COMM_WORLD);
+  run_commands(off, {"run 40"});
+  EXPECT_LT(max_difference(s_ref, by_site(s_off0, gather_state(off, MPI_COMM_WORLD))), ROUNDOFF);
+  delete off;
+
+  if (np > 1) {
+    // the same run on rank 0 alone
+    MPI_Comm single;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
+    if (me == 0) {
+      auto one = make_lammps(single);
+      run_commands(one, system_commands("on"));
+      const auto s_one0 = gather_state(one, single);
+      run_commands(one, {"run 40"});
+      EXPECT_LT(max_difference(s_ref, by_site(s_one0, gather_state(one, single))), ROUNDOFF);
+      delete one;
+      MPI_Comm_free(&single);
+    }
+  }
+}
+
+TEST(Determinism, RestartContinuesTheSameRun)
+{
+  auto full = make_lammps(MPI_COMM_WORLD);
+  run_commands(full, system_commands("on"));
+  run_commands(full, {"run 20", "write_restart determinism.restart", "run 20"});
+  const auto s_full = gather_state(full, MPI_COMM_WORLD);
+  delete full;
+
+  auto resumed = make_lammps(MPI_COMM_WORLD);
+  run_commands(resumed, {"read_restart determinism.restart", "comm_modify vel yes",
+                         "pair_style sdpd/ve temperature 1.0e-4",
+                         fmt::format("neighbor {} bin", 0.3 / 12), "fix integrate all sdpd/ve",
+                         "fix plane all enforce2d", "timestep 0.001", "run 20"});
+  EXPECT_LT(max_difference(s_full, gather_state(resumed, MPI_COMM_WORLD)), ROUNDOFF);
+  delete resumed;
+}

@@ -1,0 +1,122 @@
+// Validation of pair sdpd/ve + fix sdpd/ve against the closed forms of model.md section 6.
+// Tolerances: see each test; they follow from the kernel resolution (model.md section 8) and are
+// far above the time-discretisation error (second order, ~1e-5 here).
+#include "lammps_fixture.h"
+
+#include "compute.h"
+#include "modify.h"
+#include "output.h"
+#include "thermo.h"
+
+#include <cmath>
+
+using namespace SDPDVETest;
+
+namespace {
+double global_scalar(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
+{
+  auto c = lmp->modify->get_compute_by_id(id);
+  return c->compute_scalar();
+}
+
+std::vector<std::string> lattice_box(int dim, int n, bool prism)
+{
+  const double dr = 1.0 / n;
+  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
+                                "atom_style sdpd/ve", "atom_modify map array",
+                                "comm_modify vel yes"};
+  if (dim == 2) {
+    c.push_back(fmt::format("lattice sq {}", 1.0 / (dr * dr)));
+    c.push_back(fmt::format("region box {} 0 1 0 1 {} {} {} units box", prism ? "prism" : "block",
+                            -0.5 * dr, 0.5 * dr, prism ? "0 0 0" : ""));
+  } else {
+    c.push_back(fmt::format("lattice sc {}", 1.0 / (dr * dr * dr)));
+    c.push_back(fmt::format("region box {} 0 1 0 1 0 1 {} units box", prism ? "prism" : "block",
+                            prism ? "0 0 0" : ""));
+  }
+  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box",
+                     fmt::format("mass 1 {}", std::pow(dr, dim)),
+                     fmt::format("neighbor {} bin", 0.3 * dr)});
+  if (dim == 2) c.push_back("fix plane all enforce2d");
+  return c;
+}
+}    // namespace
+
+// ---- 1. homogeneous start-up of shear under Lees-Edwards (model.md 6.2) --------------------
+
+class ShearStartupFlow : public LammpsTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
+{
+  // rho = 1, cs = 1, nu = 1, tau = 1 (the paper's shear runs), 10 particles across, h = 1.5 dr.
+  // The velocity gradient of the linear profile is exact on the initial lattice; as the lattice
+  // shears (strain 2 Wi at t = 2 tau) its discrete second moment departs from 1 by up to ~1%,
+  // so c_xy and N1 are checked to 3% and c_yy to 1%.
+  const int dim = GetParam();
+  const int n = 10;
+  const double dr = 1.0 / n, h = 1.5 * dr, tau = 1.0, dt = 0.0025, t_end = 2.0;
+  for (double wi : {0.1, 0.3, 0.5}) {
+    restart_instance();
+    cmds(lattice_box(dim, n, true));
+    const double rate = wi / tau;
+    // polymer modulus G = Np d kT = 0.01 (eta_p = 0.01 eta_s): uniform in homogeneous shear, it
+    // exerts no force; a larger G only tightens the elastic-wave timestep limit
+    const double kT = 0.01 / (10.0 * std::pow(n, dim));
+    cmds({fmt::format("pair_style sdpd/ve temperature {}", kT),
+          fmt::format("pair_coeff * * {} viscosity 1.0 eos ideal 1.0 polymer hookean 10 {}", h,
+                      tau),
+          fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+          "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+          "compute c all property/atom cxx cyy cxy", "compute cxx all reduce ave c_c[1]",
+          "compute cyy all reduce ave c_c[2]", "compute cxy all reduce ave c_c[3]",
+          fmt::format("run {}", static_cast<int>(std::lround(t_end / dt)))});
+    const double e = std::exp(-t_end / tau);
+    const double cxy_exact = wi * (1.0 - e);
+    const double n1_exact = 2.0 * wi * wi * (1.0 - (1.0 + t_end / tau) * e);
+    const double cxx = global_scalar(lmp, "cxx"), cyy = global_scalar(lmp, "cyy"),
+                 cxy = global_scalar(lmp, "cxy");
+    EXPECT_NEAR(cxy, cxy_exact, 0.03 * cxy_exact) << "Wi " << wi << " dim " << dim;
+    EXPECT_NEAR(cxx - cyy, n1_exact, 0.03 * n1_exact) << "Wi " << wi << " dim " << dim;
+    EXPECT_NEAR(cyy, 1.0, 0.01) << "Wi " << wi << " dim " << dim;
+    RecordProperty(fmt::format("Wi{}_cxy_rel_err", wi), fmt::format("{:.4f}", cxy / cxy_exact - 1));
+    RecordProperty(fmt::format("Wi{}_N1_rel_err", wi),
+                   fmt::format("{:.4f}", (cxx - cyy) / n1_exact - 1));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, ShearStartupFlow, ::testing::Values(2, 3));
+
+// ---- 5. Newtonian Kolmogorov flow (model.md 6.4 with N_p = 0, section 8) ------------------
+
+class NewtonianKolmogorov : public LammpsTest,
+                            public ::testing::WithParamInterface<std::pair<double, double>> {};
+
+TEST_P(NewtonianKolmogorov, SteadyAmplitude2D)
+{
+  // 60 particles across, h = 1.5 dr, eta = 0.1, cs = 1, v0 = 0.01. The independent 2D reference
+  // of model.md section 8 measured v0 / (rho g0 / (eta k^2)) = 1.0001 (zeta = 0) and 1.016
+  // (zeta = 0.1): the bounds are 1% and 2%. The run starts from the closed-form profile
+  // and lasts two viscous times 1/(nu k^2), so that the start-up deviation has decayed to e^-2.
+  const double zeta = GetParam().first, bound = GetParam().second;
+  const int n = 60;
+  const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, v0 = 0.01, k = 2.0 * M_PI;
+  const double g0 = v0 * eta * k * k;
+  const double dt = 0.125 * h * h / eta;
+  const double t_end = 2.0 / (eta * k * k);
+  cmds(lattice_box(2, n, false));
+  cmds({"pair_style sdpd/ve temperature 1.0",
+        fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0", h, eta, zeta),
+        fmt::format("variable fx atom mass*{}*sin({}*y)", g0, k),
+        fmt::format("variable vx0 atom {}*sin({}*y)", v0, k), "velocity all set v_vx0 0 0",
+        "fix integrate all sdpd/ve", "fix force all addforce v_fx 0.0 0.0",
+        fmt::format("variable us atom vx*sin({}*y)", k), "compute us all reduce ave v_us",
+        fmt::format("timestep {}", dt),
+        fmt::format("run {}", static_cast<int>(std::lround(t_end / dt)))});
+  const double ratio = 2.0 * global_scalar(lmp, "us") / v0;
+  RecordProperty("amplitude_ratio", fmt::format("{:.5f}", ratio));
+  EXPECT_NEAR(ratio, 1.0, bound) << "zeta " << zeta;
+}
+
+INSTANTIATE_TEST_SUITE_P(Viscosities, NewtonianKolmogorov,
+                         ::testing::Values(std::make_pair(0.0, 0.01), std::make_pair(0.1, 0.02)));
