@@ -50,8 +50,10 @@ TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
 {
   // rho = 1, cs = 1, nu = 1, tau = 1 (the paper's shear runs), 10 particles across, h = 1.5 dr.
   // The velocity gradient of the linear profile is exact on the initial lattice; as the lattice
-  // shears (strain 2 Wi at t = 2 tau) its discrete second moment departs from 1 by up to ~1%,
-  // so c_xy and N1 are checked to 3% and c_yy to 1%.
+  // shears (strain 2 Wi at t = 2 tau, remapped by flip) its discrete second moment departs from 1
+  // (measured: c_xy and N1 within 0.06% in 2D and 3D); the time error is ~1e-5. Checked to 0.5%
+  // for c_xy and N1, 1e-3 for c_yy: a transposed kappa flips N1, a wrong factor 2 in kappa
+  // doubles c_xy.
   const int dim = GetParam();
   const int n = 10;
   const double dr = 1.0 / n, h = 1.5 * dr, tau = 1.0, dt = 0.0025, t_end = 2.0;
@@ -76,9 +78,9 @@ TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
     const double n1_exact = 2.0 * wi * wi * (1.0 - (1.0 + t_end / tau) * e);
     const double cxx = global_scalar(lmp, "cxx"), cyy = global_scalar(lmp, "cyy"),
                  cxy = global_scalar(lmp, "cxy");
-    EXPECT_NEAR(cxy, cxy_exact, 0.03 * cxy_exact) << "Wi " << wi << " dim " << dim;
-    EXPECT_NEAR(cxx - cyy, n1_exact, 0.03 * n1_exact) << "Wi " << wi << " dim " << dim;
-    EXPECT_NEAR(cyy, 1.0, 0.01) << "Wi " << wi << " dim " << dim;
+    EXPECT_NEAR(cxy, cxy_exact, 0.005 * cxy_exact) << "Wi " << wi << " dim " << dim;
+    EXPECT_NEAR(cxx - cyy, n1_exact, 0.005 * n1_exact) << "Wi " << wi << " dim " << dim;
+    EXPECT_NEAR(cyy, 1.0, 1e-3) << "Wi " << wi << " dim " << dim;
     RecordProperty(fmt::format("Wi{}_cxy_rel_err", wi), fmt::format("{:.4f}", cxy / cxy_exact - 1));
     RecordProperty(fmt::format("Wi{}_N1_rel_err", wi),
                    fmt::format("{:.4f}", (cxx - cyy) / n1_exact - 1));
