@@ -63,6 +63,21 @@ class LammpsTest : public ::testing::Test {
   }
 };
 
+// Concatenation of every rank's values, in rank order, on every rank of comm.
+inline std::vector<double> allgather(const std::vector<double> &mine, MPI_Comm comm)
+{
+  int np;
+  MPI_Comm_size(comm, &np);
+  int n = mine.size();
+  std::vector<int> counts(np), displs(np, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                 comm);
+  return all;
+}
+
 // The LAMMPS error message thrown by running `lines`, or "" if they ran without error.
 inline std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &lines)
 {

@@ -45,15 +45,7 @@ std::map<tagint, Record> gather_owners(LAMMPS_NS::LAMMPS *lmp)
     const double *p = reinterpret_cast<const double *>(&r);
     mine.insert(mine.end(), p, p + sizeof(Record) / sizeof(double));
   }
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  int n = mine.size();
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  for (int p = 1; p < nprocs; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                 MPI_COMM_WORLD);
+  const std::vector<double> all = allgather(mine, MPI_COMM_WORLD);
   std::map<tagint, Record> owners;
   const size_t stride = 1 + sizeof(Record) / sizeof(double);
   for (size_t k = 0; k + stride <= all.size(); k += stride) {
