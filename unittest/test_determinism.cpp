@@ -47,15 +47,7 @@ std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_C
     for (int k = 0; k < 3; ++k) mine.push_back(av->lambda[i][k]);
     for (int k = 0; k < 6; ++k) mine.push_back(av->evec[i][k]);
   }
-  int np;
-  MPI_Comm_size(comm, &np);
-  int n = mine.size();
-  std::vector<int> counts(np), displs(np, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int p = 1; p < np; ++p) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(displs.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, comm);
+  const std::vector<double> all = allgather(mine, comm);
   std::map<tagint, std::vector<double>> s;
   for (size_t k = 0; k < all.size(); k += stride)
     s[static_cast<tagint>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
