@@ -13,7 +13,7 @@
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
-#include "sdpd_ve_conformation.h"
+#include "sdpd_ve_conformation_noise.h"
 
 #include <cmath>
 
@@ -21,11 +21,12 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 /* ----------------------------------------------------------------------
-   fix ID group sdpd/ve [rotation jacobi|cayley]
+   fix ID group sdpd/ve [rotation jacobi|cayley] [noise none|eigen|tensor] [seed S]
 ------------------------------------------------------------------------- */
 
 FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), rotation(Rotation::JACOBI), dtv(0.0), dtf(0.0), nrepairs(0.0),
+    Fix(lmp, narg, arg), rotation(Rotation::JACOBI),
+    noise_model(SDPDVE::ConformationNoise::NONE), seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0),
     nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
 {
   time_integrate = 1;
@@ -43,9 +44,24 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
       if (r == "jacobi") rotation = Rotation::JACOBI;
       else if (r == "cayley") rotation = Rotation::CAYLEY;
       else error->all(FLERR, "Fix sdpd/ve: rotation must be jacobi or cayley (got {})", r);
+    } else if (key == "noise") {
+      const std::string m = arg[iarg + 1];
+      if (m == "none") noise_model = SDPDVE::ConformationNoise::NONE;
+      else if (m == "eigen") noise_model = SDPDVE::ConformationNoise::EIGEN;
+      else if (m == "tensor") noise_model = SDPDVE::ConformationNoise::TENSOR;
+      else error->all(FLERR, "Fix sdpd/ve: noise must be none, eigen or tensor (got {})", m);
+    } else if (key == "seed") {
+      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (seed <= 0) error->all(FLERR, "Fix sdpd/ve: seed must be a positive integer (got {})", seed);
     } else
-      error->all(FLERR, "Fix sdpd/ve: unknown keyword {} (allowed: rotation)", key);
+      error->all(FLERR, "Fix sdpd/ve: unknown keyword {} (allowed: rotation, noise, seed)", key);
   }
+  if (noise_model != SDPDVE::ConformationNoise::NONE && seed == 0)
+    error->all(FLERR, "Fix sdpd/ve: noise eigen or tensor requires keyword seed (a positive "
+               "integer)");
+  if (noise_model == SDPDVE::ConformationNoise::TENSOR && rotation == Rotation::CAYLEY)
+    error->all(FLERR, "Fix sdpd/ve: noise tensor moves the eigenvectors by rediagonalisation; "
+               "use rotation jacobi");
 }
 
 int FixSDPDVE::setmask()
@@ -63,6 +79,14 @@ void FixSDPDVE::init()
   if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
+  if (noise_model == SDPDVE::ConformationNoise::TENSOR)
+    for (int t = 1; t <= atom->ntypes; t++) {
+      const SDPDVE::PolymerParams &p = pair->polymer(t);
+      const char *why = SDPDVE::tensor_noise_unsupported(p.n_polymers, domain->dimension);
+      if (p.active() && why)
+        error->all(FLERR, "Fix sdpd/ve: noise tensor {} (atom type {} has Np = {} in {}D); use "
+                   "noise eigen", why, t, p.n_polymers, domain->dimension);
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -77,6 +101,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
   const int *type = atom->type;
   const int dimension = domain->dimension;
   const double half = 0.5 * dtv;
+  const double source = SDPDVE::relaxation_source(noise_model);
   double **lambda = avec->lambda;
   double **evec = avec->evec;
   double **kappa = avec->kappa;
@@ -86,20 +111,51 @@ void FixSDPDVE::conformation_half_step(bool implicit)
     if (!p.active()) continue;
     SDPDVE::StepStatus s;
     if (rotation == Rotation::CAYLEY)
-      s = SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension);
+      s = SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
     else if (implicit)
-      s = SDPDVE::implicit_step(lambda[i], evec[i], kappa[i], half, p, dimension);
+      s = SDPDVE::implicit_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
     else
-      s = SDPDVE::explicit_step(lambda[i], evec[i], kappa[i], half, p, dimension);
-    if (s == SDPDVE::StepStatus::REPAIRED) nrepairs += 1.0;
-    else if (s == SDPDVE::StepStatus::NOT_FINITE)
-      error->one(FLERR, "Fix sdpd/ve: conformation of atom {} is not finite at step {} (velocity "
-                 "gradient or timestep too large?)", atom->tag[i], update->ntimestep);
-    else if (s == SDPDVE::StepStatus::OVEREXTENDED)
-      error->one(FLERR, "Fix sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
-                 "(tr c >= b + D; reduce the timestep or the flow rate)", atom->tag[i],
-                 update->ntimestep);
+      s = SDPDVE::explicit_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
+    count_status(s, i);
   }
+}
+
+/* ----------------------------------------------------------------------
+   the stochastic sub-step of length dt between the two half steps (Strang splitting), with
+   numbers keyed on (seed, timestep, tag): independent of ranks, sorting and restarts
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::conformation_noise_step()
+{
+  if (noise_model == SDPDVE::ConformationNoise::NONE) return;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int dimension = domain->dimension;
+  const std::uint64_t step = update->ntimestep;
+  double **lambda = avec->lambda;
+  double **evec = avec->evec;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
+    if (!p.active()) continue;
+    SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
+    count_status(SDPDVE::conformation_noise_step(noise_model, lambda[i], evec[i], dtv, p,
+                                                 dimension, rng), i);
+  }
+}
+
+void FixSDPDVE::count_status(SDPDVE::StepStatus s, int i)
+{
+  if (s == SDPDVE::StepStatus::REPAIRED) nrepairs += 1.0;
+  else if (s == SDPDVE::StepStatus::NOT_FINITE)
+    error->one(FLERR, "Fix sdpd/ve: conformation of atom {} is not finite at step {} (velocity "
+               "gradient or timestep too large?)", atom->tag[i], update->ntimestep);
+  else if (s == SDPDVE::StepStatus::OVEREXTENDED)
+    error->one(FLERR, "Fix sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
+               "(tr c >= b + D; reduce the timestep or the flow rate)", atom->tag[i],
+               update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -122,6 +178,7 @@ void FixSDPDVE::initial_integrate(int)
     }
   }
   conformation_half_step(false);
+  conformation_noise_step();
 }
 
 void FixSDPDVE::final_integrate()

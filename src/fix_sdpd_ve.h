@@ -13,10 +13,16 @@ FixStyle(sdpd/ve,FixSDPDVE);
 
 #include "fix.h"
 
+namespace SDPDVE {
+enum class ConformationNoise;    // sdpd_ve_conformation_noise.h
+enum class StepStatus;           // sdpd_ve_conformation.h
+}    // namespace SDPDVE
+
 namespace LAMMPS_NS {
 
 // Integrates positions, velocities (velocity Verlet) and the conformation tensor in its
-// eigen-representation (sdpd_ve_conformation.h) of the atoms in the group.
+// eigen-representation (sdpd_ve_conformation.h) of the atoms in the group, with the conformation
+// noise of model.md section 5 (sdpd_ve_conformation_noise.h) as a Strang-split sub-step.
 class FixSDPDVE : public Fix {
  public:
   FixSDPDVE(class LAMMPS *, int, char **);
@@ -32,6 +38,8 @@ class FixSDPDVE : public Fix {
  protected:
   enum class Rotation { JACOBI, CAYLEY };
   Rotation rotation;
+  SDPDVE::ConformationNoise noise_model;
+  int seed;
   double dtv, dtf;
   double nrepairs;          // cumulative count of eigenvalues reset to the floor (this rank)
   double nrepairs_reported;
@@ -39,6 +47,8 @@ class FixSDPDVE : public Fix {
   class AtomVecSDPDVE *avec;
 
   void conformation_half_step(bool implicit);
+  void conformation_noise_step();
+  void count_status(SDPDVE::StepStatus, int i);
 };
 
 }    // namespace LAMMPS_NS

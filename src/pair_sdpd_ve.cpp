@@ -16,6 +16,7 @@
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_noise.h"
 
 #include <cmath>
 #include <cstring>
@@ -31,7 +32,7 @@ enum { STAGE_DENSITY, STAGE_KAPPA };
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr),
-    zeta(nullptr), coef_a(nullptr), coef_b(nullptr), comm_stage(STAGE_DENSITY), nmax(0),
+    zeta(nullptr), noise_flag(false), gaussian_noise(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), avec(nullptr)
 {
   restartinfo = 1;
@@ -52,8 +53,6 @@ PairSDPDVE::~PairSDPDVE()
     memory->destroy(h);
     memory->destroy(eta);
     memory->destroy(zeta);
-    memory->destroy(coef_a);
-    memory->destroy(coef_b);
   }
 }
 
@@ -69,25 +68,27 @@ void PairSDPDVE::allocate()
   memory->create(h, n, n, "pair:h");
   memory->create(eta, n, n, "pair:eta");
   memory->create(zeta, n, n, "pair:zeta");
-  memory->create(coef_a, n, n, "pair:coef_a");
-  memory->create(coef_b, n, n, "pair:coef_b");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      h[i][j] = eta[i][j] = zeta[i][j] = coef_a[i][j] = coef_b[i][j] = cut[i][j] = 0.0;
+      h[i][j] = eta[i][j] = zeta[i][j] = cut[i][j] = 0.0;
     }
   solvent.assign(n, Solvent());
   polymer_.assign(n, SDPDVE::PolymerParams());
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
+  friction.assign(n, std::vector<SDPDVE::Friction>(n));
+  noise_amp.assign(n, std::vector<SDPDVE::Friction>(n));
 }
 
 /* ----------------------------------------------------------------------
-   pair_style sdpd/ve temperature kT [kernel quintic|wendland]
+   pair_style sdpd/ve temperature kT [kernel quintic|wendland] [noise yes|no] [seed S]
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::settings(int narg, char **arg)
 {
-  bool have_temperature = false;
+  bool have_temperature = false, have_seed = false;
+  noise_flag = false;
+  gaussian_noise = false;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -101,13 +102,26 @@ void PairSDPDVE::settings(int narg, char **arg)
       if (k == "quintic") kernel_type = SDPDVE::KernelType::QUINTIC;
       else if (k == "wendland") kernel_type = SDPDVE::KernelType::WENDLAND_C2;
       else error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
+    } else if (key == "noise") {
+      noise_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+    } else if (key == "distribution") {
+      const std::string d = arg[iarg + 1];
+      if (d == "uniform") gaussian_noise = false;
+      else if (d == "gaussian") gaussian_noise = true;
+      else error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})", d);
+    } else if (key == "seed") {
+      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (seed <= 0) error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
+      have_seed = true;
     } else
-      error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel)",
-                 key);
+      error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
+                 "noise, seed, distribution)", key);
     iarg += 2;
   }
   if (!have_temperature)
     error->all(FLERR, "Pair style sdpd/ve: keyword temperature (kB T > 0) is required");
+  if (noise_flag && !have_seed)
+    error->all(FLERR, "Pair style sdpd/ve: noise yes requires keyword seed (a positive integer)");
 }
 
 /* ----------------------------------------------------------------------
@@ -228,7 +242,12 @@ void PairSDPDVE::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
-    error->all(FLERR, "Pair style sdpd/ve requires atom IDs (atom_modify id yes)");
+    error->all(FLERR, "Pair style sdpd/ve requires atom IDs (atom_modify id yes): the noise and "
+               "its reproducibility are keyed on them");
+  if (force->ftm2v != 1.0 || force->mvv2e != 1.0)
+    error->all(FLERR, "Pair style sdpd/ve requires units lj, si, cgs, micro or nano (mass, "
+               "velocity, force and energy consistent without conversion factors), not units {}",
+               update->unit_style);
   for (int i = 1; i <= atom->ntypes; i++)
     if (!solvent[i].set)
       error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
@@ -236,15 +255,38 @@ void PairSDPDVE::init_style()
   neighbor->add_request(this);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   The noise of a pair is keyed on its two atom IDs, so no pair may interact through two
+   periodic images (nor an atom with its own image): every periodic width of the box, between
+   opposite faces for a triclinic one, must exceed twice the largest cutoff.
+------------------------------------------------------------------------- */
 
-void PairSDPDVE::set_friction_coefficients(int i, int j)
+void PairSDPDVE::setup()
 {
-  // model.md section 4: a = (D+2) eta / D - zeta, b = (D+2) (zeta + (D-2) eta / D)
-  const double d = domain->dimension;
-  coef_a[i][j] = (d + 2.0) * eta[i][j] / d - zeta[i][j];
-  coef_b[i][j] = (d + 2.0) * (zeta[i][j] + (d - 2.0) * eta[i][j] / d);
+  check_noise_images();
 }
+
+void PairSDPDVE::check_noise_images()
+{
+  if (!noise_flag) return;
+  double width[3];
+  if (domain->triclinic) {
+    const double *hi = domain->h_inv;
+    width[0] = 1.0 / std::sqrt(hi[0] * hi[0] + hi[5] * hi[5] + hi[4] * hi[4]);
+    width[1] = 1.0 / std::sqrt(hi[1] * hi[1] + hi[3] * hi[3]);
+    width[2] = 1.0 / hi[2];
+  } else
+    for (int k = 0; k < 3; k++) width[k] = domain->prd[k];
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+  for (int k = 0; k < domain->dimension; k++)
+    if (periodic[k] && !(width[k] > 2.0 * cutforce))
+      error->all(FLERR, "Pair style sdpd/ve: with noise yes the periodic box width in {} ({}) "
+                 "must exceed twice the cutoff ({}): the noise of a pair is keyed on its atom "
+                 "IDs, so a pair must not interact through two images", "xyz"[k], width[k],
+                 2.0 * cutforce);
+}
+
+/* ---------------------------------------------------------------------- */
 
 double PairSDPDVE::init_one(int i, int j)
 {
@@ -259,10 +301,10 @@ double PairSDPDVE::init_one(int i, int j)
   h[j][i] = h[i][j];
   eta[j][i] = eta[i][j];
   zeta[j][i] = zeta[i][j];
-  set_friction_coefficients(i, j);
-  coef_a[j][i] = coef_a[i][j];
-  coef_b[j][i] = coef_b[i][j];
-  if (coef_a[i][j] < 0.0)
+  const int dimension = domain->dimension;
+  friction[i][j] = friction[j][i] = SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
+  noise_amp[i][j] = noise_amp[j][i] = SDPDVE::noise_amplitudes(dimension, friction[i][j]);
+  if (friction[i][j].a < 0.0)
     error->all(FLERR, "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
                "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
   kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
@@ -389,6 +431,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
+  if (domain->box_change) check_noise_images();
   compute_density();
   compute_stress_over_density();
 
@@ -401,6 +444,11 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const int nall = nlocal + atom->nghost;
   const double *density = avec->density;
   double **kappa = avec->kappa;
+  const tagint *tag = atom->tag;
+  const int dimension = domain->dimension;
+  const int ndraws = SDPDVE::pair_noise_draws(dimension);
+  const std::uint64_t step = update->ntimestep;
+  const double inv_dt = 1.0 / update->dt;
 
   const int nclear = newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; i++)
@@ -444,11 +492,31 @@ void PairSDPDVE::compute(int eflag, int vflag)
       // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]
       const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
       const double fric = fr / (di * density[j]);
-      const double a = coef_a[itype][jtype];
-      const double bproj = coef_b[itype][jtype] * (dx * vx + dy * vy + dz * vz) / rsq;
-      fx -= fric * (a * vx + bproj * dx);
-      fy -= fric * (a * vy + bproj * dy);
-      fz -= fric * (a * vz + bproj * dz);
+      const SDPDVE::Friction &fc = friction[itype][jtype];
+      const double bproj = fc.b * (dx * vx + dy * vy + dz * vz) / rsq;
+      fx -= fric * (fc.a * vx + bproj * dx);
+      fy -= fric * (fc.a * vy + bproj * dy);
+      fz -= fric * (fc.a * vz + bproj * dz);
+
+      // momentum noise (model.md section 5): the pair's numbers are keyed on its two tags, so
+      // i-j and j-i draw the same and the impulses cancel exactly
+      if (noise_flag) {
+        auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
+                                               tag[i], tag[j]);
+        double xi[6];
+        if (gaussian_noise)
+          for (int k = 0; k < ndraws; k++) xi[k] = rng.gaussian();
+        else
+          for (int k = 0; k < ndraws; k++) xi[k] = rng.uniform_unit();
+        const double scale = std::sqrt(kT * fric * inv_dt);    // sqrt(kT F/(di dj)) / sqrt(dt)
+        const SDPDVE::Friction &amp = noise_amp[itype][jtype];
+        const double e[3] = {dx / r, dy / r, dz / r};
+        double impulse[3];
+        SDPDVE::pair_noise_impulse(dimension, scale * amp.a, scale * amp.b, e, xi, impulse);
+        fx += impulse[0];
+        fy += impulse[1];
+        fz += impulse[2];
+      }
 
       fix_ += fx;
       fiy += fy;
@@ -522,21 +590,25 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ktype = static_cast<int>(kernel_type);
+  const int ints[4] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
+                       gaussian_noise ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(&ktype, sizeof(int), 1, fp);
+  fwrite(ints, sizeof(int), 4, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ktype = 0;
+  int ints[4] = {0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &ktype, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 4, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&ktype, 1, MPI_INT, 0, world);
-  kernel_type = static_cast<SDPDVE::KernelType>(ktype);
+  MPI_Bcast(ints, 4, MPI_INT, 0, world);
+  kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
+  noise_flag = ints[1] != 0;
+  seed = ints[2];
+  gaussian_noise = ints[3] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)

@@ -13,6 +13,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 
 #include "pair.h"
 
+#include "sdpd_ve_friction.h"
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_polymer.h"
 
@@ -25,7 +26,8 @@ namespace LAMMPS_NS {
 // The computation runs in explicit stages, each followed by its communication:
 //   1. number density d_i      -> reverse comm (newton on), forward comm to ghosts
 //   2. Pi_i / d_i^2 per atom   (owned and ghost: c and d are on the ghosts)
-//   3. pair forces and the sum for kappa_i -> reverse comm (newton on); kappa_i /= d_i
+//   3. pair forces (with the momentum noise, model.md section 5, when on) and the sum for
+//      kappa_i -> reverse comm (newton on); kappa_i /= d_i
 class PairSDPDVE : public Pair {
  public:
   enum class EOS { IDEAL, TAIT };
@@ -44,6 +46,7 @@ class PairSDPDVE : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
@@ -59,6 +62,7 @@ class PairSDPDVE : public Pair {
   // what the fix and the computes read
   const SDPDVE::PolymerParams &polymer(int type) const { return polymer_[type]; }
   double temperature() const { return kT; }
+  bool noise() const { return noise_flag; }
   // solvent pressure P(rho) of the equation of state of a type
   double pressure(int type, double rho) const;
 
@@ -69,7 +73,11 @@ class PairSDPDVE : public Pair {
   std::vector<SDPDVE::PolymerParams> polymer_;    // per type
   double **cut;                       // per type pair cutoff = kernel support
   double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
-  double **coef_a, **coef_b;          // friction coefficients a, b of model.md section 4
+  std::vector<std::vector<SDPDVE::Friction>> friction;    // per type pair: a, b (model.md 4)
+  std::vector<std::vector<SDPDVE::Friction>> noise_amp;   // per type pair: A, B without F/(di dj)
+  bool noise_flag;                    // momentum noise on
+  bool gaussian_noise;                // normal rather than variance-matched uniform numbers
+  int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 
   int comm_stage;                     // which array the comm calls pack
@@ -80,7 +88,7 @@ class PairSDPDVE : public Pair {
   void allocate();
   void compute_density();
   void compute_stress_over_density();
-  void set_friction_coefficients(int, int);
+  void check_noise_images();
 };
 
 }    // namespace LAMMPS_NS

@@ -43,13 +43,16 @@ inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
   return u * k * u.transpose();
 }
 
-// dc/dt in a fixed basis: K M + M K^T + (1/tau)(1 - f M) (model.md section 4)
-inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams &p, int dimension)
+// dc/dt in a fixed basis: K M + M K^T + (1/tau)(source 1 - f M) (model.md section 4).
+// source = 1 is the deterministic model; the tensor noise model (sdpd_ve_conformation_noise.h)
+// takes source = 0 here because its Brownian sub-step supplies the (1/tau) 1 itself.
+inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams &p, int dimension,
+                              double source = 1.0)
 {
   const double trace = (dimension == 2) ? m(0, 0) + m(1, 1) : m.trace();
   const double f = p.peterlin(trace, dimension);
   Mat3 one = Mat3::Identity();
-  Mat3 rate = k * m + m * k.transpose() + (one - f * m) / p.tau;
+  Mat3 rate = k * m + m * k.transpose() + (source * one - f * m) / p.tau;
   if (dimension == 2) {
     rate.row(2).setZero();
     rate.col(2).setZero();
@@ -117,24 +120,24 @@ inline StepStatus check_extension(const double *lambda, const PolymerParams &p, 
 
 // Explicit (forward Euler) step of length dt with velocity gradient kappa (row-major 3x3).
 inline StepStatus explicit_step(double *lambda, double *evec, const double *kappa, double dt,
-                                const PolymerParams &p, int dimension)
+                                const PolymerParams &p, int dimension, double source = 1.0)
 {
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
   const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
-  const Mat3 m = m0 + dt * conformation_rate(m0, k, p, dimension);
+  const Mat3 m = m0 + dt * conformation_rate(m0, k, p, dimension, source);
   return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
 }
 
 // Implicit (backward Euler) step: solves M = Lambda + dt rate(M) by fixed-point iteration, which
 // contracts by a factor ~ dt (2|K| + f/tau) per sweep (small under the timestep limits of the doc).
 inline StepStatus implicit_step(double *lambda, double *evec, const double *kappa, double dt,
-                                const PolymerParams &p, int dimension)
+                                const PolymerParams &p, int dimension, double source = 1.0)
 {
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
   const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
   Mat3 m = m0;
   for (int iter = 0; iter < 50; ++iter) {
-    const Mat3 next = m0 + dt * conformation_rate(m, k, p, dimension);
+    const Mat3 next = m0 + dt * conformation_rate(m, k, p, dimension, source);
     const double change = (next - m).cwiseAbs().maxCoeff();
     m = next;
     if (!(change > 1.0e-15 * (1.0 + m.cwiseAbs().maxCoeff()))) break;
@@ -149,7 +152,7 @@ inline StepStatus implicit_step(double *lambda, double *evec, const double *kapp
 // |lambda_a - lambda_b| <= 10 dt (|K_ab| + |K_ba|) max(lambda), i.e. where dt |H| is not small,
 // the step is taken by rediagonalisation (explicit_step) instead.
 inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa, double dt,
-                              const PolymerParams &p, int dimension)
+                              const PolymerParams &p, int dimension, double source = 1.0)
 {
   const int d = dimension;
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
@@ -164,7 +167,7 @@ inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa,
       const double coupling = std::fabs(k(a, b)) + std::fabs(k(b, a));
       if (!(std::fabs(diff) > 10.0 * dt * coupling * lmax)) {
         if (coupling == 0.0) continue;    // no coupling: nothing rotates this pair
-        return explicit_step(lambda, evec, kappa, dt, p, dimension);
+        return explicit_step(lambda, evec, kappa, dt, p, dimension, source);
       }
       // Eq. (83) written for kappa^{mu nu} = dv^mu/dx^nu (model.md section 2); the paper's
       // kappa is the transpose, hence lambda_a K_ba + lambda_b K_ab here (see doc/status.md)
@@ -176,7 +179,7 @@ inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa,
   const Mat3 unew = rot * eigenvector_matrix(evec);
   StepStatus status = StepStatus::OK;
   for (int a = 0; a < d; ++a) {
-    lambda[a] += dt * (2.0 * lambda[a] * k(a, a) + (1.0 - f * lambda[a]) / p.tau);
+    lambda[a] += dt * (2.0 * lambda[a] * k(a, a) + (source - f * lambda[a]) / p.tau);
     if (!std::isfinite(lambda[a])) return StepStatus::NOT_FINITE;
     if (!(lambda[a] > EIGENVALUE_FLOOR)) {
       lambda[a] = EIGENVALUE_FLOOR;

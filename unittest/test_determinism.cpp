@@ -1,10 +1,12 @@
 // [mpi] Momentum conservation to round-off, and identical trajectories for 1 vs 2 ranks, newton
-// on vs off, and a run split by write_restart/read_restart.
+// on vs off, and a run split by write_restart/read_restart; without noise, and with the momentum
+// noise plus either conformation noise model (keyed on atom IDs and timestep, sdpd_ve_noise.h).
 #include "lammps_fixture.h"
 
 #include "variable.h"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 using namespace SDPDVETest;
@@ -12,24 +14,55 @@ using LAMMPS_NS::tagint;
 
 namespace {
 
+constexpr int N = 12;    // particles across
+const char *DATA_FILE = "determinism.data";
+
+// The square lattice as a data file with IDs numbered by site, so that every rank count starts
+// from the same IDs (create_atoms numbers atoms rank by rank, and the noise is keyed on IDs).
+void write_lattice_data()
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) {
+    const double dr = 1.0 / N;
+    FILE *fp = fopen(DATA_FILE, "w");
+    fmt::print(fp, "square lattice {0}x{0}\n\n{1} atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
+               "{2} {3} zlo zhi\n\nMasses\n\n1 {4}\n\nAtoms # sdpd/ve\n\n", N, N * N,
+               -0.5 * dr, 0.5 * dr, dr * dr);
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < N; ++j)
+        fmt::print(fp, "{} 1 0.0 1 1 1 {} {} 0\n", 1 + i * N + j, i * dr, j * dr);
+    fclose(fp);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+}
+
+// what is on: "none", or momentum noise with conformation noise "eigen" or "tensor"
+std::string pair_style(const std::string &noise)
+{
+  return noise == "none" ? "pair_style sdpd/ve temperature 1.0e-4"
+                         : "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024";
+}
+std::string integrator(const std::string &noise)
+{
+  return noise == "none" ? "fix integrate all sdpd/ve"
+                         : "fix integrate all sdpd/ve noise " + noise + " seed 77";
+}
+
 // 2D periodic Oldroyd-B fluid with random (decomposition-independent) velocities and a perturbed
 // conformation; polymer modulus G = Np d kT = 0.144, sound speed 1, dt = 0.001 well inside the
 // CFL limit 0.25 h / c = 0.03
-std::vector<std::string> system_commands(const std::string &newton)
+std::vector<std::string> system_commands(const std::string &newton, const std::string &noise)
 {
-  const int n = 12;
-  const double dr = 1.0 / n;
+  const double dr = 1.0 / N;
   return {"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-          "comm_modify vel yes", "newton " + newton,
-          fmt::format("lattice sq {}", 1.0 / (dr * dr)),
-          fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
-          "create_box 1 box", "create_atoms 1 box", fmt::format("mass 1 {}", dr * dr),
-          "pair_style sdpd/ve temperature 1.0e-4",
+          "comm_modify vel yes", "newton " + newton, fmt::format("read_data {}", DATA_FILE),
+          pair_style(noise),
           fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean "
                       "10 0.5", 1.5 * dr),
           fmt::format("neighbor {} bin", 0.3 * dr), "velocity all create 0.002 87287 loop geom",
           "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
-          "sdpd/ve/set all conformation v_a 1.0 v_s", "fix integrate all sdpd/ve",
+          "sdpd/ve/set all conformation v_a 1.0 v_s", integrator(noise),
           "fix plane all enforce2d", "timestep 0.001"};
 }
 
@@ -51,19 +84,6 @@ std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_C
   std::map<tagint, std::vector<double>> s;
   for (size_t k = 0; k < all.size(); k += stride)
     s[static_cast<tagint>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
-  return s;
-}
-
-// create_atoms numbers atoms rank by rank, so the same lattice site has different IDs on 1 and 2
-// ranks: key the final state by each atom's initial lattice site instead
-std::map<tagint, std::vector<double>> by_site(const std::map<tagint, std::vector<double>> &initial,
-                                              const std::map<tagint, std::vector<double>> &final_)
-{
-  std::map<tagint, std::vector<double>> s;
-  for (const auto &kv : initial) {
-    const tagint site = std::lround(kv.second[0] * 12) * 1000 + std::lround(kv.second[1] * 12);
-    s[site] = final_.at(kv.first);
-  }
   return s;
 }
 
@@ -97,13 +117,19 @@ void run_commands(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &c)
 // Trajectory differences are round-off (summation order) grown over 40 steps: below 1e-12 in
 // absolute terms for velocities ~0.05 and positions ~1.
 constexpr double ROUNDOFF = 1e-12;
+
+class Determinism : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { write_lattice_data(); }
+};
 }    // namespace
 
-TEST(Determinism, MomentumConservedToRoundoff)
+TEST_P(Determinism, MomentumConservedToRoundoff)
 {
+  const std::string noise = GetParam();
   for (const char *newton : {"on", "off"}) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
-    run_commands(lmp, system_commands(newton));
+    run_commands(lmp, system_commands(newton, noise));
     run_commands(lmp, {"variable px atom mass*vx", "variable py atom mass*vy",
                        "compute p all reduce sum v_px v_py", "variable px0 equal c_p[1]",
                        "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
@@ -118,31 +144,37 @@ TEST(Determinism, MomentumConservedToRoundoff)
     const double py1 = lmp->input->variable->compute_equal("c_p[2]");
     // each pair force is applied with opposite signs: the sum changes by round-off of the
     // summation of ~N terms of size ~|p|, i.e. ~1e-16 * N * scale
-    EXPECT_NEAR(px1, px0, 1e-13 * scale) << "newton " << newton;
-    EXPECT_NEAR(py1, py0, 1e-13 * scale) << "newton " << newton;
+    EXPECT_NEAR(px1, px0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
+    EXPECT_NEAR(py1, py0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
     EXPECT_GT(max_difference(s0, gather_state(lmp, MPI_COMM_WORLD)), 1e-6);    // it did move
     delete lmp;
   }
 }
 
-TEST(Determinism, NewtonOnOffAndRankCountAgree)
+TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
 {
+  const std::string noise = GetParam();
   int me, np;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   auto reference = make_lammps(MPI_COMM_WORLD);
-  run_commands(reference, system_commands("on"));
-  const auto s_ref0 = gather_state(reference, MPI_COMM_WORLD);
+  run_commands(reference, system_commands("on", noise));
   run_commands(reference, {"run 40"});
-  const auto s_ref = by_site(s_ref0, gather_state(reference, MPI_COMM_WORLD));
+  const auto s_ref = gather_state(reference, MPI_COMM_WORLD);
   delete reference;
 
   auto off = make_lammps(MPI_COMM_WORLD);
-  run_commands(off, system_commands("off"));
-  const auto s_off0 = gather_state(off, MPI_COMM_WORLD);
+  run_commands(off, system_commands("off", noise));
   run_commands(off, {"run 40"});
-  EXPECT_LT(max_difference(s_ref, by_site(s_off0, gather_state(off, MPI_COMM_WORLD))), ROUNDOFF);
+  EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
   delete off;
+
+  // with atoms sorted differently (spatial sort every step) the neighbour order changes
+  auto sorted = make_lammps(MPI_COMM_WORLD);
+  run_commands(sorted, system_commands("on", noise));
+  run_commands(sorted, {"atom_modify sort 1 0.1", "run 40"});
+  EXPECT_LT(max_difference(s_ref, gather_state(sorted, MPI_COMM_WORLD)), ROUNDOFF);
+  delete sorted;
 
   if (np > 1) {
     // the same run on rank 0 alone
@@ -150,29 +182,31 @@ TEST(Determinism, NewtonOnOffAndRankCountAgree)
     MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
     if (me == 0) {
       auto one = make_lammps(single);
-      run_commands(one, system_commands("on"));
-      const auto s_one0 = gather_state(one, single);
+      run_commands(one, system_commands("on", noise));
       run_commands(one, {"run 40"});
-      EXPECT_LT(max_difference(s_ref, by_site(s_one0, gather_state(one, single))), ROUNDOFF);
+      EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
       delete one;
       MPI_Comm_free(&single);
     }
   }
 }
 
-TEST(Determinism, RestartContinuesTheSameRun)
+TEST_P(Determinism, RestartContinuesTheSameRun)
 {
+  const std::string noise = GetParam();
   auto full = make_lammps(MPI_COMM_WORLD);
-  run_commands(full, system_commands("on"));
+  run_commands(full, system_commands("on", noise));
   run_commands(full, {"run 20", "write_restart determinism.restart", "run 20"});
   const auto s_full = gather_state(full, MPI_COMM_WORLD);
   delete full;
 
   auto resumed = make_lammps(MPI_COMM_WORLD);
   run_commands(resumed, {"read_restart determinism.restart", "comm_modify vel yes",
-                         "pair_style sdpd/ve temperature 1.0e-4",
-                         fmt::format("neighbor {} bin", 0.3 / 12), "fix integrate all sdpd/ve",
+                         pair_style(noise), fmt::format("neighbor {} bin", 0.3 / N),
+                         integrator(noise),
                          "fix plane all enforce2d", "timestep 0.001", "run 20"});
   EXPECT_LT(max_difference(s_full, gather_state(resumed, MPI_COMM_WORLD)), ROUNDOFF);
   delete resumed;
 }
+
+INSTANTIATE_TEST_SUITE_P(Noise, Determinism, ::testing::Values("none", "eigen", "tensor"));
