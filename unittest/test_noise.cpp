@@ -1,0 +1,314 @@
+// The noise pieces without particles: the counter-based generator (sdpd_ve_noise.h), the
+// fluctuation-dissipation balance of the pair noise (sdpd_ve_friction.h), and the conformation
+// noise sub-steps and their stationary laws (sdpd_ve_conformation_noise.h, model.md section 5).
+//
+// Statistical tolerances are 5 standard errors of the estimate for the stated sample size (the
+// seeds are fixed, so each test is deterministic; 5 sigma keeps a correct implementation from
+// failing by bad luck when a seed or sample size changes).
+#include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_friction.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace SDPDVE;
+
+namespace {
+
+struct Moments {
+  double n = 0, s1 = 0, s2 = 0, s4 = 0;
+  void add(double x)
+  {
+    n += 1;
+    s1 += x;
+    s2 += x * x;
+    s4 += x * x * x * x;
+  }
+  double mean() const { return s1 / n; }
+  double variance() const { return s2 / n - mean() * mean(); }
+  double fourth() const { return s4 / n; }
+};
+
+// standard error of a sample variance with kurtosis excess k (0 for a normal)
+double variance_error(double variance, double excess_kurtosis, double n)
+{
+  return variance * std::sqrt((2.0 + excess_kurtosis) / n);
+}
+
+PolymerParams hookean(double n_polymers, double tau)
+{
+  PolymerParams p;
+  p.model = PolymerModel::HOOKEAN;
+  p.n_polymers = n_polymers;
+  p.tau = tau;
+  return p;
+}
+
+}    // namespace
+
+// ---- generator ----------------------------------------------------------------------------
+
+TEST(CounterRandom, IsAPureFunctionOfItsKey)
+{
+  auto a = CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 9);
+  auto b = CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 9, 3);    // j-i: the same
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(a.gaussian(), b.gaussian());
+  const double first = CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 9).gaussian();
+  // any change of seed, stream, step or tags gives other numbers
+  EXPECT_NE(first, CounterRandom::pair(8, NoiseStream::PAIR_MOMENTUM, 100, 3, 9).gaussian());
+  EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_ENERGY, 100, 3, 9).gaussian());
+  EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 101, 3, 9).gaussian());
+  EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 10).gaussian());
+}
+
+TEST(CounterRandom, GaussianAndUniformMoments)
+{
+  // one generator per (step, id), as in the pair loop: 4 numbers each
+  const int n = 100000;
+  Moments g, u;
+  double umax = 0.0;
+  for (int id = 0; id < n; ++id) {
+    CounterRandom rg(1, NoiseStream::PAIR_MOMENTUM, 5, id, id + 1);
+    CounterRandom ru(2, NoiseStream::PAIR_MOMENTUM, 5, id, id + 1);
+    for (int k = 0; k < 4; ++k) {
+      g.add(rg.gaussian());
+      const double x = ru.uniform_unit();
+      u.add(x);
+      umax = std::fmax(umax, std::fabs(x));
+    }
+  }
+  const double m = g.n;
+  EXPECT_NEAR(g.mean(), 0.0, 5.0 / std::sqrt(m));
+  EXPECT_NEAR(g.variance(), 1.0, 5.0 * variance_error(1.0, 0.0, m));
+  EXPECT_NEAR(g.fourth(), 3.0, 5.0 * std::sqrt(96.0 / m));    // Var x^4 = 105 - 9
+  EXPECT_NEAR(u.mean(), 0.0, 5.0 / std::sqrt(m));
+  EXPECT_NEAR(u.variance(), 1.0, 5.0 * variance_error(1.0, -1.2, m));
+  EXPECT_NEAR(u.fourth(), 1.8, 5.0 * std::sqrt((9.0 - 1.8 * 1.8) / m));    // <x^4> 9/5, <x^8> 9
+  EXPECT_LE(umax, std::sqrt(3.0));
+}
+
+TEST(CounterRandom, GammaMoments)
+{
+  // Gamma(k, 1): mean k, variance k, excess kurtosis 6/k; shape < 1 takes the boost branch
+  for (double shape : {0.6, 3.5, 60.0}) {
+    Moments g;
+    const int n = 100000;
+    for (int id = 0; id < n; ++id) {
+      CounterRandom r(3, NoiseStream::CONFORMATION, 1, id, 0);
+      g.add(r.gamma(shape));
+    }
+    EXPECT_NEAR(g.mean(), shape, 5.0 * std::sqrt(shape / n)) << "shape " << shape;
+    EXPECT_NEAR(g.variance(), shape, 5.0 * variance_error(shape, 6.0 / shape, n))
+        << "shape " << shape;
+  }
+}
+
+// ---- fluctuation-dissipation of the pair noise (exact, no sampling) ------------------------
+
+TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
+{
+  // The impulse is linear in the independent draws xi_k (unit variance each): its covariance is
+  // sum_k J_k J_k^T with J_k the impulse for xi = unit vector k. FDT requires
+  // 2 (a 1 + b e e^T) for kT F/(d_i d_j) = 1 (model.md section 5).
+  const double e3[3] = {0.48, -0.6, 0.64};    // unit vector
+  for (int dim : {2, 3}) {
+    double e[3] = {e3[0], e3[1], dim == 3 ? e3[2] : 0.0};
+    const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    for (double &c : e) c /= norm;
+    for (double zeta : {0.0, 0.07}) {
+      const Friction fr = friction_coefficients(dim, 0.1, zeta);
+      const Friction amp = noise_amplitudes(dim, fr);
+      const int nd = pair_noise_draws(dim);
+      double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+      for (int k = 0; k < nd; ++k) {
+        std::vector<double> xi(nd, 0.0);
+        xi[k] = 1.0;
+        double j[3];
+        pair_noise_impulse(dim, amp.a, amp.b, e, xi.data(), j);
+        for (int m = 0; m < 3; ++m)
+          for (int n = 0; n < 3; ++n) cov[m][n] += j[m] * j[n];
+      }
+      for (int m = 0; m < 3; ++m)
+        for (int n = 0; n < 3; ++n) {
+          const double target =
+              (m < dim && n < dim) ? 2.0 * (fr.a * (m == n) + fr.b * e[m] * e[n]) : 0.0;
+          EXPECT_NEAR(cov[m][n], target, 1e-14) << "D " << dim << " zeta " << zeta;
+        }
+    }
+  }
+  // the special cases of model.md section 5: 3D zeta = 0 gives B = A, 2D zeta = 0 gives B = 0
+  const Friction a3 = noise_amplitudes(3, friction_coefficients(3, 0.1, 0.0));
+  EXPECT_NEAR(a3.b, a3.a, 1e-15);
+  EXPECT_EQ(noise_amplitudes(2, friction_coefficients(2, 0.1, 0.0)).b, 0.0);
+}
+
+// ---- conformation noise -------------------------------------------------------------------
+
+TEST(ConformationNoise, WishartMoments)
+{
+  // Wishart_D(n, 1): E W = n 1, Var W_ab = n (a != b), Var W_aa = 2n. n = 2.5 in 3D (Bartlett
+  // with a fractional chi^2), n = 1 in 3D (rank one), n = 7 in 2D.
+  struct Case {
+    int dim;
+    double n;
+  };
+  for (const Case c : {Case{3, 2.5}, Case{3, 1.0}, Case{2, 7.0}}) {
+    Moments diag, off, mean_off;
+    const int samples = 60000;
+    for (int id = 0; id < samples; ++id) {
+      CounterRandom r(11, NoiseStream::CONFORMATION, 3, id, 0);
+      const Mat3 w = wishart_identity(c.dim, c.n, r);
+      diag.add(w(c.dim - 1, c.dim - 1));
+      off.add(w(0, 1));
+    }
+    // the diagonal is n chi^2_n / n: excess kurtosis 12/n; the off-diagonal has 6/n + 0 ~ 6/n
+    EXPECT_NEAR(diag.mean(), c.n, 5.0 * std::sqrt(2.0 * c.n / samples)) << c.dim << " " << c.n;
+    EXPECT_NEAR(off.mean(), 0.0, 5.0 * std::sqrt(c.n / samples)) << c.dim << " " << c.n;
+    EXPECT_NEAR(diag.variance(), 2.0 * c.n, 5.0 * variance_error(2.0 * c.n, 12.0 / c.n, samples))
+        << c.dim << " " << c.n;
+    EXPECT_NEAR(off.variance(), c.n, 5.0 * variance_error(c.n, 6.0 / c.n, samples))
+        << c.dim << " " << c.n;
+  }
+}
+
+TEST(ConformationNoise, EigenSubStepHasTheExactTransitionMoments)
+{
+  // noise part of the CIR process, from lambda0 over dt: mean lambda0 + 2 s^2,
+  // variance 4 lambda0 s^2 + 4 s^4, s^2 = dt/(tau Np); the eigenvectors stay
+  const PolymerParams p = hookean(10.0, 1.0);
+  const double dt = 0.5, s2 = dt / (p.tau * p.n_polymers), lambda0 = 0.7;
+  Moments m;
+  const int samples = 200000;
+  for (int id = 0; id < samples; ++id) {
+    double lambda[3] = {lambda0, 1.3, 1.0};
+    CounterRandom r(5, NoiseStream::CONFORMATION, 9, id, 0);
+    EXPECT_EQ(eigen_noise_step(lambda, dt, p, 2, r), StepStatus::OK);
+    m.add(lambda[0]);
+    ASSERT_EQ(lambda[2], 1.0);    // 2D: the out-of-plane axis is inert
+  }
+  const double var = 4.0 * lambda0 * s2 + 4.0 * s2 * s2;
+  EXPECT_NEAR(m.mean(), lambda0 + 2.0 * s2, 5.0 * std::sqrt(var / samples));
+  EXPECT_NEAR(m.variance(), var, 5.0 * variance_error(var, 1.0, samples));
+}
+
+TEST(ConformationNoise, TensorSubStepHasTheExactTransitionMoments)
+{
+  // c' = (c^1/2 + s B)(c^1/2 + s B)^T + s^2 W from c = diag(l): mean c + Np s^2 1,
+  // Var c'_xy = s^2 (l_x + l_y) + Np s^4, Var c'_xx = 4 l_x s^2 + 2 Np s^4
+  const PolymerParams p = hookean(5.0, 1.0);
+  const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
+  const double l0[3] = {1.5, 0.8, 1.2};
+  Moments xx, xy, zz;
+  const int samples = 100000;
+  for (int id = 0; id < samples; ++id) {
+    double lambda[3] = {l0[0], l0[1], l0[2]}, evec[NEVEC];
+    double dummy[3];
+    set_identity(dummy, evec);
+    CounterRandom r(6, NoiseStream::CONFORMATION, 2, id, 0);
+    EXPECT_EQ(tensor_noise_step(lambda, evec, dt, p, 3, r), StepStatus::OK);
+    const Mat3 c = tensor_from_eigenpairs(lambda, evec);
+    xx.add(c(0, 0));
+    xy.add(c(0, 1));
+    zz.add(c(2, 2));
+  }
+  const double var_xy = s2 * (l0[0] + l0[1]) + p.n_polymers * s2 * s2;
+  const double var_xx = 4.0 * l0[0] * s2 + 2.0 * p.n_polymers * s2 * s2;
+  EXPECT_NEAR(xx.mean(), l0[0] + p.n_polymers * s2, 5.0 * std::sqrt(var_xx / samples));
+  EXPECT_NEAR(zz.mean(), l0[2] + p.n_polymers * s2, 5.0 * std::sqrt(var_xx / samples));
+  EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(var_xy / samples));
+  EXPECT_NEAR(xy.variance(), var_xy, 5.0 * variance_error(var_xy, 1.0, samples));
+  EXPECT_NEAR(xx.variance(), var_xx, 5.0 * variance_error(var_xx, 1.0, samples));
+}
+
+namespace {
+// The fix's step at rest (kappa = 0): deterministic half step, noise step, deterministic half
+// step, for `chains` independent particles; returns the conformations after t_end.
+std::vector<Mat3> at_rest(ConformationNoise model, const PolymerParams &p, int dim, double dt,
+                          double t_end, int chains)
+{
+  const double kappa[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  const double source = relaxation_source(model);
+  const long steps = std::lround(t_end / dt);
+  std::vector<Mat3> out;
+  for (int id = 0; id < chains; ++id) {
+    double lambda[3], evec[NEVEC];
+    set_identity(lambda, evec);
+    for (long s = 1; s <= steps; ++s) {
+      explicit_step(lambda, evec, kappa, 0.5 * dt, p, dim, source);
+      CounterRandom r(21, NoiseStream::CONFORMATION, s, id + 1, 0);
+      EXPECT_EQ(conformation_noise_step(model, lambda, evec, dt, p, dim, r), StepStatus::OK);
+      implicit_step(lambda, evec, kappa, 0.5 * dt, p, dim, source);
+    }
+    out.push_back(tensor_from_eigenpairs(lambda, evec));
+  }
+  return out;
+}
+}    // namespace
+
+TEST(ConformationNoise, EigenModelStationaryLaw)
+{
+  // Eq. (94): each eigenvalue ~ Gamma(Np/2 + 1, rate Np/2): mean 1 + 2/Np, variance
+  // 2(Np + 2)/Np^2; eigenvectors fixed, so c stays diagonal. t_end = 8 tau: the initial
+  // condition has decayed to e^-8; dt = 0.01 tau (splitting bias O(dt^2) ~ 1e-4).
+  for (double np : {10.0, 100.0}) {
+    const PolymerParams p = hookean(np, 1.0);
+    Moments m;
+    double max_off = 0.0;
+    for (const Mat3 &c : at_rest(ConformationNoise::EIGEN, p, 3, 0.01, 8.0, 4000)) {
+      for (int a = 0; a < 3; ++a) m.add(c(a, a));
+      max_off = std::fmax(max_off, std::fabs(c(0, 1)) + std::fabs(c(0, 2)) + std::fabs(c(1, 2)));
+    }
+    const double var = 2.0 * (np + 2.0) / (np * np);
+    EXPECT_NEAR(m.mean(), 1.0 + 2.0 / np, 5.0 * std::sqrt(var / m.n)) << "Np " << np;
+    EXPECT_NEAR(m.variance(), var, 5.0 * variance_error(var, 6.0 / (np / 2 + 1), m.n))
+        << "Np " << np;
+    EXPECT_EQ(max_off, 0.0) << "the eigen model has no orientational fluctuations";
+  }
+}
+
+TEST(ConformationNoise, TensorModelStationaryLaw)
+{
+  // Wishart(Np, 1/Np): <c> = 1, Var c_xy = 1/Np, Var c_xx = 2/Np (model.md section 5)
+  for (int dim : {2, 3}) {
+    const double np = 10.0;
+    const PolymerParams p = hookean(np, 1.0);
+    Moments xx, xy, yy;
+    for (const Mat3 &c : at_rest(ConformationNoise::TENSOR, p, dim, 0.01, 8.0, 4000)) {
+      xx.add(c(0, 0));
+      yy.add(c(1, 1));
+      xy.add(c(0, 1));
+      if (dim == 2) EXPECT_NEAR(c(2, 2), 1.0, 1e-14);
+    }
+    const double n = xx.n;
+    EXPECT_NEAR(xx.mean(), 1.0, 5.0 * std::sqrt(2.0 / np / n)) << "D " << dim;
+    EXPECT_NEAR(yy.mean(), 1.0, 5.0 * std::sqrt(2.0 / np / n)) << "D " << dim;
+    EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(1.0 / np / n)) << "D " << dim;
+    EXPECT_NEAR(xy.variance(), 1.0 / np, 5.0 * variance_error(1.0 / np, 6.0 / np, n)) << "D " << dim;
+    EXPECT_NEAR(xx.variance(), 2.0 / np, 5.0 * variance_error(2.0 / np, 12.0 / np, n)) << "D " << dim;
+  }
+}
+
+TEST(ConformationNoise, TensorModelNeedsEnoughDumbbells)
+{
+  EXPECT_NE(tensor_noise_unsupported(2.0, 2), nullptr);    // Np < D + 1
+  EXPECT_NE(tensor_noise_unsupported(3.5, 3), nullptr);
+  EXPECT_NE(tensor_noise_unsupported(4.5, 3), nullptr);    // n = 1.5: no Wishart
+  EXPECT_EQ(tensor_noise_unsupported(4.0, 3), nullptr);    // n = 1, rank one
+  EXPECT_EQ(tensor_noise_unsupported(5.5, 3), nullptr);    // n = 2.5 > D - 1
+  EXPECT_EQ(tensor_noise_unsupported(3.0, 2), nullptr);
+}
+
+TEST(ConformationNoise, RepairPathIsTakenAndCounted)
+{
+  // an explicit step far beyond the stability limit under strong compression drives an
+  // eigenvalue negative: it is reset to the floor and reported as REPAIRED
+  const PolymerParams p = hookean(10.0, 1.0);
+  double lambda[3], evec[NEVEC];
+  set_identity(lambda, evec);
+  const double kappa[9] = {-10.0, 0, 0, 0, 10.0, 0, 0, 0, 0};    // extension along y
+  EXPECT_EQ(explicit_step(lambda, evec, kappa, 0.1, p, 2), StepStatus::REPAIRED);
+  EXPECT_EQ(lambda[0], EIGENVALUE_FLOOR);
+  EXPECT_GT(lambda[1], 1.0);
+}
