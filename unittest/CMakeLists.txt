@@ -22,6 +22,8 @@ function(sdpd_ve_add_test name)
     target_sources(${name} PRIVATE mpi_main.cpp)
     target_include_directories(${name} PRIVATE ${_lammps_src} ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE lammps MPI::MPI_CXX)
+    # validation tests may run the example inputs
+    target_compile_definitions(${name} PRIVATE SDPD_VE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   else()
     target_link_libraries(${name} PRIVATE GTest::gtest_main)
   endif()
@@ -54,3 +56,4 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
+sdpd_ve_add_test(test_fluctuations LAMMPS SOURCES test_fluctuations.cpp LABELS validation)
