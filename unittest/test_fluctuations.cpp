@@ -177,8 +177,9 @@ RestSnapshots conformation_at_rest(LAMMPS_NS::LAMMPS *lmp, int dim, const std::s
   for (const auto &c : lattice_fluid(dim, n, 4)) lmp->input->one(c);
   for (const auto &c :
        {std::string("pair_style sdpd/ve temperature 1e-10"),
-        fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 polymer hookean {} {}", dr, np,
-                    tau),
+        // dt = 0.01 tau inside the viscous (0.125 h^2/nu) and sound (0.25 h/cs) limits
+        fmt::format("pair_coeff * * {} viscosity 0.01 eos ideal 0.5 polymer hookean {} {}", dr,
+                    np, tau),
         fmt::format("fix integrate all sdpd/ve noise {} seed 4242", model),
         fmt::format("timestep {}", dt), fmt::format("run {}", std::lround(5 * tau / dt))})
     lmp->input->one(c);
