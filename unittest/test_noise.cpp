@@ -312,3 +312,31 @@ TEST(ConformationNoise, RepairPathIsTakenAndCounted)
   EXPECT_EQ(lambda[0], EIGENVALUE_FLOOR);
   EXPECT_GT(lambda[1], 1.0);
 }
+
+TEST(ConformationNoise, FeneP_StationaryMeanOfTheDriftVanishes)
+{
+  // In a stationary state the mean increment is zero. Hence E[f lambda] = 1 + 2/Np for the eigen
+  // model (drift (1/tau)(1 - f lambda) + 2/(tau Np)) and E[f c] = 1 for the tensor model (drift
+  // (1/tau)(1 - f c)), for any Peterlin factor f(tr c). Np = 6, b = 3 keeps f well away from
+  // 1, so that E[c] itself misses the identity. Standard error from the
+  // sample spread; bound 5 of them.
+  PolymerParams p = hookean(6.0, 1.0);
+  p.model = PolymerModel::FENE_P;
+  p.b = 3.0;
+  const int dim = 3;
+  for (ConformationNoise model : {ConformationNoise::EIGEN, ConformationNoise::TENSOR}) {
+    Moments fc, c_only;
+    for (const Mat3 &c : at_rest(model, p, dim, 0.01, 8.0, 3000)) {
+      const double peterlin = p.peterlin(c.trace(), dim);
+      for (int a = 0; a < dim; ++a) {
+        fc.add(peterlin * c(a, a));
+        c_only.add(c(a, a));
+      }
+    }
+    const double expected = model == ConformationNoise::EIGEN ? 1.0 + 2.0 / p.n_polymers : 1.0;
+    EXPECT_NEAR(fc.mean(), expected, 5.0 * std::sqrt(fc.variance() / fc.n))
+        << (model == ConformationNoise::EIGEN ? "eigen" : "tensor");
+    // the FENE-P nonlinearity is really probed: without f the same 5-sigma check fails
+    EXPECT_GT(std::fabs(c_only.mean() - expected), 5.0 * std::sqrt(c_only.variance() / c_only.n));
+  }
+}
