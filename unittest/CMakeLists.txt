@@ -47,6 +47,7 @@ sdpd_ve_add_test(test_kernel SOURCES test_kernel.cpp LABELS unit)
 sdpd_ve_add_test(test_conformation SOURCES test_conformation.cpp LABELS unit)
 sdpd_ve_add_test(test_noise SOURCES test_noise.cpp LABELS unit)
 sdpd_ve_add_test(test_atom_style LAMMPS SOURCES test_atom_style.cpp LABELS unit)
+sdpd_ve_add_test(test_input_errors LAMMPS SOURCES test_input_errors.cpp LABELS unit)
 sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
 
 # the executable lists the new styles

@@ -1,0 +1,122 @@
+// [unit] Bad input to pair_style/pair_coeff sdpd/ve and fix sdpd/ve: a LAMMPS error naming the
+// command, the keyword and the allowed range (never a crash or a silent wrong answer).
+#include "lammps_fixture.h"
+
+using namespace SDPDVETest;
+
+namespace {
+// a 2D periodic unit box of 10 x 10 particles, atom style sdpd/ve
+const std::vector<std::string> BOX = {"units lj",
+                                      "dimension 2",
+                                      "atom_style sdpd/ve",
+                                      "atom_modify map array",
+                                      "comm_modify vel yes",
+                                      "lattice sq 100",
+                                      "region box block 0 1 0 1 -0.05 0.05 units box",
+                                      "create_box 1 box",
+                                      "create_atoms 1 box",
+                                      "mass 1 0.01",
+                                      "fix plane all enforce2d"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string> &b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+const std::string COEFF = "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1.0 polymer hookean 10 1.0";
+}    // namespace
+
+class InputErrors : public LammpsTest {};
+
+TEST_F(InputErrors, PairStyleSettings)
+{
+  cmds(BOX);
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve kernel quintic"}, "temperature .* is required");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 0"}, "temperature must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 kernel cubic"},
+                      "kernel must be quintic or wendland");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise yes"},
+                      "noise yes requires keyword seed");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise yes seed 0"},
+                      "seed must be a positive integer");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise yes seed 3 distribution normal"},
+                      "distribution must be uniform or gaussian");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 colour red"}, "unknown keyword colour");
+}
+
+TEST_F(InputErrors, PairCoeffRanges)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1"}));
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0 viscosity 0.1 eos ideal 1"}, "smoothing length h must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity -1 eos ideal 1"}, "viscosity must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 eos ideal 1"}, "viscosity is required");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 bulk -0.1 eos ideal 1"},
+                      "bulk viscosity must be >= 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 0 1"},
+                      "polymer N_p must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 10 0"},
+                      "relaxation time tau must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer fenep 10 1 -2"},
+                      "extensibility b must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos vdw 1"}, "eos must be ideal or tait");
+}
+
+TEST_F(InputErrors, PairInit)
+{
+  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1",
+                                 "pair_coeff * * 0.1 viscosity 0.1", "run 0"}),
+                      "no equation of state for atom type 1");
+  restart_instance();
+  EXPECT_LAMMPS_ERROR(with(BOX, {"comm_modify vel no", "pair_style sdpd/ve temperature 1", COEFF,
+                                 "run 0"}),
+                      "comm_modify vel yes");
+  restart_instance();
+  // a = 2 eta - zeta < 0 in 2D
+  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1",
+                                 "pair_coeff * * 0.1 viscosity 0.1 bulk 0.5 eos ideal 1", "run 0"}),
+                      "bulk viscosity .* too large");
+  restart_instance();
+  // cutoff 3h = 0.6 > half the box: the pair noise would be drawn twice for the same two IDs
+  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1 noise yes seed 5",
+                                 "pair_coeff * * 0.2 viscosity 0.1 eos ideal 1",
+                                 "fix integrate all sdpd/ve", "run 0"}),
+                      "box width in x .* must exceed twice the cutoff");
+  restart_instance();
+  const std::vector<std::string> real_units = {
+      "units real", "atom_style sdpd/ve", "comm_modify vel yes", "region box block 0 1 0 1 0 1",
+      "create_box 1 box", "mass 1 1", "pair_style sdpd/ve temperature 1", COEFF, "run 0"};
+  EXPECT_LAMMPS_ERROR(real_units, "requires units lj, si, cgs, micro or nano");
+  restart_instance();
+  const std::vector<std::string> atomic = {
+      "units lj", "atom_style atomic", "comm_modify vel yes", "region box block 0 1 0 1 0 1",
+      "create_box 1 box", "mass 1 1", "pair_style sdpd/ve temperature 1", COEFF, "run 0"};
+  EXPECT_LAMMPS_ERROR(atomic, "requires atom style sdpd/ve");
+}
+
+TEST_F(InputErrors, FixKeywords)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF}));
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve rotation euler"}, "rotation must be jacobi or cayley");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise white seed 3"}, "noise must be none, eigen or tensor");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise eigen"}, "requires keyword seed");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise eigen seed -4"}, "seed must be a positive integer");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise tensor seed 4 rotation cayley"}, "use rotation jacobi");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve speed 4"}, "unknown keyword speed");
+}
+
+TEST_F(InputErrors, TensorNoiseNeedsEnoughDumbbells)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
+                  "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 2 1.0",
+                  "fix f all sdpd/ve noise tensor seed 9"}));
+  EXPECT_LAMMPS_ERROR({"run 0"}, "noise tensor needs Np >= D \\+ 1 \\(atom type 1 has Np = 2 in 2D\\)");
+}
+
+TEST_F(InputErrors, FenePOverextensionNamesAtomAndStep)
+{
+  // tr c = 8 >= b + D = 7 at the start
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
+                  "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer fenep 10 1.0 5",
+                  "sdpd/ve/set all conformation 4 4 0", "fix f all sdpd/ve"}));
+  EXPECT_LAMMPS_ERROR({"run 0"}, "FENE-P conformation of atom [0-9]+ overextended at step 0");
+}
