@@ -53,3 +53,4 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
+sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)

@@ -4,13 +4,16 @@
 
 #include "atom.h"
 #include "atom_vec_sdpd_ve.h"
+#include "compute.h"
 #include "exceptions.h"
 #include "input.h"
 #include "lammps.h"
+#include "modify.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -76,6 +79,38 @@ inline std::vector<double> allgather(const std::vector<double> &mine, MPI_Comm c
   MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
                  comm);
   return all;
+}
+
+// Commands for a periodic unit box of fluid, rho = 1: a square (2D) or simple-cubic (3D) lattice of
+// n particles across, spacing dr = 1/n, mass dr^dim. 3D: the cube, or with nz > 0 the thin slab
+// 1 x 1 x nz dr. prism: a triclinic box, for Lees-Edwards shear with fix deform. 2D adds enforce2d.
+inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz = 0)
+{
+  const double dr = 1.0 / n;
+  const double lz = nz > 0 ? nz * dr : 1.0;
+  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
+                                "atom_style sdpd/ve", "atom_modify map array",
+                                "comm_modify vel yes"};
+  if (dim == 2) {
+    c.push_back(fmt::format("lattice sq {}", 1.0 / (dr * dr)));
+    c.push_back(fmt::format("region box {} 0 1 0 1 {} {} {} units box", prism ? "prism" : "block",
+                            -0.5 * dr, 0.5 * dr, prism ? "0 0 0" : ""));
+  } else {
+    c.push_back(fmt::format("lattice sc {}", 1.0 / (dr * dr * dr)));
+    c.push_back(fmt::format("region box {} 0 1 0 1 0 {} {} units box", prism ? "prism" : "block",
+                            lz, prism ? "0 0 0" : ""));
+  }
+  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box",
+                     fmt::format("mass 1 {}", std::pow(dr, dim)),
+                     fmt::format("neighbor {} bin", 0.3 * dr)});
+  if (dim == 2) c.push_back("fix plane all enforce2d");
+  return c;
+}
+
+// The current value of a global scalar compute.
+inline double global_scalar(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
+{
+  return lmp->modify->get_compute_by_id(id)->compute_scalar();
 }
 
 // The LAMMPS error message thrown by running `lines`, or "" if they ran without error.

@@ -3,44 +3,9 @@
 // far above the time-discretisation error (second order, ~1e-5 here).
 #include "lammps_fixture.h"
 
-#include "compute.h"
-#include "modify.h"
-#include "output.h"
-#include "thermo.h"
-
 #include <cmath>
 
 using namespace SDPDVETest;
-
-namespace {
-double global_scalar(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
-{
-  auto c = lmp->modify->get_compute_by_id(id);
-  return c->compute_scalar();
-}
-
-std::vector<std::string> lattice_box(int dim, int n, bool prism)
-{
-  const double dr = 1.0 / n;
-  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
-                                "atom_style sdpd/ve", "atom_modify map array",
-                                "comm_modify vel yes"};
-  if (dim == 2) {
-    c.push_back(fmt::format("lattice sq {}", 1.0 / (dr * dr)));
-    c.push_back(fmt::format("region box {} 0 1 0 1 {} {} {} units box", prism ? "prism" : "block",
-                            -0.5 * dr, 0.5 * dr, prism ? "0 0 0" : ""));
-  } else {
-    c.push_back(fmt::format("lattice sc {}", 1.0 / (dr * dr * dr)));
-    c.push_back(fmt::format("region box {} 0 1 0 1 0 1 {} units box", prism ? "prism" : "block",
-                            prism ? "0 0 0" : ""));
-  }
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box",
-                     fmt::format("mass 1 {}", std::pow(dr, dim)),
-                     fmt::format("neighbor {} bin", 0.3 * dr)});
-  if (dim == 2) c.push_back("fix plane all enforce2d");
-  return c;
-}
-}    // namespace
 
 // ---- 1. homogeneous start-up of shear under Lees-Edwards (model.md 6.2) --------------------
 
