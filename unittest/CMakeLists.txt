@@ -54,3 +54,7 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
 sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)
+# runs examples/kolmogorov/in.kolmogorov at reduced resolution
+sdpd_ve_add_test(test_kolmogorov LAMMPS SOURCES test_kolmogorov.cpp LABELS validation)
+target_compile_definitions(test_kolmogorov PRIVATE
+                           SDPD_VE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
