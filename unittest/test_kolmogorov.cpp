@@ -280,7 +280,7 @@ TEST_F(KolmogorovTest, SteadyProfilesElastic2D)
 // Windows: tau = 0.02: t <= 4 (five viscous times 1/(nu k^2) = 1.27: U at 96% of v0), dt = tau/4
 // (the trapezoidal relaxation step; measured change against dt = tau/10: 3e-4 in U, 6e-4 in C);
 // tau = 2: t <= 10 (oscillation decays at 0.65); tau = 200: t <= 20 (decay rate 0.40; U peaks at
-// 120 v0 and the rows slide by up to 2 dr). Errors: max |U - U_exact| / max |U_exact| and the
+// 63 v0 and the rows slide by up to 0.047, 1.4 dr at 30 across). Errors: max |U - U_exact| / max |U_exact| and the
 // same for C, over 200 samples of the window.
 
 struct StartupCase {
@@ -319,7 +319,7 @@ TEST_P(KolmogorovStartup, FollowsEqs67And68)
 
 // Tolerances: 1.5 x the measured error, which the lattice factors explain: 2D (30 across):
 // tau = 0.02: U 0.6%, C 1.9% (C ~ q U, q = 0.976); tau = 2: U 2.3%, C 0.8%; tau = 200: U 5.3%,
-// C 5.4% (the rows slide by 2 dr). 3D (20 across, kh = 0.47, q = 0.950): tau = 0.02: U 2.7%,
+// C 5.4% (mostly the background pressure on the sliding rows: 0.5% with a Tait solvent, below). 3D (20 across, kh = 0.47, q = 0.950): tau = 0.02: U 2.7%,
 // C 2.8%; tau = 2: U 6.5%, C 1.9%; tau = 200: U 7.9%, C 5.2%. A missing or doubled polymer stress,
 // or tau off by 2, moves U or C by tens of percent in each case.
 INSTANTIATE_TEST_SUITE_P(
@@ -330,6 +330,46 @@ INSTANTIATE_TEST_SUITE_P(
                       StartupCase{3, 0.02, 4.0, 0.25, 0.04, 0.042},
                       StartupCase{3, 2.0, 10.0, 0.02, 0.10, 0.03},
                       StartupCase{3, 200.0, 20.0, 0.02, 0.12, 0.08}));
+
+// The same start-ups in 2D with a Tait solvent (no background pressure), against Eqs. 67-68 with
+// the lattice factors (eta -> p eta, G -> q^2 G, C -> q C, same g0): this isolates what the
+// resolution does from what the ideal-gas background pressure does. Measured max errors (U, C):
+// tau = 0.02: 0.08%, 0.18%; tau = 2: 0.40%, 0.18%; tau = 200: 0.47%, 0.22% (the rows slide by
+// 1.4 dr there); against the plain Eqs. 67-68 the same runs are off by 1.1-3.8%. Bound 1%.
+class KolmogorovStartupLattice : public KolmogorovTest,
+                                 public ::testing::WithParamInterface<StartupCase> {};
+
+TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
+{
+  const StartupCase sc = GetParam();
+  const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
+  run_example(fmt::format("startup2d_tait_tau{}", sc.tau),
+              {{"dim", "2"}, {"N", "30"}, {"hfac", "1.5"}, {"tau", fmt::format("{}", sc.tau)},
+               {"G", "0.01"}, {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "tait"},
+               {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
+               {"tend", fmt::format("{}", sc.tend)}});
+  ASSERT_GT(series.size(), 150u);
+  const auto [q, p] = lattice_factors(30, 1.5, 2);
+  Kolmogorov lattice{p * fluid.eta, q * q * fluid.G, fluid.tau, 0.0};
+  lattice.v0 = fluid.g0() * fluid.rho / (fluid.k * fluid.k * (lattice.eta + lattice.G * lattice.tau));
+  double err_u = 0, err_c = 0, max_u = 0, max_c = 0;
+  for (const auto &s : series) {
+    const auto [u, c_tilde] = lattice.startup(s.t);
+    err_u = std::fmax(err_u, std::fabs(s.U - u));
+    err_c = std::fmax(err_c, std::fabs(s.C - q * c_tilde));
+    max_u = std::fmax(max_u, std::fabs(u));
+    max_c = std::fmax(max_c, std::fabs(q * c_tilde));
+  }
+  EXPECT_LT(err_u / max_u, sc.tol_u) << "tau " << sc.tau;
+  EXPECT_LT(err_c / max_c, sc.tol_c) << "tau " << sc.tau;
+  RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u / max_u));
+  RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c / max_c));
+}
+
+INSTANTIATE_TEST_SUITE_P(Weissenberg, KolmogorovStartupLattice,
+                         ::testing::Values(StartupCase{2, 0.02, 4.0, 0.25, 0.01, 0.01},
+                                           StartupCase{2, 2.0, 10.0, 0.02, 0.01, 0.01},
+                                           StartupCase{2, 200.0, 20.0, 0.02, 0.01, 0.01}));
 
 // ---- Newtonian Kolmogorov flow in 3D (N_p = 0; model.md 6.4 with n kB T = 0, section 8) -------
 // As NewtonianKolmogorov.SteadyAmplitude2D in test_flow.cpp, in a periodic slab of 4 layers:

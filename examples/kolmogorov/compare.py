@@ -61,6 +61,35 @@ def analytic(t, rho, eta, G, tau, k, g0):
     return u, c, v0, delta.real
 
 
+def quintic(r, h, dim):
+    """Quintic spline W(r) and W'(r), support 3h (model.md 1)."""
+    s = r / h
+    w0 = 7 / (478 * np.pi * h**2) if dim == 2 else 1 / (120 * np.pi * h**3)
+    w = sum(c * np.where(s < a, a - s, 0.0) ** 5 for a, c in ((3, 1), (2, -6), (1, 15)))
+    dw = sum(-5 * c * np.where(s < a, a - s, 0.0) ** 4 for a, c in ((3, 1), (2, -6), (1, 15)))
+    return w0 * w, w0 * dw / h
+
+
+def lattice_factors(n, hfac, dim, k=2 * np.pi):
+    """Transfer factors of the SPH operators for the mode sin(ky) on the undistorted lattice (n
+    across, h = hfac dr, zeta = 0): velocity gradient and stress divergence q k, viscous term
+    p eta k^2. The discrete steady state and start-up are the closed forms with eta -> p eta,
+    G -> q^2 G, C -> q C (exact without background pressure, i.e. with eos tait)."""
+    dr, m = 1.0 / n, int(np.ceil(3 * hfac))
+    g = np.arange(-m, m + 1) * dr
+    grids = np.meshgrid(g, g, g if dim == 3 else [0.0], indexing="ij")
+    x, y, z = (a.ravel() for a in grids)
+    r = np.sqrt(x**2 + y**2 + z**2)
+    w, dw = quintic(r, hfac * dr, dim)
+    d = w.sum()
+    nz = r > 0
+    f = -dw[nz] / r[nz]
+    a, b = (dim + 2) / dim, (dim + 2) * (dim - 2) / dim      # friction coefficients per unit eta
+    q = np.sum(f * y[nz] * np.sin(k * y[nz])) / (k * d)
+    p = np.sum(f * (1 - np.cos(k * y[nz])) * (a + b * x[nz] ** 2 / r[nz] ** 2)) / (k * k * d)
+    return q, p
+
+
 def fourier(y, f, k):
     """Least-squares amplitudes of f = a0 + a1 sin ky + b1 cos ky + b2 cos 2ky, and the rms residual."""
     m = np.column_stack([np.ones_like(y), np.sin(k * y), np.cos(k * y), np.cos(2 * k * y)])
