@@ -158,6 +158,27 @@ class KolmogorovTest : public LammpsTest {
       cxy.push_back(fix->compute_array(i, 5));
     }
   }
+  Modes vx_modes() const { return fourier_modes(y, vx); }
+  Modes cxy_modes() const { return fourier_modes(y, cxy); }
+  Modes cxx_minus_one_modes() const
+  {
+    std::vector<double> d(cxx.size());
+    for (size_t i = 0; i < cxx.size(); ++i) d[i] = cxx[i] - 1.0;
+    return fourier_modes(y, d);
+  }
+  // max |U - U_exact| / max |U_exact| and the same for C over the time series; exact(t) = {U, C}
+  template <typename Exact> std::pair<double, double> startup_errors(Exact exact) const
+  {
+    double err_u = 0, err_c = 0, max_u = 0, max_c = 0;
+    for (const auto &s : series) {
+      const auto [u, c] = exact(s.t);
+      err_u = std::fmax(err_u, std::fabs(s.U - u));
+      err_c = std::fmax(err_c, std::fabs(s.C - c));
+      max_u = std::fmax(max_u, std::fabs(u));
+      max_c = std::fmax(max_c, std::fabs(c));
+    }
+    return {err_u / max_u, err_c / max_c};
+  }
 };
 
 // ---- steady profiles (Eqs. 65-66; Figs. 4-6) ----------------------------------------------
@@ -192,10 +213,7 @@ TEST_P(KolmogorovSteady, ProfilesFollowClosedForm)
   // by 2 and c_xx by 4, a transposed kappa gives c_yy != 1.
   run("ideal");
   const double wk = fluid.tau * fluid.v0 * fluid.k;
-  const Modes mv = fourier_modes(y, vx), mc = fourier_modes(y, cxy);
-  std::vector<double> dxx(cxx.size());
-  for (size_t i = 0; i < cxx.size(); ++i) dxx[i] = cxx[i] - 1.0;
-  const Modes mx = fourier_modes(y, dxx);
+  const Modes mv = vx_modes(), mc = cxy_modes(), mx = cxx_minus_one_modes();
   const bool d2 = dim() == 2;
   EXPECT_NEAR(mv.s / fluid.v0, 1.0, d2 ? 0.02 : 0.11);
   EXPECT_NEAR(mc.c / wk, 1.0, d2 ? 0.015 : 0.03);
@@ -226,10 +244,7 @@ TEST_P(KolmogorovSteady, DiscreteOperatorsFollowLatticeSums)
   const double u = fluid.v0 * (fluid.eta + fluid.G * fluid.tau) /
       (p * fluid.eta + q * q * fluid.G * fluid.tau);
   const double c = q * fluid.tau * fluid.k * u;
-  const Modes mv = fourier_modes(y, vx), mc = fourier_modes(y, cxy);
-  std::vector<double> dxx(cxx.size());
-  for (size_t i = 0; i < cxx.size(); ++i) dxx[i] = cxx[i] - 1.0;
-  const Modes mx = fourier_modes(y, dxx);
+  const Modes mv = vx_modes(), mc = cxy_modes(), mx = cxx_minus_one_modes();
   EXPECT_NEAR(mv.s / u, 1.0, 1e-3) << "q " << q << " p " << p;
   EXPECT_NEAR(mc.c / c, 1.0, 1e-3) << "q " << q << " p " << p;
   EXPECT_NEAR(mx.mean / (c * c), 1.0, 1e-3);
@@ -259,10 +274,7 @@ TEST_F(KolmogorovTest, SteadyProfilesElastic2D)
                {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "ideal"},
                {"start", "steady"}, {"tend", "15"}});
   const double wk = fluid.tau * fluid.v0 * fluid.k;
-  const Modes mv = fourier_modes(y, vx), mc = fourier_modes(y, cxy);
-  std::vector<double> dxx(cxx.size());
-  for (size_t i = 0; i < cxx.size(); ++i) dxx[i] = cxx[i] - 1.0;
-  const Modes mx = fourier_modes(y, dxx);
+  const Modes mv = vx_modes(), mc = cxy_modes(), mx = cxx_minus_one_modes();
   EXPECT_NEAR(mv.s / fluid.v0, 1.0, 0.07);
   EXPECT_NEAR(mc.c / wk, 1.0, 0.035);
   EXPECT_NEAR(mx.c2 / mx.mean, 1.0, 1e-3);
@@ -301,20 +313,13 @@ TEST_P(KolmogorovStartup, FollowsEqs67And68)
                {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
                {"tend", fmt::format("{}", sc.tend)}});
   ASSERT_GT(series.size(), 150u);
-  double err_u = 0, err_c = 0, max_u = 0, max_c = 0;
-  for (const auto &s : series) {
-    const auto [u, c] = fluid.startup(s.t);
-    err_u = std::fmax(err_u, std::fabs(s.U - u));
-    err_c = std::fmax(err_c, std::fabs(s.C - c));
-    max_u = std::fmax(max_u, std::fabs(u));
-    max_c = std::fmax(max_c, std::fabs(c));
-  }
+  const auto [err_u, err_c] = startup_errors([&](double t) { return fluid.startup(t); });
   EXPECT_GT(series.back().t, 0.99 * sc.tend);
-  EXPECT_LT(err_u / max_u, sc.tol_u) << "tau " << sc.tau << " dim " << sc.dim;
-  EXPECT_LT(err_c / max_c, sc.tol_c) << "tau " << sc.tau << " dim " << sc.dim;
+  EXPECT_LT(err_u, sc.tol_u) << "tau " << sc.tau << " dim " << sc.dim;
+  EXPECT_LT(err_c, sc.tol_c) << "tau " << sc.tau << " dim " << sc.dim;
   RecordProperty("regime", fluid.underdamped() ? "underdamped" : "overdamped");
-  RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u / max_u));
-  RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c / max_c));
+  RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u));
+  RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c));
 }
 
 // Tolerances: 1.5 x the measured error, which the lattice factors explain: 2D (30 across):
@@ -349,21 +354,18 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
                {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
                {"tend", fmt::format("{}", sc.tend)}});
   ASSERT_GT(series.size(), 150u);
-  const auto [q, p] = lattice_factors(30, 1.5, 2);
+  const std::pair<double, double> qp = lattice_factors(30, 1.5, 2);
+  const double q = qp.first, p = qp.second;    // plain variables: a lambda captures q below
   Kolmogorov lattice{p * fluid.eta, q * q * fluid.G, fluid.tau, 0.0};
   lattice.v0 = fluid.g0() * fluid.rho / (fluid.k * fluid.k * (lattice.eta + lattice.G * lattice.tau));
-  double err_u = 0, err_c = 0, max_u = 0, max_c = 0;
-  for (const auto &s : series) {
-    const auto [u, c_tilde] = lattice.startup(s.t);
-    err_u = std::fmax(err_u, std::fabs(s.U - u));
-    err_c = std::fmax(err_c, std::fabs(s.C - q * c_tilde));
-    max_u = std::fmax(max_u, std::fabs(u));
-    max_c = std::fmax(max_c, std::fabs(q * c_tilde));
-  }
-  EXPECT_LT(err_u / max_u, sc.tol_u) << "tau " << sc.tau;
-  EXPECT_LT(err_c / max_c, sc.tol_c) << "tau " << sc.tau;
-  RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u / max_u));
-  RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c / max_c));
+  const auto [err_u, err_c] = startup_errors([&](double t) {
+    const auto [u, c_tilde] = lattice.startup(t);
+    return std::make_pair(u, q * c_tilde);
+  });
+  EXPECT_LT(err_u, sc.tol_u) << "tau " << sc.tau;
+  EXPECT_LT(err_c, sc.tol_c) << "tau " << sc.tau;
+  RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u));
+  RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c));
 }
 
 INSTANTIATE_TEST_SUITE_P(Weissenberg, KolmogorovStartupLattice,
@@ -387,8 +389,7 @@ TEST_F(KolmogorovTest, NewtonianSteadyAmplitude3D)
                               {"G", "0"}, {"tau", "1"}, {"nu", fmt::format("{}", eta)},
                               {"v0", fmt::format("{}", v0)}, {"zeta", "0.0"}, {"eos", "ideal"},
                               {"start", "steady"}, {"tend", fmt::format("{}", tend)}});
-  const Modes mv = fourier_modes(y, vx);
-  const double ratio = mv.s / v0;
+  const double ratio = vx_modes().s / v0;
   const double p = lattice_factors(n, 1.5, 3).second;
   EXPECT_NEAR(ratio, 1.0, 0.015);
   RecordProperty("amplitude_ratio", fmt::format("{:.5f}", ratio));
