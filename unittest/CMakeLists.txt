@@ -58,3 +58,6 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
 sdpd_ve_add_test(test_fluctuations LAMMPS SOURCES test_fluctuations.cpp LABELS validation)
+sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)
+# runs examples/kolmogorov/in.kolmogorov at reduced resolution
+sdpd_ve_add_test(test_kolmogorov LAMMPS SOURCES test_kolmogorov.cpp LABELS validation)
