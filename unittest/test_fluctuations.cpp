@@ -21,27 +21,6 @@ using namespace SDPDVETest;
 
 namespace {
 
-// Periodic box of side 1 (2D: square lattice n x n; 3D: simple cubic n x n x nz), rho = 1.
-std::vector<std::string> lattice_fluid(int dim, int n, int nz)
-{
-  const double dr = 1.0 / n;
-  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
-                                "atom_style sdpd/ve", "atom_modify map array",
-                                "comm_modify vel yes"};
-  if (dim == 2) {
-    c.push_back(fmt::format("lattice sq {}", 1.0 / (dr * dr)));
-    c.push_back(fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr));
-  } else {
-    c.push_back(fmt::format("lattice sc {}", 1.0 / (dr * dr * dr)));
-    c.push_back(fmt::format("region box block 0 1 0 1 0 {} units box", nz * dr));
-  }
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box",
-                     fmt::format("mass 1 {}", std::pow(dr, dim)),
-                     fmt::format("neighbor {} bin", 0.3 * dr)});
-  if (dim == 2) c.push_back("fix plane all enforce2d");
-  return c;
-}
-
 double fix_vector(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int k)
 {
   return lmp->modify->get_fix_by_id(id)->compute_vector(k);
@@ -126,7 +105,7 @@ TEST_P(Equipartition, EachComponentCarriesKT)
   const int n = p.dim == 2 ? 20 : 7;
   const double dr = 1.0 / n, h = (p.dim == 2 ? 1.5 : 1.0) * dr, kT = 1e-5;
   const double dt = std::fmin(0.1 * h * h / p.eta, 0.1 * h);
-  cmds(lattice_fluid(p.dim, n, n));
+  cmds(lattice_box(p.dim, n, false));
   cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 8123", kT),
         fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0", h, p.eta, p.zeta),
         "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
@@ -174,7 +153,7 @@ RestSnapshots conformation_at_rest(LAMMPS_NS::LAMMPS *lmp, int dim, const std::s
 {
   const int n = dim == 2 ? 20 : 10;
   const double dr = 1.0 / n, tau = 1.0, dt = 0.01 * tau;
-  for (const auto &c : lattice_fluid(dim, n, 4)) lmp->input->one(c);
+  for (const auto &c : lattice_box(dim, n, false, 4)) lmp->input->one(c);
   for (const auto &c :
        {std::string("pair_style sdpd/ve temperature 1e-10"),
         // dt = 0.01 tau inside the viscous (0.125 h^2/nu) and sound (0.25 h/cs) limits
