@@ -177,6 +177,7 @@ void FixSDPDVE::initial_integrate(int)
       x[i][k] += dtv * v[i][k];
     }
   }
+  energy_half_step(0.375);
   conformation_half_step(false);
   conformation_noise_step();
 }
@@ -197,7 +198,40 @@ void FixSDPDVE::final_integrate()
       error->one(FLERR, "Fix sdpd/ve: velocity of atom {} is not finite at step {} (timestep too "
                  "large for the sound speed or viscosity?)", atom->tag[i], update->ntimestep);
   }
+  energy_half_step(0.125);
   conformation_half_step(true);
+}
+
+/* ----------------------------------------------------------------------
+   thermal model: half a step of the internal energy with dE/dt of the last force computation,
+   like the velocities, and the kinetic-energy bookkeeping that makes the total energy exact.
+   The pair's dE/dt balances the power F . v at the velocities of the force computation,
+   v^{n+1/2}; the kicks by F^{n+1} change the kinetic energy by dt F . v^{n+1/2} +
+   dt^2 |F|^2 / (2m), the second term split 1/8 (final_integrate) and 3/8 (next
+   initial_integrate, before the kick). Taking it from E_i conserves kinetic + internal energy to
+   round-off, and with noise it is the Ito heating of the momentum noise (which model.md's
+   energy noise leaves out).
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::energy_half_step(double kick_share)
+{
+  if (!pair->thermal()) return;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const double *mass = atom->mass;
+  double **f = atom->f;
+  const double *rate = pair->energy_rate();
+  double *energy = avec->energy;
+  const double half = 0.5 * dtv;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double fsq = f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2];
+    energy[i] += half * rate[i] - kick_share * dtv * dtv * fsq / mass[type[i]];
+    if (!std::isfinite(energy[i]))
+      error->one(FLERR, "Fix sdpd/ve: internal energy of atom {} is not finite at step {}",
+                 atom->tag[i], update->ntimestep);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -48,6 +48,7 @@ class FixSDPDVE : public Fix {
 
   void conformation_half_step(bool implicit);
   void conformation_noise_step();
+  void energy_half_step(double kick_share);
   void count_status(SDPDVE::StepStatus, int i);
 };
 

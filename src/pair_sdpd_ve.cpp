@@ -32,20 +32,25 @@ enum { STAGE_DENSITY, STAGE_KAPPA };
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr),
-    zeta(nullptr), noise_flag(false), gaussian_noise(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
-    stress_d2(nullptr), avec(nullptr)
+    zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
+    thermal_flag(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
+    stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
+    avec(nullptr)
 {
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
   manybody_flag = 1;    // forces depend on the density of all neighbours
   comm_forward = 1;
-  comm_reverse = 9;
+  comm_reverse = 11;    // kappa (9), and dE/dt, dS/dt of the thermal model
 }
 
 PairSDPDVE::~PairSDPDVE()
 {
   memory->destroy(stress_d2);
+  memory->destroy(temperature_);
+  memory->destroy(energy_rate_);
+  memory->destroy(entropy_rate_);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -53,6 +58,7 @@ PairSDPDVE::~PairSDPDVE()
     memory->destroy(h);
     memory->destroy(eta);
     memory->destroy(zeta);
+    memory->destroy(conductivity);
   }
 }
 
@@ -68,13 +74,15 @@ void PairSDPDVE::allocate()
   memory->create(h, n, n, "pair:h");
   memory->create(eta, n, n, "pair:eta");
   memory->create(zeta, n, n, "pair:zeta");
+  memory->create(conductivity, n, n, "pair:conductivity");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
-      h[i][j] = eta[i][j] = zeta[i][j] = cut[i][j] = 0.0;
+      h[i][j] = eta[i][j] = zeta[i][j] = conductivity[i][j] = cut[i][j] = 0.0;
     }
   solvent.assign(n, Solvent());
   polymer_.assign(n, SDPDVE::PolymerParams());
+  heat_capacity_.assign(n, 0.0);
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
   friction.assign(n, std::vector<SDPDVE::Friction>(n));
   noise_amp.assign(n, std::vector<SDPDVE::Friction>(n));
@@ -82,6 +90,7 @@ void PairSDPDVE::allocate()
 
 /* ----------------------------------------------------------------------
    pair_style sdpd/ve temperature kT [kernel quintic|wendland] [noise yes|no] [seed S]
+                      [distribution uniform|gaussian] [thermal yes|no]
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::settings(int narg, char **arg)
@@ -89,6 +98,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   bool have_temperature = false, have_seed = false;
   noise_flag = false;
   gaussian_noise = false;
+  thermal_flag = false;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -104,6 +114,8 @@ void PairSDPDVE::settings(int narg, char **arg)
       else error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
     } else if (key == "noise") {
       noise_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+    } else if (key == "thermal") {
+      thermal_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "distribution") {
       const std::string d = arg[iarg + 1];
       if (d == "uniform") gaussian_noise = false;
@@ -115,7 +127,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       have_seed = true;
     } else
       error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution)", key);
+                 "noise, seed, distribution, thermal)", key);
     iarg += 2;
   }
   if (!have_temperature)
@@ -128,7 +140,9 @@ void PairSDPDVE::settings(int narg, char **arg)
    pair_coeff I J h keyword values ...
      viscosity eta | bulk zeta | eos ideal cs | eos tait rho0 cs gamma
      | polymer none | polymer hookean Np tau | polymer fenep Np tau b
-   eos and polymer are properties of a type: they are applied to the I == J entries in range
+     | heat_capacity Cv | conductivity kappa_T
+   eos, polymer and heat_capacity are properties of a type: they are applied to the I == J
+   entries in range
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::coeff(int narg, char **arg)
@@ -144,7 +158,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
   if (!(h_one > 0.0))
     error->all(FLERR, "Pair_coeff sdpd/ve: smoothing length h must be > 0 (got {})", h_one);
 
-  double eta_one = -1.0, zeta_one = 0.0;
+  double eta_one = -1.0, zeta_one = 0.0, conductivity_one = 0.0, heat_capacity_one = 0.0;
   Solvent solvent_one;
   SDPDVE::PolymerParams polymer_one;
   bool have_polymer = false;
@@ -163,6 +177,17 @@ void PairSDPDVE::coeff(int narg, char **arg)
     if (key == "viscosity") {
       need(1);
       eta_one = positive("viscosity", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "conductivity") {
+      need(1);
+      conductivity_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(conductivity_one >= 0.0))
+        error->all(FLERR, "Pair_coeff sdpd/ve: conductivity must be >= 0 (got {})",
+                   conductivity_one);
+      iarg += 2;
+    } else if (key == "heat_capacity") {
+      need(1);
+      heat_capacity_one = positive("heat_capacity", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "bulk") {
       need(1);
@@ -208,7 +233,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
                    m);
     } else
       error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer)", key);
+                 "polymer, heat_capacity, conductivity)", key);
   }
   if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
 
@@ -218,18 +243,20 @@ void PairSDPDVE::coeff(int narg, char **arg)
       h[i][j] = h_one;
       eta[i][j] = eta_one;
       zeta[i][j] = zeta_one;
+      conductivity[i][j] = conductivity_one;
       setflag[i][j] = 1;
       count++;
       if (i == j) {
         ndiagonal++;
         if (solvent_one.set) solvent[i] = solvent_one;
         if (have_polymer) polymer_[i] = polymer_one;
+        if (heat_capacity_one > 0.0) heat_capacity_[i] = heat_capacity_one;
       }
     }
   }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
-  if ((solvent_one.set || have_polymer) && ndiagonal == 0)
-    error->all(FLERR, "Pair_coeff sdpd/ve: eos and polymer are per-type properties; give them "
+  if ((solvent_one.set || have_polymer || heat_capacity_one > 0.0) && ndiagonal == 0)
+    error->all(FLERR, "Pair_coeff sdpd/ve: eos, polymer and heat_capacity are per-type properties; give them "
                "with pair_coeff I I (or a wildcard range that includes I I)");
 }
 
@@ -252,6 +279,15 @@ void PairSDPDVE::init_style()
     if (!solvent[i].set)
       error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
                  "{} {} ... eos ideal|tait ...)", i, i, i);
+  if (thermal_flag)
+    for (int i = 1; i <= atom->ntypes; i++) {
+      if (!(heat_capacity_[i] > 0.0))
+        error->all(FLERR, "Pair style sdpd/ve: thermal yes needs heat_capacity > 0 for atom type "
+                   "{} (pair_coeff {} {} ... heat_capacity Cv)", i, i, i);
+      if (solvent[i].eos != EOS::IDEAL)
+        error->all(FLERR, "Pair style sdpd/ve: thermal yes needs eos ideal for atom type {} (the "
+                   "Tait solvent has no temperature dependence)", i);
+    }
   neighbor->add_request(this);
 }
 
@@ -297,7 +333,9 @@ double PairSDPDVE::init_one(int i, int j)
     h[i][j] = 0.5 * (h[i][i] + h[j][j]);
     eta[i][j] = 0.5 * (eta[i][i] + eta[j][j]);
     zeta[i][j] = 0.5 * (zeta[i][i] + zeta[j][j]);
+    conductivity[i][j] = 0.5 * (conductivity[i][i] + conductivity[j][j]);
   }
+  conductivity[j][i] = conductivity[i][j];
   h[j][i] = h[i][j];
   eta[j][i] = eta[i][j];
   zeta[j][i] = zeta[i][j];
@@ -377,7 +415,13 @@ void PairSDPDVE::compute_stress_over_density()
   if (nall > nmax) {
     nmax = atom->nmax;
     memory->destroy(stress_d2);
+    memory->destroy(temperature_);
+    memory->destroy(energy_rate_);
+    memory->destroy(entropy_rate_);
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
+    memory->create(temperature_, nmax, "pair:temperature");
+    memory->create(energy_rate_, nmax, "pair:energy_rate");
+    memory->create(entropy_rate_, nmax, "pair:entropy_rate");
   }
   const int dimension = domain->dimension;
   const int *type = atom->type;
@@ -385,10 +429,23 @@ void PairSDPDVE::compute_stress_over_density()
   const double *density = avec->density;
   double **lambda = avec->lambda;
   double **evec = avec->evec;
+  const double *energy = avec->energy;
   for (int i = 0; i < nall; i++) {
     const int itype = type[i];
     const double d = density[i];
-    const double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
+    // thermal model: T_i = E_i / C_v and the ideal solvent P = cs^2 rho T_i / T0
+    // (sdpd_ve_thermal.h); isothermal: T_i = T0
+    double t = kT;
+    if (thermal_flag) {
+      t = energy[i] / heat_capacity_[itype];
+      if (!(t > 0.0) && i < atom->nlocal)
+        error->one(FLERR, "Pair sdpd/ve: internal energy of atom {} is {} at step {}: the "
+                   "temperature must stay > 0 (timestep too large for the heating rate?)",
+                   atom->tag[i], energy[i], update->ntimestep);
+    }
+    temperature_[i] = t;
+    double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
+    if (thermal_flag) p_over_d2 *= t / kT;
     double *s = stress_d2[i];
     s[0] = s[1] = s[2] = p_over_d2;
     s[3] = s[4] = s[5] = 0.0;
@@ -401,8 +458,8 @@ void PairSDPDVE::compute_stress_over_density()
                  "(tr c = {} >= b + D = {})", atom->tag[i], update->ntimestep, trace,
                  pp.b + dimension);
     const double f = pp.peterlin(trace, dimension);
-    // polymer part over d^2: -Np kT (f c - 1) / d, with c = sum_a lambda_a u_a u_a^T
-    const double g = -pp.n_polymers * kT / d;
+    // polymer part over d^2: -Np kB T_i (f c - 1) / d, with c = sum_a lambda_a u_a u_a^T
+    const double g = -pp.n_polymers * t / d;
     double u[9];
     for (int k = 0; k < SDPDVE::NEVEC; k++) u[k] = evec[i][k];
     SDPDVE::third_eigenvector(evec[i], u + 6);
@@ -453,6 +510,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const int nclear = newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; i++)
     for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
+  if (thermal_flag)
+    for (int i = 0; i < nclear; i++) energy_rate_[i] = entropy_rate_[i] = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -489,33 +548,76 @@ void PairSDPDVE::compute(int eflag, int vflag)
       double fy = sxy * wx + syy * wy + syz * wz;
       double fz = sxz * wx + syz * wy + szz * wz;
 
-      // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]
+      // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
+      // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h), exactly 1 otherwise
       const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
       const double fric = fr / (di * density[j]);
       const SDPDVE::Friction &fc = friction[itype][jtype];
-      const double bproj = fc.b * (dx * vx + dy * vy + dz * vz) / rsq;
-      fx -= fric * (fc.a * vx + bproj * dx);
-      fy -= fric * (fc.a * vy + bproj * dy);
-      fz -= fric * (fc.a * vz + bproj * dz);
+      double ti = kT, tj = kT, tij = kT, factor = 1.0;
+      if (thermal_flag) {
+        ti = temperature_[i];
+        tj = temperature_[j];
+        tij = SDPDVE::pair_temperature(ti, tj);
+        if (noise_flag)
+          factor = SDPDVE::friction_fluctuation_factor(ti, tj, heat_capacity_[itype],
+                                                       heat_capacity_[jtype]);
+      }
+      const double wfric = factor * fric;
+      const double vdotr = dx * vx + dy * vy + dz * vz;
+      const double bproj = fc.b * vdotr / rsq;
+      fx -= wfric * (fc.a * vx + bproj * dx);
+      fy -= wfric * (fc.a * vy + bproj * dy);
+      fz -= wfric * (fc.a * vz + bproj * dz);
 
       // momentum noise (model.md section 5): the pair's numbers are keyed on its two tags, so
       // i-j and j-i draw the same and the impulses cancel exactly
+      double impulse[3] = {0.0, 0.0, 0.0};
+      double energy_draw = 0.0;
       if (noise_flag) {
         auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
                                                tag[i], tag[j]);
         double xi[6];
-        if (gaussian_noise)
+        if (gaussian_noise) {
           for (int k = 0; k < ndraws; k++) xi[k] = rng.gaussian();
-        else
+          if (thermal_flag) energy_draw = rng.gaussian();
+        } else {
           for (int k = 0; k < ndraws; k++) xi[k] = rng.uniform_unit();
-        const double scale = std::sqrt(kT * fric * inv_dt);    // sqrt(kT F/(di dj)) / sqrt(dt)
+          if (thermal_flag) energy_draw = rng.uniform_unit();
+        }
+        const double scale = std::sqrt(tij * fric * inv_dt);    // sqrt(kT F/(di dj)) / sqrt(dt)
         const SDPDVE::Friction &amp = noise_amp[itype][jtype];
         const double e[3] = {dx / r, dy / r, dz / r};
-        double impulse[3];
         SDPDVE::pair_noise_impulse(dimension, scale * amp.a, scale * amp.b, e, xi, impulse);
         fx += impulse[0];
         fy += impulse[1];
         fz += impulse[2];
+      }
+
+      // energy equation (model.md section 4, sdpd_ve_thermal.h): viscous heating shared
+      // equally, heat conduction i -> j; the irreversible part over T is the entropy production
+      if (thermal_flag) {
+        const double heating =
+            0.5 * wfric * (fc.a * (vx * vx + vy * vy + vz * vz) + fc.b * vdotr * vdotr / rsq);
+        const double kw = 2.0 * conductivity[itype][jtype] * fric;
+        const double conduction = kw * (ti - tj);
+        double de_i = heating - conduction, de_j = heating + conduction;
+        entropy_rate_[i] += de_i / ti;
+        if (newton_pair || j < nlocal) entropy_rate_[j] += de_j / tj;
+        if (noise_flag) {
+          // the work of the noise impulse, -1/2 dP . v_ij for each (model.md section 5); its Ito
+          // part is in the kinetic-energy bookkeeping of fix sdpd/ve
+          const double work = -0.5 * (impulse[0] * vx + impulse[1] * vy + impulse[2] * vz);
+          // heat noise C_ij dV_ij, dV_ij = -dV_ji, with C_ij^2 = 4 kappa_T kB T_i T_j F/(di dj),
+          // and its Ito drift
+          const double sign = tag[i] < tag[j] ? 1.0 : -1.0;
+          const double heat_noise = sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * energy_draw;
+          const double drift = kw * SDPDVE::conduction_fluctuation_term(
+                                        ti, tj, heat_capacity_[itype], heat_capacity_[jtype]);
+          de_i += work + heat_noise + drift;
+          de_j += work - heat_noise - drift;
+        }
+        energy_rate_[i] += de_i;
+        if (newton_pair || j < nlocal) energy_rate_[j] += de_j;
       }
 
       fix_ += fx;
@@ -541,9 +643,20 @@ void PairSDPDVE::compute(int eflag, int vflag)
   }
 
   comm_stage = STAGE_KAPPA;
-  if (newton_pair) comm->reverse_comm(this, 9);
+  if (newton_pair) comm->reverse_comm(this, thermal_flag ? 11 : 9);
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < 9; k++) kappa[i][k] /= density[i];
+
+  // reversible work: dE_i = -(Pi_i / d_i^2) : sum_j omega_ij v_ij = -d_i (Pi_i/d_i^2) : kappa_i
+  // (model.md section 4), with Pi_i/d_i^2 symmetric
+  if (thermal_flag)
+    for (int i = 0; i < nlocal; i++) {
+      const double *s = stress_d2[i];
+      const double *k = kappa[i];
+      const double contraction = s[0] * k[0] + s[1] * k[4] + s[2] * k[8] +
+          s[3] * (k[1] + k[3]) + s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
+      energy_rate_[i] -= density[i] * contraction;
+    }
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -569,8 +682,13 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
   if (comm_stage == STAGE_DENSITY) {
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
   } else {
-    for (int i = first; i < first + n; i++)
+    for (int i = first; i < first + n; i++) {
       for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
+      if (thermal_flag) {
+        buf[m++] = energy_rate_[i];
+        buf[m++] = entropy_rate_[i];
+      }
+    }
   }
   return m;
 }
@@ -581,8 +699,13 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
   if (comm_stage == STAGE_DENSITY) {
     for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
   } else {
-    for (int k = 0; k < n; k++)
+    for (int k = 0; k < n; k++) {
       for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
+      if (thermal_flag) {
+        energy_rate_[list[k]] += buf[m++];
+        entropy_rate_[list[k]] += buf[m++];
+      }
+    }
   }
 }
 
@@ -590,25 +713,26 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[4] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
-                       gaussian_noise ? 1 : 0};
+  const int ints[5] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
+                       gaussian_noise ? 1 : 0, thermal_flag ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(ints, sizeof(int), 4, fp);
+  fwrite(ints, sizeof(int), 5, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ints[4] = {0, 0, 0, 0};
+  int ints[5] = {0, 0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, ints, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 5, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(ints, 4, MPI_INT, 0, world);
+  MPI_Bcast(ints, 5, MPI_INT, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
   seed = ints[2];
   gaussian_noise = ints[3] != 0;
+  thermal_flag = ints[4] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)
@@ -617,16 +741,15 @@ void PairSDPDVE::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     const Solvent &s = solvent[i];
     const SDPDVE::PolymerParams &p = polymer_[i];
-    const double per_type[9] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
-                                s.set ? 1.0 : 0.0, static_cast<double>(p.model), p.n_polymers,
-                                p.tau, p.b};
-    fwrite(per_type, sizeof(double), 9, fp);
+    const double per_type[10] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
+                                 s.set ? 1.0 : 0.0, static_cast<double>(p.model), p.n_polymers,
+                                 p.tau, p.b, heat_capacity_[i]};
+    fwrite(per_type, sizeof(double), 10, fp);
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        fwrite(&h[i][j], sizeof(double), 1, fp);
-        fwrite(&eta[i][j], sizeof(double), 1, fp);
-        fwrite(&zeta[i][j], sizeof(double), 1, fp);
+        const double pair_values[4] = {h[i][j], eta[i][j], zeta[i][j], conductivity[i][j]};
+        fwrite(pair_values, sizeof(double), 4, fp);
       }
     }
   }
@@ -638,9 +761,9 @@ void PairSDPDVE::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
-    double per_type[9];
-    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 9, fp, nullptr, error);
-    MPI_Bcast(per_type, 9, MPI_DOUBLE, 0, world);
+    double per_type[10];
+    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 10, fp, nullptr, error);
+    MPI_Bcast(per_type, 10, MPI_DOUBLE, 0, world);
     solvent[i].eos = static_cast<EOS>(static_cast<int>(per_type[0]));
     solvent[i].sound_speed = per_type[1];
     solvent[i].rho0 = per_type[2];
@@ -650,23 +773,25 @@ void PairSDPDVE::read_restart(FILE *fp)
     polymer_[i].n_polymers = per_type[6];
     polymer_[i].tau = per_type[7];
     polymer_[i].b = per_type[8];
+    heat_capacity_[i] = per_type[9];
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
-        double v[3];
-        if (me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
-        MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
+        double v[4];
+        if (me == 0) utils::sfread(FLERR, v, sizeof(double), 4, fp, nullptr, error);
+        MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
         h[i][j] = v[0];
         eta[i][j] = v[1];
         zeta[i][j] = v[2];
+        conductivity[i][j] = v[3];
       }
     }
   }
 }
 
 /* ----------------------------------------------------------------------
-   fix adapt: viscosity and bulk (per type pair), temperature (global)
+   fix adapt: viscosity, bulk and conductivity (per type pair), temperature (global)
 ------------------------------------------------------------------------- */
 
 void *PairSDPDVE::extract(const char *str, int &dim)
@@ -679,6 +804,10 @@ void *PairSDPDVE::extract(const char *str, int &dim)
     dim = 2;
     return (void *) zeta;
   }
+  if (strcmp(str, "conductivity") == 0) {
+    dim = 2;
+    return (void *) conductivity;
+  }
   if (strcmp(str, "temperature") == 0) {
     dim = 0;
     return (void *) &kT;
@@ -688,5 +817,5 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  return Pair::memory_usage() + 6.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + 9.0 * nmax * sizeof(double);
 }

@@ -16,6 +16,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_polymer.h"
+#include "sdpd_ve_thermal.h"
 
 #include <vector>
 
@@ -63,6 +64,13 @@ class PairSDPDVE : public Pair {
   const SDPDVE::PolymerParams &polymer(int type) const { return polymer_[type]; }
   double temperature() const { return kT; }
   bool noise() const { return noise_flag; }
+  // non-isothermal model (sdpd_ve_thermal.h): energies evolve, T_i = E_i / C_v
+  bool thermal() const { return thermal_flag; }
+  double heat_capacity(int type) const { return heat_capacity_[type]; }
+  double sound_speed(int type) const { return solvent[type].sound_speed; }
+  // dE_i/dt of the last force computation, and its irreversible part over T_i (owned atoms)
+  const double *energy_rate() const { return energy_rate_; }
+  const double *entropy_rate() const { return entropy_rate_; }
   // solvent pressure P(rho) of the equation of state of a type
   double pressure(int type, double rho) const;
 
@@ -71,18 +79,23 @@ class PairSDPDVE : public Pair {
   SDPDVE::KernelType kernel_type;
   std::vector<Solvent> solvent;           // per type
   std::vector<SDPDVE::PolymerParams> polymer_;    // per type
+  std::vector<double> heat_capacity_;     // per type, C_v per particle (kB = 1), thermal model
   double **cut;                       // per type pair cutoff = kernel support
   double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
+  double **conductivity;              // per type pair: thermal conductivity kappa_T
   std::vector<std::vector<SDPDVE::Friction>> friction;    // per type pair: a, b (model.md 4)
   std::vector<std::vector<SDPDVE::Friction>> noise_amp;   // per type pair: A, B without F/(di dj)
   bool noise_flag;                    // momentum noise on
   bool gaussian_noise;                // normal rather than variance-matched uniform numbers
+  bool thermal_flag;                  // energies evolve (non-isothermal model)
   int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 
   int comm_stage;                     // which array the comm calls pack
   int nmax;
   double **stress_d2;                 // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
+  double *temperature_;               // T_i, owned and ghost
+  double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
   class AtomVecSDPDVE *avec;
 
   void allocate();
