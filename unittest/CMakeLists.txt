@@ -61,3 +61,4 @@ sdpd_ve_add_test(test_fluctuations LAMMPS SOURCES test_fluctuations.cpp LABELS v
 sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)
 # runs examples/kolmogorov/in.kolmogorov at reduced resolution
 sdpd_ve_add_test(test_kolmogorov LAMMPS SOURCES test_kolmogorov.cpp LABELS validation)
+sdpd_ve_add_test(test_thermal LAMMPS SOURCES test_thermal.cpp LABELS validation)

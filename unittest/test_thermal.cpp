@@ -1,0 +1,145 @@
+// [validation] The non-isothermal model (pair_style sdpd/ve ... thermal yes, sdpd_ve_thermal.h)
+// against model.md sections 4-5: energy conservation and the second law, heat conduction, viscous
+// heating, and temperature fluctuations with noise.
+#include "lammps_fixture.h"
+
+#include "modify.h"
+#include "variable.h"
+
+#include <cmath>
+
+using namespace SDPDVETest;
+
+namespace {
+double equal(LAMMPS_NS::LAMMPS *lmp, const std::string &expr)
+{
+  return lmp->input->variable->compute_equal(expr);
+}
+}    // namespace
+
+class Thermal : public LammpsTest, public ::testing::WithParamInterface<int> {};
+
+// ---- 1. total energy and entropy -----------------------------------------------------------
+
+TEST_P(Thermal, EnergyConservedEntropyNonDecreasing)
+{
+  // An Oldroyd-B fluid with random velocities, a perturbed conformation and a temperature
+  // perturbation, with conduction and bulk viscosity. The pair's dE/dt balances the pair power
+  // exactly and fix sdpd/ve books the kinetic energy of the kicks, so kinetic + internal energy is
+  // conserved to round-off from the first step on; before it (step 0) the half-step pairing of
+  // kinetic and internal energy differs by O(dt^2): shown by halving dt (ratio 4).
+  const int dim = GetParam();
+  double offset[2];
+  for (int run = 0; run < 2; ++run) {
+    restart_instance();
+    const int n = 12;
+    const double dr = 1.0 / n, dt = run == 0 ? 0.001 : 0.0005;
+    cmds(lattice_box(dim, n, false, 4));
+    cmds({"pair_style sdpd/ve temperature 1.0e-4 thermal yes",
+          fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean 10 "
+                      "0.5 heat_capacity 1.0 conductivity 1e-3", 1.5 * dr),
+          "velocity all create 0.0002 87287 loop geom",
+          "variable e atom 1.0e-4*(1.0+0.2*sin(2*PI*x))", "sdpd/ve/set all energy v_e",
+          "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
+          dim == 2 ? "sdpd/ve/set all conformation v_a 1.0 v_s"
+                   : "sdpd/ve/set all conformation v_a 1.0 1.0 v_s 0.0 0.0",
+          "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+          "compute th all sdpd/ve/thermo", "thermo_modify norm no", "run 0"});
+    const double e0 = equal(lmp, "c_th[3]");
+    cmd("run 1");
+    const double e1 = equal(lmp, "c_th[3]");
+    double s_prev = equal(lmp, "c_th[6]");
+    const int steps = std::lround(0.2 / dt), chunk = steps / 10;
+    for (int k = 0; k < 10; ++k) {
+      cmd(fmt::format("run {} pre no post no", chunk));
+      const double s = equal(lmp, "c_th[6]");
+      EXPECT_GE(s, s_prev) << "entropy decreased, D " << dim;
+      EXPECT_GE(equal(lmp, "c_th[7]"), 0.0) << "negative entropy production, D " << dim;
+      s_prev = s;
+    }
+    const double e_end = equal(lmp, "c_th[3]");
+    // round-off of sums of ~N terms of size e/N over 200-400 steps
+    EXPECT_NEAR(e_end, e1, 1e-12 * std::fabs(e1)) << "D " << dim << " dt " << dt;
+    offset[run] = std::fabs(e1 - e0);
+  }
+  RecordProperty("step0_offset_ratio", fmt::format("{:.3f}", offset[0] / offset[1]));
+  EXPECT_NEAR(offset[0] / offset[1], 4.0, 0.4) << "D " << dim;
+}
+
+// ---- 2. heat conduction --------------------------------------------------------------------
+
+TEST_P(Thermal, SinusoidalTemperatureDecaysAtConductionRate)
+{
+  // At rest, T = T0 (1 + 0.01 sin kx) decays at kappa_T k^2 / (d C_v) (rho c_v = d C_v). The
+  // solvent's C_p - C_v = m cs^2 / T0 = 6e-4 C_v (2D; less in 3D): whether the mode is isobaric
+  // or isochoric changes the rate by < 0.1%. Amplitude A = 2 <(T - <T>) sin kx>, rate fitted between
+  // t = 0.1 and 0.6. Resolution: h = 1.5 dr, k h = 0.24 (2D, 40 across) and 0.31 (3D, 30
+  // across, thin slab).
+  const int dim = GetParam();
+  const int n = dim == 2 ? 40 : 30;
+  const double dr = 1.0 / n, h = 1.5 * dr, k = 2.0 * M_PI, cv = 1.0, t0 = 1.0;
+  const double d = std::pow(n, dim), kappa_t = 40.0 * d / 1600.0;
+  const double rate_exact = kappa_t * k * k / (d * cv);
+  const double dt = 0.001;
+  cmds(lattice_box(dim, n, false, 4));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes", t0),
+        fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 heat_capacity {} conductivity "
+                    "{}", h, cv, kappa_t),
+        fmt::format("variable e atom {}*(1.0+0.01*sin({}*x))", cv * t0, k),
+        "sdpd/ve/set all energy v_e", "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+        // the deviation from the mean: the pressure perturbation displaces the particles, and the
+        // mean temperature times sin(kx) of displaced particles would mimic a mode
+        "compute e all property/atom energy", "compute emean all reduce ave c_e",
+        "variable emean equal c_emean", fmt::format("variable ts atom (c_e-v_emean)/{}*sin({}*x)", cv, k),
+        "compute amp all reduce ave v_ts", "variable A equal 2*c_amp",
+        fmt::format("run {}", std::lround(0.1 / dt))});
+  const double a1 = equal(lmp, "v_A");
+  cmd(fmt::format("run {}", std::lround(0.5 / dt)));
+  const double a2 = equal(lmp, "v_A");
+  const double rate = std::log(a1 / a2) / 0.5;
+  RecordProperty("rate_over_exact", fmt::format("{:.4f}", rate / rate_exact));
+  EXPECT_NEAR(rate / rate_exact, 1.0, 0.02) << "D " << dim;
+}
+
+// ---- 3. viscous heating --------------------------------------------------------------------
+
+TEST_P(Thermal, ShearHeatingRate)
+{
+  // Steady Lees-Edwards shear at rate 0.5: the internal energy grows at (eta + eta_p) rate^2 V
+  // (V = 1), eta = 1; Oldroyd-B started at its steady conformation (c_xx = 1 + 2 Wi^2, c_xy = Wi,
+  // Wi = 0.5) with eta_p = G tau = 0.5 (all polymer work is dissipated in steady state). C_v =
+  // 1e4 keeps T within 1e-3 of T0 over the run, so eta_p (proportional to T) stays put.
+  // Accuracy: the lattice a-moment (viscosity) is exact to 0.1% (model.md section 8) and the
+  // velocity gradient of the linear profile is exact; bound 2% (the issue's).
+  const int dim = GetParam();
+  const int n = 10;
+  const double dr = 1.0 / n, h = 1.5 * dr, rate = 0.5, eta = 1.0, tau = 1.0, np = 10.0;
+  const double d = std::pow(n, dim), eta_p = 0.5, t0 = eta_p / (tau * np * d), cv = 1e4;
+  const double dt = 0.1 * h * h / eta;
+  for (bool polymer : {false, true}) {
+    restart_instance();
+    cmds(lattice_box(dim, n, true));
+    const double wi = rate * tau;
+    cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes", t0),
+          fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0 heat_capacity {} {}", h, eta,
+                      cv, polymer ? fmt::format("polymer hookean {} {}", np, tau) : ""),
+          fmt::format("sdpd/ve/set all energy {}", cv * t0),
+          dim == 2 ? fmt::format("sdpd/ve/set all conformation {} 1.0 {}", 1 + 2 * wi * wi, wi)
+                   : fmt::format("sdpd/ve/set all conformation {} 1.0 1.0 {} 0.0 0.0",
+                                 1 + 2 * wi * wi, wi),
+          fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+          "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+          "compute th all sdpd/ve/thermo", "thermo_modify norm no", "run 10"});
+    const double e1 = equal(lmp, "c_th[2]"), t1 = equal(lmp, "time");
+    cmd(fmt::format("run {}", std::lround(0.5 / dt)));
+    const double e2 = equal(lmp, "c_th[2]"), t2 = equal(lmp, "time");
+    const double expected = (eta + (polymer ? eta_p : 0.0)) * rate * rate;
+    const double measured = (e2 - e1) / (t2 - t1);
+    RecordProperty(polymer ? "oldroyd_b_ratio" : "newtonian_ratio",
+                   fmt::format("{:.4f}", measured / expected));
+    EXPECT_NEAR(measured / expected, 1.0, 0.02) << "D " << dim << " polymer " << polymer;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, Thermal, ::testing::Values(2, 3));
