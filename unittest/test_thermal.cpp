@@ -143,3 +143,52 @@ TEST_P(Thermal, ShearHeatingRate)
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, Thermal, ::testing::Values(2, 3));
+
+// ---- 4. temperature fluctuations with noise at rest -----------------------------------------
+
+TEST_P(Thermal, TemperatureFluctuationsAndEquipartition)
+{
+  // With momentum and heat noise, every particle's energy is Gamma(C_v + 1, T) at equilibrium
+  // (exp(S/kB) with S = C_v ln E): <T_i> = T (1 + 1/C_v), Var T_i / <T_i>^2 = 1/(C_v + 1), the
+  // model.md form kB T^2 / C_v to O(1/C_v). C_v = 100: relative fluctuations 0.1. Equipartition
+  // <m v_mu^2> = kB T at the mean temperature T = <E>/(C_v + 1). 2D 20 x 20, h = 1.5 dr; 3D 7^3,
+  // h = dr (the box must exceed twice the cutoff). Thermal diffusivity kappa_T/(d C_v) = nu, so
+  // energies equilibrate on the viscous time; 20 snapshots 100 steps (~ 4 viscous times h^2/nu)
+  // apart after 1000 steps. Standard errors from the snapshot spread; bounds 4 of them plus the
+  // velocity-Verlet time-step bias of 0.5% (test_fluctuations).
+  const int dim = GetParam();
+  const int n = dim == 2 ? 20 : 7;
+  const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, t0 = 1e-5, cv = 100.0, eta = 0.1;
+  const double d = std::pow(n, dim), kappa_t = eta * d * cv;
+  const double dt = std::fmin(0.1 * h * h / eta, 0.1 * h);
+  cmds(lattice_box(dim, n, false));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes noise yes seed 9182", t0),
+        fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0 heat_capacity {} conductivity {}",
+                    h, eta, cv, kappa_t),
+        fmt::format("sdpd/ve/set all energy {}", (cv + 1.0) * t0), "fix integrate all sdpd/ve",
+        fmt::format("timestep {}", dt), "compute e all property/atom energy",
+        "compute emean all reduce ave c_e", "variable emean equal c_emean",
+        "variable dev2 atom (c_e-v_emean)^2", "compute evar all reduce ave v_dev2",
+        "variable mv2 atom mass*(vx*vx+vy*vy+vz*vz)", "compute mv2 all reduce ave v_mv2",
+        "run 1000"});
+  std::vector<double> rel_var, equipartition;
+  for (int s = 0; s < 20; ++s) {
+    cmd("run 100 pre no post no");
+    const double emean = equal(lmp, "c_emean"), evar = equal(lmp, "c_evar");
+    const double t = emean / (cv + 1.0);
+    rel_var.push_back(evar / (emean * emean) * (cv + 1.0));    // 1 at equilibrium
+    equipartition.push_back(equal(lmp, "c_mv2") / (dim * t));
+  }
+  auto mean_error = [](const std::vector<double> &x) {
+    double m = 0.0, s2 = 0.0;
+    for (double v : x) m += v / x.size();
+    for (double v : x) s2 += (v - m) * (v - m);
+    return std::make_pair(m, std::sqrt(s2 / (x.size() - 1) / x.size()));
+  };
+  const auto [var_ratio, var_error] = mean_error(rel_var);
+  const auto [equi, equi_error] = mean_error(equipartition);
+  RecordProperty("var_T_times_Cv_plus_1", fmt::format("{:.4f} +- {:.4f}", var_ratio, var_error));
+  RecordProperty("equipartition", fmt::format("{:.4f} +- {:.4f}", equi, equi_error));
+  EXPECT_NEAR(var_ratio, 1.0, 4.0 * var_error + 0.005) << "D " << dim;
+  EXPECT_NEAR(equi, 1.0, 4.0 * equi_error + 0.005) << "D " << dim;
+}
