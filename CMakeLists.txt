@@ -80,6 +80,14 @@ target_sources(lammps PRIVATE ${SDPD_VE_SOURCES})
 target_include_directories(lammps PRIVATE ${SDPD_VE_SRC})
 target_include_directories(lammps SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
+# pair_coeff ... file NAME looks in potentials/ last (after the name as given and the folders in
+# $LAMMPS_POTENTIALS); a property of this one source, so that the LAMMPS sources keep their
+# compile commands (TARGET_DIRECTORY needs CMake 3.18; older ones rely on $LAMMPS_POTENTIALS)
+set(SDPD_VE_POTENTIALS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/potentials)
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.18)
+  set_source_files_properties(${SDPD_VE_SRC}/pair_sdpd_ve.cpp TARGET_DIRECTORY lammps PROPERTIES
+    COMPILE_DEFINITIONS SDPD_VE_POTENTIALS_DIR="${SDPD_VE_POTENTIALS_DIR}")
+endif()
 
 # Header-only physics, shared by the styles and the unit tests.
 add_library(sdpd_ve_physics INTERFACE)

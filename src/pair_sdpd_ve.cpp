@@ -13,6 +13,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "potential_file_reader.h"
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
@@ -120,6 +121,10 @@ void PairSDPDVE::settings(int narg, char **arg)
 void PairSDPDVE::coeff(int narg, char **arg)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sdpd/ve", error);
+  if (narg > 3 && strcmp(arg[3], "file") == 0) {
+    coeff_from_file(narg, arg);
+    return;
+  }
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -192,9 +197,12 @@ void PairSDPDVE::coeff(int narg, char **arg)
       } else
         error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})",
                    m);
-    } else
+    } else if (key == "file")
+      error->all(FLERR, "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
+                 "appear in a fluid entry)");
+    else
       error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer)", key);
+                 "polymer, file)", key);
   }
   if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
 
@@ -217,6 +225,81 @@ void PairSDPDVE::coeff(int narg, char **arg)
   if ((solvent_one.set || have_polymer) && ndiagonal == 0)
     error->all(FLERR, "Pair_coeff sdpd/ve: eos and polymer are per-type properties; give them "
                "with pair_coeff I I (or a wildcard range that includes I I)");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J h file filename fluid [keyword values ...]
+   the fluid's entry in the file supplies keywords as on the pair_coeff line; inline keywords
+   after the fluid name come later and therefore override them
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::coeff_from_file(int narg, char **arg)
+{
+  if (narg < 6)
+    error->all(FLERR, "Pair_coeff sdpd/ve: keyword file needs a file name and a fluid name");
+  std::vector<std::string> words(arg, arg + 3);
+  for (const auto &w : read_fluid(arg[4], arg[5])) words.push_back(w);
+  words.insert(words.end(), arg + 6, arg + narg);
+  std::vector<char *> args;
+  for (auto &w : words) args.push_back(&w[0]);
+  coeff(args.size(), args.data());
+}
+
+/* ----------------------------------------------------------------------
+   the keywords and values of one fluid: a line "name keyword values ..." of a file in LAMMPS'
+   potential-file format (UNITS metadata checked against the units command)
+------------------------------------------------------------------------- */
+
+std::vector<std::string> PairSDPDVE::read_fluid(const std::string &file, const std::string &name)
+{
+  // on rank 0: the entry's words if the fluid is found once, else the names the file defines
+  std::string text;
+  int found = 0;
+  if (comm->me == 0) {
+    std::string entry, names;
+    PotentialFileReader reader(lmp, fluid_file_path(file), "pair sdpd/ve", " fluid");
+    while (char *line = reader.next_line()) {
+      ValueTokenizer words(line);
+      const std::string fluid = words.next_string();
+      names += " " + fluid;
+      if (fluid != name) continue;
+      found++;
+      while (words.has_next()) entry += words.next_string() + " ";
+    }
+    text = (found == 1) ? entry : names;
+  }
+  MPI_Bcast(&found, 1, MPI_INT, 0, world);
+  int length = text.size();
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  text.resize(length);
+  MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
+  if (found == 0)
+    error->all(FLERR, "Pair_coeff sdpd/ve: no fluid {} in file {} (it defines:{})", name, file,
+               text);
+  if (found > 1)
+    error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} is defined {} times in file {}", name, found,
+               file);
+  const std::vector<std::string> words = Tokenizer(text).as_vector();
+  for (const auto &w : words)
+    if (w == "file")
+      error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} in file {} may not use keyword file", name,
+                 file);
+  return words;
+}
+
+/* ----------------------------------------------------------------------
+   where a fluid file is looked for: as LAMMPS looks for potential files (the name as given,
+   then the folders in $LAMMPS_POTENTIALS), last in this package's potentials/ folder
+------------------------------------------------------------------------- */
+
+std::string PairSDPDVE::fluid_file_path(const std::string &file)
+{
+  if (!utils::get_potential_file_path(file).empty()) return file;
+#ifdef SDPD_VE_POTENTIALS_DIR
+  const std::string packaged = platform::path_join(SDPD_VE_POTENTIALS_DIR, file);
+  if (platform::file_is_readable(packaged)) return packaged;
+#endif
+  return file;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -16,6 +16,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_polymer.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -78,6 +79,9 @@ class PairSDPDVE : public Pair {
   class AtomVecSDPDVE *avec;
 
   void allocate();
+  void coeff_from_file(int, char **);
+  std::vector<std::string> read_fluid(const std::string &file, const std::string &name);
+  static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void compute_stress_over_density();
   void set_friction_coefficients(int, int);

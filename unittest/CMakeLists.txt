@@ -44,6 +44,7 @@ sdpd_ve_add_test(test_eigenpairs SOURCES test_eigenpairs.cpp LABELS unit)
 sdpd_ve_add_test(test_kernel SOURCES test_kernel.cpp LABELS unit)
 sdpd_ve_add_test(test_conformation SOURCES test_conformation.cpp LABELS unit)
 sdpd_ve_add_test(test_atom_style LAMMPS SOURCES test_atom_style.cpp LABELS unit)
+sdpd_ve_add_test(test_fluid_file LAMMPS SOURCES test_fluid_file.cpp LABELS unit)
 sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
 
 # the executable lists the new styles
