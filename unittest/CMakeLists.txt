@@ -54,3 +54,5 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
+sdpd_ve_add_test(test_compute_conformation LAMMPS SOURCES test_compute_conformation.cpp
+                 LABELS mpi NPROCS 1 2)

@@ -1,0 +1,99 @@
+/* ----------------------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#include "compute_sdpd_ve_conformation.h"
+
+#include "atom.h"
+#include "atom_vec_sdpd_ve.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "pair_sdpd_ve.h"
+#include "update.h"
+
+#include "sdpd_ve_eigenpairs.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+// vector layout: tensor components in LAMMPS' order xx yy zz xy xz yz
+constexpr int NCOMP = 6;
+constexpr int TENSOR_ROW[NCOMP] = {0, 1, 2, 0, 0, 1};
+constexpr int TENSOR_COL[NCOMP] = {0, 1, 2, 1, 2, 2};
+constexpr int FIRST_C = 0, NORMAL_DIFFERENCE = NCOMP, FIRST_STRESS = NCOMP + 1;
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSDPDVEConformation::ComputeSDPDVEConformation(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), avec(nullptr), pair(nullptr)
+{
+  if (narg != 3)
+    error->all(FLERR, "Compute sdpd/ve/conformation takes no arguments after the style (got {})",
+               narg - 3);
+  static_assert(FIRST_STRESS + NCOMP == NVALUES, "vector layout");
+  vector_flag = 1;
+  size_vector = NVALUES;
+  extvector = 0;    // averages
+  vector = new double[NVALUES];
+}
+
+ComputeSDPDVEConformation::~ComputeSDPDVEConformation()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSDPDVEConformation::init()
+{
+  avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
+  if (!avec) error->all(FLERR, "Compute sdpd/ve/conformation requires atom style sdpd/ve");
+  // N_p, the Peterlin factor and kB T of the polymer stress belong to the pair style
+  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("sdpd/ve", 1));
+  if (!pair)
+    error->all(FLERR, "Compute sdpd/ve/conformation requires pair style sdpd/ve (it holds N_p, "
+               "the polymer model and kB T of the polymer stress)");
+}
+
+/* ----------------------------------------------------------------------
+   the density d is the one of the latest force evaluation (pair sdpd/ve stage 1)
+------------------------------------------------------------------------- */
+
+void ComputeSDPDVEConformation::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  const int dimension = domain->dimension;
+  const double kT = pair->temperature();
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+
+  double sums[NVALUES + 1] = {0.0};    // the values, then the atom count
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const SDPDVE::Mat3 c = SDPDVE::tensor_from_eigenpairs(avec->lambda[i], avec->evec[i]);
+    for (int k = 0; k < NCOMP; k++) sums[FIRST_C + k] += c(TENSOR_ROW[k], TENSOR_COL[k]);
+    sums[NORMAL_DIFFERENCE] += c(0, 0) - c(1, 1);
+    sums[NVALUES] += 1.0;
+
+    // model.md section 3: tau_p = n kB T (f c - 1), n = N_p d; in 2D the out-of-plane pair
+    // carries no stress (as in the pair style)
+    const SDPDVE::PolymerParams &pp = pair->polymer(type[i]);
+    if (!pp.active()) continue;
+    const double f = pp.peterlin(c.topLeftCorner(dimension, dimension).trace(), dimension);
+    const double modulus = pp.n_polymers * avec->density[i] * kT;
+    for (int k = 0; k < NCOMP; k++) {
+      const int row = TENSOR_ROW[k], col = TENSOR_COL[k];
+      if (row >= dimension || col >= dimension) continue;
+      const double identity = (row == col) ? 1.0 : 0.0;
+      sums[FIRST_STRESS + k] += modulus * (f * c(row, col) - identity);
+    }
+  }
+
+  double total[NVALUES + 1];
+  MPI_Allreduce(sums, total, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);
+  const double count = total[NVALUES];
+  for (int k = 0; k < NVALUES; k++) vector[k] = (count > 0.0) ? total[k] / count : 0.0;
+}

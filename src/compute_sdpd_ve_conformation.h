@@ -1,0 +1,38 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(sdpd/ve/conformation,ComputeSDPDVEConformation);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_SDPD_VE_CONFORMATION_H
+#define LMP_COMPUTE_SDPD_VE_CONFORMATION_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+// Group averages of the conformation tensor c, of c_xx - c_yy and of the polymer stress
+// tau_p = n kB T (f c - 1), n = N_p d (model.md section 3), as one global vector:
+//   1-6 c_xx c_yy c_zz c_xy c_xz c_yz, 7 c_xx - c_yy, 8-13 tau_p in the same component order.
+class ComputeSDPDVEConformation : public Compute {
+ public:
+  enum { NVALUES = 13 };
+
+  ComputeSDPDVEConformation(class LAMMPS *, int, char **);
+  ~ComputeSDPDVEConformation() override;
+  void init() override;
+  void compute_vector() override;
+
+ private:
+  class AtomVecSDPDVE *avec;
+  class PairSDPDVE *pair;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
