@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Cost per atom-step of pair sdpd/ve against LAMMPS' own styles on one particle set.
+
+Runs in.bench (same simple cubic lattice, cutoff 3 dr, neighbour list and skin for every style)
+for each style on each MPI rank count, reads LAMMPS' log (Loop time, the Pair row of the timing
+breakdown, Ave neighs/atom) and prints a table with the ratios to lj/cut. See README.md here.
+
+  tools/benchmark/benchmark.py [--lmp build/lmp] [--n 30] [--steps 50] [--np 1 2] [--repeat 1]
+                               [--styles ...] [--noise]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+
+# style key of in.bench -> what the table calls it; None: not implemented yet
+STYLES = {
+    "lj_cut": "lj/cut + nve",
+    "sdpd_ve": "sdpd/ve Oldroyd-B, no noise",
+    "sdpd_ve_newtonian": "sdpd/ve Newtonian, no noise",
+    "sdpd_taitwater": "sdpd/taitwater/isothermal + sph",
+    "sdpd_ve_noise": None,    # issue 4: pair sdpd/ve with thermal noise; add its branch to in.bench
+}
+DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_taitwater"]
+REFERENCE = "lj_cut"
+
+
+def parse_log(path):
+    """Loop time, ranks, steps, atoms, Pair and Modify time (avg over ranks), neighbours."""
+    text = open(path).read()
+    loop = re.search(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    if not loop:
+        raise RuntimeError(f"no 'Loop time' line in {path}")
+
+    def section(name):
+        m = re.search(rf"^{name}\s*\|\s*\S+\s*\|\s*(\S+)\s*\|", text, re.M)
+        return float(m.group(1)) if m else 0.0
+
+    cpu = re.search(r"(\S+)% CPU use", text)
+    neigh = re.search(r"Ave neighs/atom = (\S+)", text)
+    builds = re.search(r"Neighbor list builds = (\d+)", text)
+    return {
+        "loop": float(loop.group(1)), "ranks": int(loop.group(2)), "steps": int(loop.group(3)),
+        "atoms": int(loop.group(4)), "pair": section("Pair"), "modify": section("Modify"),
+        "neighbours": float(neigh.group(1)) if neigh else float("nan"),
+        "builds": int(builds.group(1)) if builds else -1,
+        "cpu": float(cpu.group(1)) if cpu else float("nan"),
+    }
+
+
+def mpirun_prefix(nprocs):
+    cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"]
+    if os.geteuid() == 0:
+        cmd.append("--allow-run-as-root")
+    return cmd
+
+
+def run(lmp, style, nprocs, args, logdir, trial):
+    log = os.path.join(logdir, f"log.{style}.np{nprocs}.{trial}")
+    cmd = mpirun_prefix(nprocs) + [lmp, "-in", os.path.join(HERE, "in.bench"), "-var", "style",
+                                   style, "-var", "n", str(args.n), "-var", "steps",
+                                   str(args.steps), "-log", log, "-screen", "none", "-nocite"]
+    result = subprocess.run(cmd, cwd=logdir, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({result.returncode}):\n"
+                           f"{result.stdout[-2000:]}{result.stderr[-2000:]}")
+    return parse_log(log)
+
+
+def per_atom_step_us(seconds, r):
+    """core time (ranks x wall) per atom and step, in microseconds"""
+    return 1e6 * seconds * r["ranks"] / (r["steps"] * r["atoms"])
+
+
+def main():
+    default_lmp = os.path.join(os.environ.get("SDPD_VE_BUILD", os.path.join(TOP, "build")), "lmp")
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--lmp", default=default_lmp, help="LAMMPS executable (default %(default)s)")
+    p.add_argument("--n", type=int, default=30, help="lattice points across (n^3 atoms)")
+    p.add_argument("--steps", type=int, default=50)
+    p.add_argument("--np", type=int, nargs="+", default=[1, 2], help="MPI rank counts")
+    p.add_argument("--repeat", type=int, default=1,
+                   help="runs per entry; the fastest is reported (shared machines are noisy)")
+    p.add_argument("--styles", nargs="+", default=DEFAULT_STYLES, choices=list(STYLES))
+    p.add_argument("--noise", action="store_true", help="add the sdpd/ve run with thermal noise")
+    p.add_argument("--logdir", default=None, help="where the LAMMPS logs go (default: "
+                   "benchmark/ beside the executable)")
+    args = p.parse_args()
+
+    styles = list(args.styles) + (["sdpd_ve_noise"] if args.noise else [])
+    if REFERENCE not in styles:
+        styles.insert(0, REFERENCE)
+    logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
+    os.makedirs(logdir, exist_ok=True)
+
+    results = {}
+    for nprocs in args.np:
+        for style in styles:
+            if STYLES[style] is None:
+                continue
+            runs = [run(args.lmp, style, nprocs, args, logdir, t) for t in range(args.repeat)]
+            results[style, nprocs] = min(runs, key=lambda r: r["loop"])
+            r = results[style, nprocs]
+            print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s", file=sys.stderr, flush=True)
+
+    print(f"\n{args.n}^3 = {args.n ** 3} atoms, {args.steps} steps, cutoff 3 dr, "
+          f"times per atom-step in core-microseconds (ranks x wall), best of {args.repeat}")
+    header = ("| style | ranks | neighbours/atom (half list) | loop us/atom-step | pair "
+              "us/atom-step | modify us/atom-step | loop / lj/cut | pair / lj/cut | CPU use |")
+    print(header)
+    print("|" + "---|" * (header.count("|") - 1))
+    for nprocs in args.np:
+        ref = results[REFERENCE, nprocs]
+        for style in styles:
+            if STYLES[style] is None:
+                print(f"| {style} | {nprocs} | | not implemented yet (issue 4) | | | | | |")
+                continue
+            r = results[style, nprocs]
+            loop, pair = per_atom_step_us(r["loop"], r), per_atom_step_us(r["pair"], r)
+            modify = per_atom_step_us(r["modify"], r)
+            print(f"| {STYLES[style]} | {nprocs} | {r['neighbours']:.1f} | {loop:.3f} | "
+                  f"{pair:.3f} | {modify:.3f} | {r['loop'] / ref['loop']:.2f} | "
+                  f"{r['pair'] / ref['pair']:.2f} | {r['cpu']:.0f}% |")
+        neighbours = {results[s, nprocs]["neighbours"] for s in styles if STYLES[s] is not None}
+        if len(neighbours) != 1:
+            print(f"WARNING: neighbour counts differ between styles on {nprocs} ranks: "
+                  f"{sorted(neighbours)}", file=sys.stderr, flush=True)
+
+
+if __name__ == "__main__":
+    main()
