@@ -387,16 +387,19 @@ void PairSDPDVE::compute_density()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    double di = kernel[itype][itype].value(0.0);
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double *cutsq_i = cutsq[itype];
+    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
+    double di = kernel_i[itype].value(0.0);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double w = kernel[itype][jtype].value(std::sqrt(rsq));
+      if (rsq >= cutsq_i[jtype]) continue;
+      const double w = kernel_i[jtype].value(std::sqrt(rsq));
       di += w;
       if (newton_pair || j < nlocal) density[j] += w;
     }
@@ -497,22 +500,33 @@ void PairSDPDVE::compute(int eflag, int vflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double *si = stress_d2[i];
     const double di = density[i];
+    const double *cutsq_i = cutsq[itype];
+    const double *coef_a_i = coef_a[itype], *coef_b_i = coef_b[itype];
+    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fix_ = 0.0, fiy = 0.0, fiz = 0.0;
-    double *ki = kappa[i];
+    double ki[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // added to kappa[i] below
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
+      if (rsq >= cutsq_i[jtype] || rsq == 0.0) continue;
 
+      // one division per pair: t = 1/(r d_i d_j) gives 1/r = t d_i d_j, F_ij = -W'(r)/r and
+      // F_ij/(d_i d_j) = -W'(r) t
       const double r = std::sqrt(rsq);
-      const double fr = kernel[itype][jtype].gradient_factor(r);    // F_ij = -W'/r
+      const double didj = di * density[j];
+      const double t = 1.0 / (r * didj);
+      const double inv_r = t * didj;
+      const double minus_dw = kernel_i[jtype].minus_derivative(r);
+      const double fr = minus_dw * inv_r;    // F_ij
       // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
       const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
       const double *sj = stress_d2[j];
@@ -525,10 +539,10 @@ void PairSDPDVE::compute(int eflag, int vflag)
       double fz = sxz * wx + syz * wy + szz * wz;
 
       // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]
-      const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-      const double fric = fr / (di * density[j]);
-      const double a = coef_a[itype][jtype];
-      const double bproj = coef_b[itype][jtype] * (dx * vx + dy * vy + dz * vz) / rsq;
+      const double vx = vxi - v[j][0], vy = vyi - v[j][1], vz = vzi - v[j][2];
+      const double fric = minus_dw * t;
+      const double a = coef_a_i[jtype];
+      const double bproj = coef_b_i[jtype] * (dx * vx + dy * vy + dz * vz) * inv_r * inv_r;
       fx -= fric * (a * vx + bproj * dx);
       fy -= fric * (a * vy + bproj * dy);
       fz -= fric * (a * vz + bproj * dz);
@@ -553,6 +567,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
     f[i][0] += fix_;
     f[i][1] += fiy;
     f[i][2] += fiz;
+    for (int k = 0; k < 9; k++) kappa[i][k] += ki[k];
   }
 
   comm_stage = STAGE_KAPPA;

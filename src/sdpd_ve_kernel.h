@@ -65,19 +65,34 @@ class Kernel {
   {
     const double s = r * inv_h_;
     if (type_ == KernelType::QUINTIC) {
-      // -W'(r) = (5 w0/h) [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]; the bracket vanishes at s = 0 with
-      // slope 24, so F(0) = 120 w0 / h^2; below s = 1e-8 that limit replaces 0/0.
+      // the bracket of -W' (minus_derivative) vanishes at s = 0 with slope 24, so
+      // F(0) = 120 w0 / h^2; below s = 1e-8 that limit replaces 0/0.
       if (s >= 3.0) return 0.0;
       if (s < 1.0e-8) return 120.0 * w0_ * inv_h_ * inv_h_;
-      double d = pow4(3.0 - s);
-      if (s < 2.0) d -= 6.0 * pow4(2.0 - s);
-      if (s < 1.0) d += 15.0 * pow4(1.0 - s);
-      return 5.0 * w0_ * inv_h_ * d / r;
+      return minus_derivative(r) / r;
     }
     // Wendland C2: -W'(r) = w0 (5/h) s (1 - s/2)^3, so F = 5 w0 (1 - s/2)^3 / h^2
     if (s >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * s;
     return 5.0 * w0_ * inv_h_ * inv_h_ * t * t * t;
+  }
+
+  // -W'(r) >= 0, zero beyond the support: F(r) r without the division, for callers that
+  // already hold 1/r (the pair loop)
+  double minus_derivative(double r) const
+  {
+    const double s = r * inv_h_;
+    if (type_ == KernelType::QUINTIC) {
+      // -W'(r) = (5 w0/h) [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]
+      if (s >= 3.0) return 0.0;
+      double d = pow4(3.0 - s);
+      if (s < 2.0) d -= 6.0 * pow4(2.0 - s);
+      if (s < 1.0) d += 15.0 * pow4(1.0 - s);
+      return 5.0 * w0_ * inv_h_ * d;
+    }
+    if (s >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * s;
+    return 5.0 * w0_ * inv_h_ * s * t * t * t;
   }
 
  private:

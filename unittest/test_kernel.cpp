@@ -57,6 +57,7 @@ TEST_P(KernelTest, GradientFactorIsMinusDerivativeOverR)
     const double eps = 1e-6 * h;
     const double dwdr = (k.value(r + eps) - k.value(r - eps)) / (2 * eps);    // O(eps^2)
     EXPECT_NEAR(k.gradient_factor(r), -dwdr / r, 1e-6 * std::fabs(dwdr / r) + 1e-9) << s;
+    EXPECT_NEAR(k.minus_derivative(r), -dwdr, 1e-6 * std::fabs(dwdr) + 1e-9) << s;
   }
   // the r -> 0 limit is continuous: F(r) = F(0) (1 - O(s)), s = r/h = 1e-4
   EXPECT_NEAR(k.gradient_factor(0.0), k.gradient_factor(1e-4 * h), 1e-3 * k.gradient_factor(0.0));
