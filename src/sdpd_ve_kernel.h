@@ -48,16 +48,10 @@ class Kernel {
   double value(double r) const
   {
     const double s = r * inv_h_;
-    if (type_ == KernelType::QUINTIC) {
-      double w = 0.0;
-      if (s < 3.0) w += pow5(3.0 - s);
-      if (s < 2.0) w -= 6.0 * pow5(2.0 - s);
-      if (s < 1.0) w += 15.0 * pow5(1.0 - s);
-      return w0_ * w;
-    }
-    if (s >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * s;
-    return w0_ * t * t * t * t * (1.0 + 2.0 * s);
+    if (type_ == KernelType::QUINTIC)
+      return w0_ * (pow5(ramp(3.0 - s)) - 6.0 * pow5(ramp(2.0 - s)) + 15.0 * pow5(ramp(1.0 - s)));
+    const double t = ramp(1.0 - 0.5 * s);
+    return w0_ * pow4(t) * (1.0 + 2.0 * s);
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
@@ -84,18 +78,18 @@ class Kernel {
     const double s = r * inv_h_;
     if (type_ == KernelType::QUINTIC) {
       // -W'(r) = (5 w0/h) [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]
-      if (s >= 3.0) return 0.0;
-      double d = pow4(3.0 - s);
-      if (s < 2.0) d -= 6.0 * pow4(2.0 - s);
-      if (s < 1.0) d += 15.0 * pow4(1.0 - s);
+      const double d =
+          pow4(ramp(3.0 - s)) - 6.0 * pow4(ramp(2.0 - s)) + 15.0 * pow4(ramp(1.0 - s));
       return 5.0 * w0_ * inv_h_ * d;
     }
-    if (s >= 2.0) return 0.0;
-    const double t = 1.0 - 0.5 * s;
+    const double t = ramp(1.0 - 0.5 * s);
     return 5.0 * w0_ * inv_h_ * s * t * t * t;
   }
 
  private:
+  // max(x, 0) without a branch (exact: x + |x| is 2x or 0): the distances of a neighbour list
+  // would mispredict the pieces of the quintic spline; a piece beyond its support adds exactly 0
+  static double ramp(double x) { return 0.5 * (x + std::fabs(x)); }
   static double pow4(double x) { return (x * x) * (x * x); }
   static double pow5(double x) { return pow4(x) * x; }
 

@@ -97,15 +97,19 @@ def main():
     logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
     os.makedirs(logdir, exist_ok=True)
 
+    # trials outermost, so that on a shared machine every style sees the same spells of load
     results = {}
-    for nprocs in args.np:
-        for style in styles:
-            if STYLES[style] is None:
-                continue
-            runs = [run(args.lmp, style, nprocs, args, logdir, t) for t in range(args.repeat)]
-            results[style, nprocs] = min(runs, key=lambda r: r["loop"])
-            r = results[style, nprocs]
-            print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s", file=sys.stderr, flush=True)
+    for trial in range(args.repeat):
+        for nprocs in args.np:
+            for style in styles:
+                if STYLES[style] is None:
+                    continue
+                r = run(args.lmp, style, nprocs, args, logdir, trial)
+                print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s, CPU use "
+                      f"{r['cpu']:.0f}%", file=sys.stderr, flush=True)
+                best = results.get((style, nprocs))
+                if best is None or r["loop"] < best["loop"]:
+                    results[style, nprocs] = r
 
     print(f"\n{args.n}^3 = {args.n ** 3} atoms, {args.steps} steps, cutoff 3 dr, "
           f"times per atom-step in core-microseconds (ranks x wall), best of {args.repeat}")
