@@ -6,7 +6,7 @@ for each style on each MPI rank count, reads LAMMPS' log (Loop time, the Pair ro
 breakdown, Ave neighs/atom) and prints a table with the ratios to lj/cut. See README.md here.
 
   tools/benchmark/benchmark.py [--lmp build/lmp] [--n 30] [--steps 50] [--np 1 2] [--repeat 1]
-                               [--styles ...] [--noise]
+                               [--styles ...]
 """
 import argparse
 import os
@@ -17,15 +17,15 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
 
-# style key of in.bench -> what the table calls it; None: not implemented yet
+# style key of in.bench -> what the table calls it
 STYLES = {
     "lj_cut": "lj/cut + nve",
     "sdpd_ve": "sdpd/ve Oldroyd-B, no noise",
     "sdpd_ve_newtonian": "sdpd/ve Newtonian, no noise",
     "sdpd_taitwater": "sdpd/taitwater/isothermal + sph",
-    "sdpd_ve_noise": None,    # issue 4: pair sdpd/ve with thermal noise; add its branch to in.bench
+    "sdpd_ve_noise": "sdpd/ve Oldroyd-B with noise",
 }
-DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_taitwater"]
+DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_ve_noise", "sdpd_taitwater"]
 REFERENCE = "lj_cut"
 
 
@@ -86,12 +86,11 @@ def main():
     p.add_argument("--repeat", type=int, default=1,
                    help="runs per entry; the fastest is reported (shared machines are noisy)")
     p.add_argument("--styles", nargs="+", default=DEFAULT_STYLES, choices=list(STYLES))
-    p.add_argument("--noise", action="store_true", help="add the sdpd/ve run with thermal noise")
     p.add_argument("--logdir", default=None, help="where the LAMMPS logs go (default: "
                    "benchmark/ beside the executable)")
     args = p.parse_args()
 
-    styles = list(args.styles) + (["sdpd_ve_noise"] if args.noise else [])
+    styles = list(args.styles)
     if REFERENCE not in styles:
         styles.insert(0, REFERENCE)
     logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
@@ -102,8 +101,6 @@ def main():
     for trial in range(args.repeat):
         for nprocs in args.np:
             for style in styles:
-                if STYLES[style] is None:
-                    continue
                 r = run(args.lmp, style, nprocs, args, logdir, trial)
                 print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s, CPU use "
                       f"{r['cpu']:.0f}%", file=sys.stderr, flush=True)
@@ -120,16 +117,13 @@ def main():
     for nprocs in args.np:
         ref = results[REFERENCE, nprocs]
         for style in styles:
-            if STYLES[style] is None:
-                print(f"| {style} | {nprocs} | | not implemented yet (issue 4) | | | | | |")
-                continue
             r = results[style, nprocs]
             loop, pair = per_atom_step_us(r["loop"], r), per_atom_step_us(r["pair"], r)
             modify = per_atom_step_us(r["modify"], r)
             print(f"| {STYLES[style]} | {nprocs} | {r['neighbours']:.1f} | {loop:.3f} | "
                   f"{pair:.3f} | {modify:.3f} | {r['loop'] / ref['loop']:.2f} | "
                   f"{r['pair'] / ref['pair']:.2f} | {r['cpu']:.0f}% |")
-        neighbours = {results[s, nprocs]["neighbours"] for s in styles if STYLES[s] is not None}
+        neighbours = {results[s, nprocs]["neighbours"] for s in styles}
         if len(neighbours) != 1:
             print(f"WARNING: neighbour counts differ between styles on {nprocs} ranks: "
                   f"{sorted(neighbours)}", file=sys.stderr, flush=True)
