@@ -13,6 +13,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "potential_file_reader.h"
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
@@ -148,6 +149,10 @@ void PairSDPDVE::settings(int narg, char **arg)
 void PairSDPDVE::coeff(int narg, char **arg)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sdpd/ve", error);
+  if (narg > 3 && strcmp(arg[3], "file") == 0) {
+    coeff_from_file(narg, arg);
+    return;
+  }
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -231,9 +236,12 @@ void PairSDPDVE::coeff(int narg, char **arg)
       } else
         error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})",
                    m);
-    } else
+    } else if (key == "file")
+      error->all(FLERR, "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
+                 "appear in a fluid entry)");
+    else
       error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer, heat_capacity, conductivity)", key);
+                 "polymer, heat_capacity, conductivity, file)", key);
   }
   if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
 
@@ -258,6 +266,81 @@ void PairSDPDVE::coeff(int narg, char **arg)
   if ((solvent_one.set || have_polymer || heat_capacity_one > 0.0) && ndiagonal == 0)
     error->all(FLERR, "Pair_coeff sdpd/ve: eos, polymer and heat_capacity are per-type properties; give them "
                "with pair_coeff I I (or a wildcard range that includes I I)");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J h file filename fluid [keyword values ...]
+   the fluid's entry in the file supplies keywords as on the pair_coeff line; inline keywords
+   after the fluid name come later and therefore override them
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::coeff_from_file(int narg, char **arg)
+{
+  if (narg < 6)
+    error->all(FLERR, "Pair_coeff sdpd/ve: keyword file needs a file name and a fluid name");
+  std::vector<std::string> words(arg, arg + 3);
+  for (const auto &w : read_fluid(arg[4], arg[5])) words.push_back(w);
+  words.insert(words.end(), arg + 6, arg + narg);
+  std::vector<char *> args;
+  for (auto &w : words) args.push_back(&w[0]);
+  coeff(args.size(), args.data());
+}
+
+/* ----------------------------------------------------------------------
+   the keywords and values of one fluid: a line "name keyword values ..." of a file in LAMMPS'
+   potential-file format (UNITS metadata checked against the units command)
+------------------------------------------------------------------------- */
+
+std::vector<std::string> PairSDPDVE::read_fluid(const std::string &file, const std::string &name)
+{
+  // on rank 0: the entry's words if the fluid is found once, else the names the file defines
+  std::string text;
+  int found = 0;
+  if (comm->me == 0) {
+    std::string entry, names;
+    PotentialFileReader reader(lmp, fluid_file_path(file), "pair sdpd/ve", " fluid");
+    while (char *line = reader.next_line()) {
+      ValueTokenizer words(line);
+      const std::string fluid = words.next_string();
+      names += " " + fluid;
+      if (fluid != name) continue;
+      found++;
+      while (words.has_next()) entry += words.next_string() + " ";
+    }
+    text = (found == 1) ? entry : names;
+  }
+  MPI_Bcast(&found, 1, MPI_INT, 0, world);
+  int length = text.size();
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  text.resize(length);
+  MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
+  if (found == 0)
+    error->all(FLERR, "Pair_coeff sdpd/ve: no fluid {} in file {} (it defines:{})", name, file,
+               text);
+  if (found > 1)
+    error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} is defined {} times in file {}", name, found,
+               file);
+  const std::vector<std::string> words = Tokenizer(text).as_vector();
+  for (const auto &w : words)
+    if (w == "file")
+      error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} in file {} may not use keyword file", name,
+                 file);
+  return words;
+}
+
+/* ----------------------------------------------------------------------
+   where a fluid file is looked for: as LAMMPS looks for potential files (the name as given,
+   then the folders in $LAMMPS_POTENTIALS), last in this package's potentials/ folder
+------------------------------------------------------------------------- */
+
+std::string PairSDPDVE::fluid_file_path(const std::string &file)
+{
+  if (!utils::get_potential_file_path(file).empty()) return file;
+#ifdef SDPD_VE_POTENTIALS_DIR
+  const std::string packaged = platform::path_join(SDPD_VE_POTENTIALS_DIR, file);
+  if (platform::file_is_readable(packaged)) return packaged;
+#endif
+  return file;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -384,16 +467,19 @@ void PairSDPDVE::compute_density()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    double di = kernel[itype][itype].value(0.0);
+    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
+    const double *cutsq_i = cutsq[itype];
+    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
+    double di = kernel_i[itype].value(0.0);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xtmp - x[j][0], dy = ytmp - x[j][1], dz = ztmp - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype]) continue;
-      const double w = kernel[itype][jtype].value(std::sqrt(rsq));
+      if (rsq >= cutsq_i[jtype]) continue;
+      const double w = kernel_i[jtype].value(std::sqrt(rsq));
       di += w;
       if (newton_pair || j < nlocal) density[j] += w;
     }
@@ -521,22 +607,33 @@ void PairSDPDVE::compute(int eflag, int vflag)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double *si = stress_d2[i];
     const double di = density[i];
+    const double *cutsq_i = cutsq[itype];
+    const SDPDVE::Friction *friction_i = friction[itype].data();
+    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fix_ = 0.0, fiy = 0.0, fiz = 0.0;
-    double *ki = kappa[i];
+    double ki[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // added to kappa[i] below
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xtmp - x[j][0], dy = ytmp - x[j][1], dz = ztmp - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
       const int jtype = type[j];
-      if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
+      if (rsq >= cutsq_i[jtype] || rsq == 0.0) continue;
 
+      // one division per pair: t = 1/(r d_i d_j) gives 1/r = t d_i d_j, F_ij = -W'(r)/r and
+      // F_ij/(d_i d_j) = -W'(r) t
       const double r = std::sqrt(rsq);
-      const double fr = kernel[itype][jtype].gradient_factor(r);    // F_ij = -W'/r
+      const double didj = di * density[j];
+      const double t = 1.0 / (r * didj);
+      const double inv_r = t * didj;
+      const double minus_dw = kernel_i[jtype].minus_derivative(r);
+      const double fr = minus_dw * inv_r;    // F_ij
       // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
       const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
       const double *sj = stress_d2[j];
@@ -550,9 +647,9 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
       // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
       // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h), exactly 1 otherwise
-      const double vx = v[i][0] - v[j][0], vy = v[i][1] - v[j][1], vz = v[i][2] - v[j][2];
-      const double fric = fr / (di * density[j]);
-      const SDPDVE::Friction &fc = friction[itype][jtype];
+      const double vx = vxi - v[j][0], vy = vyi - v[j][1], vz = vzi - v[j][2];
+      const double fric = minus_dw * t;    // F_ij/(d_i d_j)
+      const SDPDVE::Friction &fc = friction_i[jtype];
       double ti = kT, tj = kT, tij = kT, factor = 1.0;
       if (thermal_flag) {
         ti = temperature_[i];
@@ -564,7 +661,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       }
       const double wfric = factor * fric;
       const double vdotr = dx * vx + dy * vy + dz * vz;
-      const double bproj = fc.b * vdotr / rsq;
+      const double bproj = fc.b * vdotr * inv_r * inv_r;
       fx -= wfric * (fc.a * vx + bproj * dx);
       fy -= wfric * (fc.a * vy + bproj * dy);
       fz -= wfric * (fc.a * vz + bproj * dz);
@@ -586,7 +683,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
         }
         const double scale = std::sqrt(tij * fric * inv_dt);    // sqrt(kT F/(di dj)) / sqrt(dt)
         const SDPDVE::Friction &amp = noise_amp[itype][jtype];
-        const double e[3] = {dx / r, dy / r, dz / r};
+        const double e[3] = {dx * inv_r, dy * inv_r, dz * inv_r};
         SDPDVE::pair_noise_impulse(dimension, scale * amp.a, scale * amp.b, e, xi, impulse);
         fx += impulse[0];
         fy += impulse[1];
@@ -597,7 +694,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       // equally, heat conduction i -> j; the irreversible part over T is the entropy production
       if (thermal_flag) {
         const double heating =
-            0.5 * wfric * (fc.a * (vx * vx + vy * vy + vz * vz) + fc.b * vdotr * vdotr / rsq);
+            0.5 * wfric * (fc.a * (vx * vx + vy * vy + vz * vz) + fc.b * vdotr * vdotr * inv_r * inv_r);
         const double kw = 2.0 * conductivity[itype][jtype] * fric;
         const double conduction = kw * (ti - tj);
         double de_i = heating - conduction, de_j = heating + conduction;
@@ -640,6 +737,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
     f[i][0] += fix_;
     f[i][1] += fiy;
     f[i][2] += fiz;
+    for (int k = 0; k < 9; k++) kappa[i][k] += ki[k];
   }
 
   comm_stage = STAGE_KAPPA;

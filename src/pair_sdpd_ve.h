@@ -18,6 +18,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #include "sdpd_ve_polymer.h"
 #include "sdpd_ve_thermal.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -99,6 +100,9 @@ class PairSDPDVE : public Pair {
   class AtomVecSDPDVE *avec;
 
   void allocate();
+  void coeff_from_file(int, char **);
+  std::vector<std::string> read_fluid(const std::string &file, const std::string &name);
+  static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void compute_stress_over_density();
   void check_noise_images();

@@ -48,6 +48,7 @@ sdpd_ve_add_test(test_conformation SOURCES test_conformation.cpp LABELS unit)
 sdpd_ve_add_test(test_noise SOURCES test_noise.cpp LABELS unit)
 sdpd_ve_add_test(test_atom_style LAMMPS SOURCES test_atom_style.cpp LABELS unit)
 sdpd_ve_add_test(test_input_errors LAMMPS SOURCES test_input_errors.cpp LABELS unit)
+sdpd_ve_add_test(test_fluid_file LAMMPS SOURCES test_fluid_file.cpp LABELS unit)
 sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
 
 # the executable lists the new styles
@@ -57,6 +58,8 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
+sdpd_ve_add_test(test_compute_conformation LAMMPS SOURCES test_compute_conformation.cpp
+                 LABELS mpi NPROCS 1 2)
 sdpd_ve_add_test(test_fluctuations LAMMPS SOURCES test_fluctuations.cpp LABELS validation)
 sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)
 # runs examples/kolmogorov/in.kolmogorov at reduced resolution
