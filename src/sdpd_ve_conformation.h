@@ -60,24 +60,60 @@ inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams 
   return rate;
 }
 
+// Eigen-decomposition m = q diag(w) q^T of the symmetric top-left DxD block by cyclic Jacobi
+// rotations. M is nearly diagonal here (off-diagonal O(dt) in the old eigenbasis), where
+// Jacobi converges quadratically: two sweeps reach round-off, and a diagonal M (the state at rest)
+// costs no rotation at all. In 2D one rotation is exact. Columns of q stay close to the axes, so
+// the eigen-pairs keep their order.
+inline void jacobi_eigen(Mat3 m, int dimension, Mat3 &q, Vec3 &w)
+{
+  q = Mat3::Identity();
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    double off = 0.0, diag = 0.0;
+    for (int a = 0; a < dimension; ++a) {
+      diag += m(a, a) * m(a, a);
+      for (int b = a + 1; b < dimension; ++b) off += m(a, b) * m(a, b);
+    }
+    if (!(off > 1.0e-36 * diag)) break;    // off-diagonal below round-off of the diagonal
+    for (int a = 0; a < dimension; ++a)
+      for (int b = a + 1; b < dimension; ++b) {
+        const double mab = m(a, b);
+        if (mab == 0.0) continue;
+        // rotation that zeroes m(a, b) (Numerical Recipes' jacobi, stable for small angles)
+        const double theta = 0.5 * (m(b, b) - m(a, a)) / mab;
+        const double t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < 3; ++k) {    // m <- m J (columns a, b)
+          const double mka = m(k, a), mkb = m(k, b);
+          m(k, a) = c * mka - s * mkb;
+          m(k, b) = s * mka + c * mkb;
+        }
+        for (int k = 0; k < 3; ++k) {    // m <- J^T m (rows a, b)
+          const double mak = m(a, k), mbk = m(b, k);
+          m(a, k) = c * mak - s * mbk;
+          m(b, k) = s * mak + c * mbk;
+        }
+        m(a, b) = m(b, a) = 0.0;
+        for (int k = 0; k < 3; ++k) {    // q <- q J
+          const double qka = q(k, a), qkb = q(k, b);
+          q(k, a) = c * qka - s * qkb;
+          q(k, b) = s * qka + c * qkb;
+        }
+      }
+  }
+  w = Vec3(m(0, 0), m(1, 1), m(2, 2));
+}
+
 // Diagonalise M (given in the basis of the rows of evec) into new eigen-pairs. Eigen-pairs keep
 // the order and sign closest to the old basis, so that at rest nothing is relabelled.
 inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
 {
   if (!m.allFinite()) return StepStatus::NOT_FINITE;
   const int d = dimension;
-  Mat3 q = Mat3::Identity();
-  Vec3 w(1.0, 1.0, 1.0);
-  if (d == 2) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m.topLeftCorner<2, 2>());
-    q.topLeftCorner<2, 2>() = es.eigenvectors();
-    w.head<2>() = es.eigenvalues();
-    w(2) = 1.0;
-  } else {
-    Eigen::SelfAdjointEigenSolver<Mat3> es(m);
-    q = es.eigenvectors();
-    w = es.eigenvalues();
-  }
+  Mat3 q;
+  Vec3 w;
+  jacobi_eigen(m, d, q, w);
+  if (d == 2) w(2) = 1.0;
   // match new eigenvectors (columns of q) to old axes greedily by overlap
   int column_of[3] = {0, 1, 2};
   bool taken[3] = {false, false, false};

@@ -60,9 +60,10 @@ class CounterRandom {
     return r123::u01<double>(r[0]);
   }
 
-  // zero mean, unit variance, uniform on [-sqrt 3, sqrt 3]; four per block, no transcendental
-  // functions. Its first three moments are those of a normal, which is all a weak first-order
-  // scheme needs (Groot and Warren's choice for DPD); exactly symmetric about 0.
+  // zero mean, unit variance, uniform on [-sqrt 3, sqrt 3] with 32-bit resolution; eight per
+  // block, no transcendental functions. Its first three moments are those of a normal, which is
+  // all a weak first-order scheme needs (Groot and Warren's choice for DPD); exactly symmetric
+  // about 0.
   double uniform_unit()
   {
     if (left_ == 0) refill_uniform();
@@ -92,7 +93,7 @@ class CounterRandom {
  private:
   r123::Philox4x64::key_type key_;
   r123::Philox4x64::ctr_type ctr_;
-  double buffer_[4];
+  double buffer_[8];
   int left_;
 
   r123::Philox4x64::ctr_type next_block()
@@ -103,11 +104,13 @@ class CounterRandom {
   }
   void refill_uniform()
   {
-    constexpr double scale = 1.7320508075688772935 * 0x1.0p-52;    // 2 sqrt(3) / 2^53
+    constexpr double scale = 1.7320508075688772935 * 0x1.0p-31;    // 2 sqrt(3) / 2^32
     const r123::Philox4x64::ctr_type r = next_block();
-    for (int k = 0; k < 4; ++k)
-      buffer_[k] = ((r[k] >> 11) + 0.5) * scale - 1.7320508075688772935;
-    left_ = 4;
+    for (int k = 0; k < 4; ++k) {
+      buffer_[2 * k] = ((r[k] >> 32) + 0.5) * scale - 1.7320508075688772935;
+      buffer_[2 * k + 1] = ((r[k] & 0xffffffffu) + 0.5) * scale - 1.7320508075688772935;
+    }
+    left_ = 8;
   }
   void refill()
   {

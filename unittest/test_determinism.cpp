@@ -5,6 +5,8 @@
 
 #include "variable.h"
 
+#include "sdpd_ve_eigenpairs.h"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -66,19 +68,21 @@ std::vector<std::string> system_commands(const std::string &newton, const std::s
           "fix plane all enforce2d", "timestep 0.001"};
 }
 
-// tag -> x, v, lambda, evec of all atoms (gathered on every rank)
+// tag -> x, v, c of all atoms (gathered on every rank)
 std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_Comm comm)
 {
   auto atom = lmp->atom;
   auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(atom->avec);
-  const int stride = 1 + 3 + 3 + 3 + 6;
+  // the conformation as a tensor: where two eigenvalues nearly coincide the eigenvectors are
+  // ill-conditioned (round-off in kappa turns them freely) while c itself is not
+  const int stride = 1 + 3 + 3 + 6;
   std::vector<double> mine;
   for (int i = 0; i < atom->nlocal; ++i) {
     mine.push_back(atom->tag[i]);
     for (int k = 0; k < 3; ++k) mine.push_back(atom->x[i][k]);
     for (int k = 0; k < 3; ++k) mine.push_back(atom->v[i][k]);
-    for (int k = 0; k < 3; ++k) mine.push_back(av->lambda[i][k]);
-    for (int k = 0; k < 6; ++k) mine.push_back(av->evec[i][k]);
+    const SDPDVE::Mat3 c = SDPDVE::tensor_from_eigenpairs(av->lambda[i], av->evec[i]);
+    for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)}) mine.push_back(ck);
   }
   const std::vector<double> all = allgather(mine, comm);
   std::map<tagint, std::vector<double>> s;
