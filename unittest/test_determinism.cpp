@@ -39,16 +39,19 @@ void write_lattice_data()
   MPI_Barrier(MPI_COMM_WORLD);
 }
 
-// what is on: "none", or momentum noise with conformation noise "eigen" or "tensor"
+// what is on: "none", momentum noise with conformation noise "eigen" or "tensor", or "thermal":
+// the non-isothermal model with momentum, heat and tensor conformation noise
 std::string pair_style(const std::string &noise)
 {
-  return noise == "none" ? "pair_style sdpd/ve temperature 1.0e-4"
-                         : "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024";
+  if (noise == "none") return "pair_style sdpd/ve temperature 1.0e-4";
+  return std::string("pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024") +
+      (noise == "thermal" ? " thermal yes" : "");
 }
 std::string integrator(const std::string &noise)
 {
-  return noise == "none" ? "fix integrate all sdpd/ve"
-                         : "fix integrate all sdpd/ve noise " + noise + " seed 77";
+  if (noise == "none") return "fix integrate all sdpd/ve";
+  return "fix integrate all sdpd/ve noise " + std::string(noise == "thermal" ? "tensor" : noise) +
+      " seed 77";
 }
 
 // 2D periodic Oldroyd-B fluid with random (decomposition-independent) velocities and a perturbed
@@ -61,21 +64,24 @@ std::vector<std::string> system_commands(const std::string &newton, const std::s
           "comm_modify vel yes", "newton " + newton, fmt::format("read_data {}", DATA_FILE),
           pair_style(noise),
           fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean "
-                      "10 0.5", 1.5 * dr),
+                      "10 0.5 {}", 1.5 * dr,
+                      noise == "thermal" ? "heat_capacity 100 conductivity 0.01" : ""),
+          // E = C_v kB T0 (the thermal model), with a perturbation
+          "variable e atom 0.01*(1.0+0.1*sin(2*PI*y))", "sdpd/ve/set all energy v_e",
           fmt::format("neighbor {} bin", 0.3 * dr), "velocity all create 0.002 87287 loop geom",
           "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
           "sdpd/ve/set all conformation v_a 1.0 v_s", integrator(noise),
           "fix plane all enforce2d", "timestep 0.001"};
 }
 
-// tag -> x, v, c of all atoms (gathered on every rank)
+// tag -> x, v, c, E of all atoms (gathered on every rank)
 std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_Comm comm)
 {
   auto atom = lmp->atom;
   auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(atom->avec);
   // the conformation as a tensor: where two eigenvalues nearly coincide the eigenvectors are
   // ill-conditioned (round-off in kappa turns them freely) while c itself is not
-  const int stride = 1 + 3 + 3 + 6;
+  const int stride = 1 + 3 + 3 + 6 + 1;
   std::vector<double> mine;
   for (int i = 0; i < atom->nlocal; ++i) {
     mine.push_back(atom->tag[i]);
@@ -83,6 +89,7 @@ std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_C
     for (int k = 0; k < 3; ++k) mine.push_back(atom->v[i][k]);
     const SDPDVE::Mat3 c = SDPDVE::tensor_from_eigenpairs(av->lambda[i], av->evec[i]);
     for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)}) mine.push_back(ck);
+    mine.push_back(av->energy[i]);
   }
   const std::vector<double> all = allgather(mine, comm);
   std::map<tagint, std::vector<double>> s;
@@ -134,6 +141,7 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
   for (const char *newton : {"on", "off"}) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
     run_commands(lmp, system_commands(newton, noise));
+    if (noise == "thermal") run_commands(lmp, {"compute th all sdpd/ve/thermo", "thermo_modify norm no"});
     run_commands(lmp, {"variable px atom mass*vx", "variable py atom mass*vy",
                        "compute p all reduce sum v_px v_py", "variable px0 equal c_p[1]",
                        "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
@@ -151,6 +159,16 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
     EXPECT_NEAR(px1, px0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
     EXPECT_NEAR(py1, py0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
     EXPECT_GT(max_difference(s0, gather_state(lmp, MPI_COMM_WORLD)), 1e-6);    // it did move
+    if (noise == "thermal") {
+      // kinetic + internal energy with all noises on: conserved to round-off within a run (each
+      // run's setup recomputes the forces with the full-step velocities, which shifts the
+      // half-step pairing of kinetic and internal energy by O(dt^2); "pre no" avoids it)
+      run_commands(lmp, {"run 1 pre no post no"});
+      const double e1 = lmp->input->variable->compute_equal("c_th[3]");
+      run_commands(lmp, {"run 40 pre no post no"});
+      const double e2 = lmp->input->variable->compute_equal("c_th[3]");
+      EXPECT_NEAR(e2, e1, 1e-12 * std::fabs(e1)) << "newton " << newton;
+    }
     delete lmp;
   }
 }
@@ -213,4 +231,5 @@ TEST_P(Determinism, RestartContinuesTheSameRun)
   delete resumed;
 }
 
-INSTANTIATE_TEST_SUITE_P(Noise, Determinism, ::testing::Values("none", "eigen", "tensor"));
+INSTANTIATE_TEST_SUITE_P(Noise, Determinism,
+                         ::testing::Values("none", "eigen", "tensor", "thermal"));
