@@ -24,8 +24,10 @@ STYLES = {
     "sdpd_ve_newtonian": "sdpd/ve Newtonian, no noise",
     "sdpd_taitwater": "sdpd/taitwater/isothermal + sph",
     "sdpd_ve_noise": "sdpd/ve Oldroyd-B with noise",
+    "sdpd_ve_newtonian_noise": "sdpd/ve Newtonian with noise",
 }
-DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_ve_noise", "sdpd_taitwater"]
+DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_ve_noise",
+                  "sdpd_ve_newtonian_noise", "sdpd_taitwater"]
 REFERENCE = "lj_cut"
 
 
