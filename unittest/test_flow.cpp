@@ -18,13 +18,13 @@ TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
   // shears (strain 2 Wi at t = 2 tau, remapped by flip) its discrete second moment departs from 1
   // (measured: c_xy and N1 within 0.06% in 2D and 3D); the time error is ~1e-5. Checked to 0.5%
   // for c_xy and N1, 1e-3 for c_yy: a transposed kappa flips N1, a wrong factor 2 in kappa
-  // doubles c_xy.
+  // doubles c_xy. 3D: a slab of 4 layers (homogeneous shear has no z dependence).
   const int dim = GetParam();
   const int n = 10;
   const double dr = 1.0 / n, h = 1.5 * dr, tau = 1.0, dt = 0.0025, t_end = 2.0;
   for (double wi : {0.1, 0.3, 0.5}) {
     restart_instance();
-    cmds(lattice_box(dim, n, true));
+    cmds(lattice_box(dim, n, true, dim == 3 ? 4 : 0));
     const double rate = wi / tau;
     // polymer modulus G = Np d kT = 0.01 (eta_p = 0.01 eta_s): uniform in homogeneous shear, it
     // exerts no force; a larger G only tightens the elastic-wave timestep limit
