@@ -28,8 +28,9 @@ namespace LAMMPS_NS {
 // The computation runs in explicit stages, each followed by its communication:
 //   1. number density d_i      -> reverse comm (newton on), forward comm to ghosts
 //   2. Pi_i / d_i^2 per atom   (owned and ghost: c and d are on the ghosts)
-//   3. pair forces (with the momentum noise, model.md section 5, when on) and the sum for
-//      kappa_i -> reverse comm (newton on); kappa_i /= d_i
+//   3. pair forces (with the momentum noise, model.md section 5, when on), the sum for kappa_i
+//      and, for the thermal model, dE_i/dt and dS_i/dt -> reverse comm (newton on);
+//      kappa_i /= d_i, then the reversible work -d_i (Pi_i/d_i^2) : kappa_i
 class PairSDPDVE : public Pair {
  public:
   enum class EOS { IDEAL, TAIT };

@@ -25,8 +25,7 @@
 namespace SDPDVE {
 
 enum class NoiseStream : std::uint64_t {
-  PAIR_MOMENTUM = 1,    // dW_ij of the momentum noise
-  PAIR_ENERGY = 2,      // dV_ij of the energy noise
+  PAIR_MOMENTUM = 1,    // dW_ij of the momentum noise, then dV_ij of the heat noise
   CONFORMATION = 3      // per-particle conformation noise
 };
 

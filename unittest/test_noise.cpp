@@ -58,7 +58,7 @@ TEST(CounterRandom, IsAPureFunctionOfItsKey)
   const double first = CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 9).gaussian();
   // any change of seed, stream, step or tags gives other numbers
   EXPECT_NE(first, CounterRandom::pair(8, NoiseStream::PAIR_MOMENTUM, 100, 3, 9).gaussian());
-  EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_ENERGY, 100, 3, 9).gaussian());
+  EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::CONFORMATION, 100, 3, 9).gaussian());
   EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 101, 3, 9).gaussian());
   EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 10).gaussian());
 }
