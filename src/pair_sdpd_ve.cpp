@@ -10,6 +10,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -383,6 +384,12 @@ void PairSDPDVE::init_style()
 void PairSDPDVE::setup()
 {
   check_noise_images();
+  // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all
+  // (AtomVec::pack_comm_vel tests mask[i] of the loop counter, ../shared/lammps-notes.md); the
+  // velocity gradient and friction across the sheared boundary would be wrong otherwise
+  if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
+    error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
+               "shifts ghost velocities correctly only then)");
 }
 
 void PairSDPDVE::check_noise_images()

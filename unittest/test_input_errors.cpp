@@ -120,3 +120,17 @@ TEST_F(InputErrors, FenePOverextensionNamesAtomAndStep)
                   "sdpd/ve/set all conformation 4 4 0", "fix f all sdpd/ve"}));
   EXPECT_LAMMPS_ERROR({"run 0"}, "FENE-P conformation of atom [0-9]+ overextended at step 0");
 }
+
+TEST_F(InputErrors, DeformRemapVNeedsGroupAll)
+{
+  // LAMMPS 4Feb2025 shifts ghost velocities for remap v correctly only with group all
+  const std::vector<std::string> sheared = {
+      "units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+      "comm_modify vel yes", "lattice sq 100",
+      "region box prism 0 1 0 1 -0.05 0.05 0 0 0 units box", "create_box 1 box",
+      "create_atoms 1 box", "mass 1 0.01", "fix plane all enforce2d",
+      "pair_style sdpd/ve temperature 1", COEFF, "region low block INF INF INF 0.5 INF INF",
+      "group low region low", "fix shear low deform 1 xy erate 0.1 remap v",
+      "fix f all sdpd/ve", "run 0"};
+  EXPECT_LAMMPS_ERROR(sheared, "fix deform with remap v must use group all");
+}
