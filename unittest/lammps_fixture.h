@@ -107,6 +107,19 @@ inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz =
   return c;
 }
 
+// Mean of a sample and its standard error (independent samples: block means, snapshots).
+struct Sample {
+  double mean = 0.0, error = 0.0;
+};
+inline Sample mean_and_error(const std::vector<double> &x)
+{
+  double s = 0.0, s2 = 0.0;
+  for (double v : x) s += v;
+  const double m = s / x.size();
+  for (double v : x) s2 += (v - m) * (v - m);
+  return {m, std::sqrt(s2 / (x.size() - 1) / x.size())};
+}
+
 // The current value of a global scalar compute.
 inline double global_scalar(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
 {

@@ -70,17 +70,6 @@ template <class Cdf> double chi_squared(const std::vector<double> &samples, Cdf 
   return chi2;
 }
 
-struct Sample {
-  double mean = 0.0, error = 0.0;    // mean and its standard error
-};
-Sample mean_and_error(const std::vector<double> &x)
-{
-  double s = 0.0, s2 = 0.0;
-  for (double v : x) s += v;
-  const double m = s / x.size();
-  for (double v : x) s2 += (v - m) * (v - m);
-  return {m, std::sqrt(s2 / (x.size() - 1) / x.size())};
-}
 }    // namespace
 
 // ---- 1. equipartition <m (v - vbar)^2> = kT per component (model.md 6.7) ------------------

@@ -179,16 +179,9 @@ TEST_P(Thermal, TemperatureFluctuationsAndEquipartition)
     rel_var.push_back(evar / (emean * emean) * (cv + 1.0));    // 1 at equilibrium
     equipartition.push_back(equal(lmp, "c_mv2") / (dim * t));
   }
-  auto mean_error = [](const std::vector<double> &x) {
-    double m = 0.0, s2 = 0.0;
-    for (double v : x) m += v / x.size();
-    for (double v : x) s2 += (v - m) * (v - m);
-    return std::make_pair(m, std::sqrt(s2 / (x.size() - 1) / x.size()));
-  };
-  const auto [var_ratio, var_error] = mean_error(rel_var);
-  const auto [equi, equi_error] = mean_error(equipartition);
-  RecordProperty("var_T_times_Cv_plus_1", fmt::format("{:.4f} +- {:.4f}", var_ratio, var_error));
-  RecordProperty("equipartition", fmt::format("{:.4f} +- {:.4f}", equi, equi_error));
-  EXPECT_NEAR(var_ratio, 1.0, 4.0 * var_error + 0.005) << "D " << dim;
-  EXPECT_NEAR(equi, 1.0, 4.0 * equi_error + 0.005) << "D " << dim;
+  const Sample var = mean_and_error(rel_var), equi = mean_and_error(equipartition);
+  RecordProperty("var_T_times_Cv_plus_1", fmt::format("{:.4f} +- {:.4f}", var.mean, var.error));
+  RecordProperty("equipartition", fmt::format("{:.4f} +- {:.4f}", equi.mean, equi.error));
+  EXPECT_NEAR(var.mean, 1.0, 4.0 * var.error + 0.005) << "D " << dim;
+  EXPECT_NEAR(equi.mean, 1.0, 4.0 * equi.error + 0.005) << "D " << dim;
 }
