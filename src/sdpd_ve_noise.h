@@ -33,7 +33,8 @@ class CounterRandom {
  public:
   CounterRandom(std::uint64_t seed, NoiseStream stream, std::uint64_t timestep, std::uint64_t id1,
                 std::uint64_t id2) :
-      key_{{seed, static_cast<std::uint64_t>(stream)}}, ctr_{{timestep, id1, id2, 0}}, left_(0)
+      key_{{seed, static_cast<std::uint64_t>(stream)}}, ctr_{{timestep, id1, id2, 0}}, left_(0),
+      uniform_buffered_(false)
   {
   }
 
@@ -48,7 +49,7 @@ class CounterRandom {
   // standard normal; four per Philox block (two Box-Muller pairs)
   double gaussian()
   {
-    if (left_ == 0) refill();
+    if (left_ == 0 || uniform_buffered_) refill();
     return buffer_[--left_];
   }
 
@@ -65,7 +66,7 @@ class CounterRandom {
   // about 0.
   double uniform_unit()
   {
-    if (left_ == 0) refill_uniform();
+    if (left_ == 0 || !uniform_buffered_) refill_uniform();
     return buffer_[--left_];
   }
 
@@ -94,6 +95,7 @@ class CounterRandom {
   r123::Philox4x64::ctr_type ctr_;
   double buffer_[8];
   int left_;
+  bool uniform_buffered_;    // which kind the buffer holds: a switch of kind draws a fresh block
 
   r123::Philox4x64::ctr_type next_block()
   {
@@ -110,6 +112,7 @@ class CounterRandom {
       buffer_[2 * k + 1] = ((r[k] & 0xffffffffu) + 0.5) * scale - 1.7320508075688772935;
     }
     left_ = 8;
+    uniform_buffered_ = true;
   }
   void refill()
   {
@@ -121,6 +124,7 @@ class CounterRandom {
     buffer_[2] = b.x;
     buffer_[3] = b.y;
     left_ = 4;
+    uniform_buffered_ = false;
   }
 };
 
