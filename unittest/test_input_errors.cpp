@@ -134,3 +134,28 @@ TEST_F(InputErrors, DeformRemapVNeedsGroupAll)
       "fix f all sdpd/ve", "run 0"};
   EXPECT_LAMMPS_ERROR(sheared, "fix deform with remap v must use group all");
 }
+
+TEST_F(InputErrors, ThermalModel)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1 thermal yes"}));
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 heat_capacity 0"},
+                      "heat_capacity must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 conductivity -1"},
+                      "conductivity must be >= 0");
+  EXPECT_LAMMPS_ERROR(std::vector<std::string>({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1", "run 0"}),
+                      "thermal yes needs heat_capacity > 0 for atom type 1");
+  EXPECT_LAMMPS_ERROR(std::vector<std::string>(
+                          {"pair_coeff * * 0.1 viscosity 0.1 eos tait 1 1 7 heat_capacity 1", "run 0"}),
+                      "thermal yes needs eos ideal for atom type 1");
+  restart_instance();
+  // E = 0 set explicitly: T = 0 is refused with the atom and step
+  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1 thermal yes",
+                                 "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 heat_capacity 1",
+                                 "sdpd/ve/set all energy 0.0", "fix f all sdpd/ve", "run 0"}),
+                      "internal energy of atom [0-9]+ is 0 at step 0");
+  restart_instance();
+  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF,
+                                 "compute th all sdpd/ve/thermo", "fix f all sdpd/ve",
+                                 "thermo_style custom step c_th[3]", "run 0"}),
+                      "Compute sdpd/ve/thermo requires pair style sdpd/ve with thermal yes");
+}
