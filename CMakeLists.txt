@@ -87,6 +87,12 @@ set(SDPD_VE_POTENTIALS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/potentials)
 if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.18)
   set_source_files_properties(${SDPD_VE_SRC}/pair_sdpd_ve.cpp TARGET_DIRECTORY lammps PROPERTIES
     COMPILE_DEFINITIONS SDPD_VE_POTENTIALS_DIR="${SDPD_VE_POTENTIALS_DIR}")
+  # the pair loops are written to vectorise over neighbours (`#pragma omp simd`, no OpenMP
+  # runtime) and take square roots without errno; only this package's sources get the flags
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set_source_files_properties(${SDPD_VE_SOURCES} TARGET_DIRECTORY lammps PROPERTIES
+      COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
+  endif()
 endif()
 
 # Header-only physics, shared by the styles and the unit tests.

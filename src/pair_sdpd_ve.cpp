@@ -20,6 +20,7 @@
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -437,6 +438,7 @@ double PairSDPDVE::init_one(int i, int j)
                "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
   kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
   cut[i][j] = cut[j][i] = kernel[i][j].cutoff();
+  rows_stale = true;
   return cut[i][j];
 }
 
@@ -452,12 +454,294 @@ double PairSDPDVE::pressure(int type, double rho) const
 }
 
 /* ----------------------------------------------------------------------
-   stage 1: d_i = sum_j W(r_ij), self term included (Eq. 11)
+   The pair loops run in three sweeps over the neighbours of one atom: gather-and-compute over
+   contiguous columns (vectorised: no branch and no store to another atom, so the compiler
+   turns it into SIMD code, cloned for AVX2/FMA where the CPU has it), then a scalar sweep that
+   scatters to the neighbours. The formulas are those of the headers (kernel, friction, noise,
+   thermal); these functions only lay them out over a row of neighbours.
+------------------------------------------------------------------------- */
+
+// GCC >= 12 on x86-64 ELF: an AVX2/FMA clone of each row function beside the baseline one,
+// chosen at load time by the CPU (no -march needed, the binary runs anywhere)
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__) && \
+    (__GNUC__ >= 12) && !defined(SDPD_VE_NO_CLONES)
+#define SDPD_VE_ROW_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SDPD_VE_ROW_CLONES
+#endif
+
+namespace {
+
+// A row of neighbours is processed in chunks of ROW_CHUNK, so that its scratch columns have a
+// fixed stride (addresses are immediate offsets) and stay in the L1 cache
+constexpr int ROW_CHUNK = 128;
+
+// columns of the per-neighbour scratch of one chunk
+enum {
+  COL_FX, COL_FY, COL_FZ,    // force on i from j
+  COL_VW,                    // 9: v_ij (x) omega_ij, added to kappa of i and j
+  COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
+  COL_DSJ,
+  COL_NOISE,                 // 6: noise matrix M (xx yy zz xy xz yz), then the heat-noise draw
+  COL_HEAT_DRAW = COL_NOISE + 6,
+  NCOL,
+  COL_W = COL_FX,            // density pass: W(r_ij) and r_ij^2
+  COL_RSQ = COL_FY
+};
+
+// Stage 1 for one atom: W(r_ij) and r_ij^2 of every neighbour (zero weight beyond the support);
+// returns sum_j W(r_ij)
+template <SDPDVE::KernelType K>
+SDPD_VE_ROW_CLONES double density_row(const double *xi, const double *__restrict x,
+                                      const int *__restrict jlist, int jnum,
+                                      const int *__restrict type, const double *__restrict inv_h,
+                                      const double *__restrict w0, double *__restrict w_out,
+                                      double *__restrict rsq_out)
+{
+  const double xt = xi[0], yt = xi[1], zt = xi[2];
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const int jt = type[j];
+    const double w = w0[jt] * SDPDVE::kernel_shape<K>(std::sqrt(rsq) * inv_h[jt]);
+    w_out[jj] = w;
+    rsq_out[jj] = rsq;
+    sum += w;
+  }
+  return sum;
+}
+
+// Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per atom,
+// stress: 6) or, for the per type pair rows, by the type of j.
+struct ForceRowInput {
+  double x[3], v[3], s[6], d, t, cv;
+  tagint tag;
+  const double *x_all, *v_all, *s_all, *d_all, *t_all, *cv_type;
+  const int *type;
+  const tagint *tag_all;
+  const double *inv_h, *w0_over_h, *a, *b, *conductivity;
+  const double *columns;    // the noise columns (COL_NOISE ...), filled before the row
+  double kT, inv_dt;
+};
+
+struct ForceRowSums {
+  double f[3], kappa[9], de, ds;
+};
+
+// Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
+// with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i
+template <SDPDVE::KernelType K, bool NOISE, bool THERMAL>
+SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
+                                  double *__restrict columns, ForceRowSums &sums)
+{
+  const double *__restrict x = in.x_all;
+  const double *__restrict v = in.v_all;
+  const double *__restrict s = in.s_all;
+  const double *__restrict d = in.d_all;
+  const double *__restrict temp = in.t_all;
+  const double *__restrict cv = in.cv_type;
+  const int *__restrict type = in.type;
+  const tagint *__restrict tag = in.tag_all;
+  const double *__restrict inv_h = in.inv_h;
+  const double *__restrict w0_over_h = in.w0_over_h;
+  const double *__restrict fa = in.a;
+  const double *__restrict fb = in.b;
+  const double *__restrict conductivity = in.conductivity;
+  constexpr int stride = ROW_CHUNK;
+  double *__restrict ofx = columns + COL_FX * stride;
+  double *__restrict ofy = columns + COL_FY * stride;
+  double *__restrict ofz = columns + COL_FZ * stride;
+  double *__restrict ovw = columns + COL_VW * stride;
+  double *__restrict odej = columns + COL_DEJ * stride;
+  double *__restrict odsj = columns + COL_DSJ * stride;
+  const double *__restrict noise = in.columns + COL_NOISE * stride;
+  const double *__restrict heat_draw = in.columns + COL_HEAT_DRAW * stride;
+  const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
+  const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
+  const double di = in.d, ti = THERMAL ? in.t : in.kT, cvi = in.cv, kT = in.kT;
+  const double inv_dt = in.inv_dt;
+  const double *si = in.s;
+  const double si0 = si[0], si1 = si[1], si2 = si[2], si3 = si[3], si4 = si[4], si5 = si[5];
+  const tagint tagi = in.tag;
+
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
+  double k0 = 0.0, k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0, k5 = 0.0, k6 = 0.0, k7 = 0.0, k8 = 0.0;
+#pragma omp simd reduction(+ : fxi, fyi, fzi, dei, dsi, k0, k1, k2, k3, k4, k5, k6, k7, k8)
+  for (int k = 0; k < n; k++) {
+    const int j = jc[k];
+    const int jt = type[j];
+    const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+
+    // one division per pair: t = 1/(r d_i d_j) gives 1/r = t d_i d_j, F_ij = -W'(r)/r and
+    // F_ij/(d_i d_j) = -W'(r) t
+    const double r = std::sqrt(rsq);
+    const double didj = di * d[j];
+    const double t = 1.0 / (r * didj);
+    const double inv_r = t * didj;
+    const double minus_dw = w0_over_h[jt] * SDPDVE::kernel_minus_slope<K>(r * inv_h[jt]);
+    const double fr = minus_dw * inv_r;    // F_ij
+    // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
+    const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
+
+    // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij
+    const double sxx = si0 + s[6 * j], syy = si1 + s[6 * j + 1], szz = si2 + s[6 * j + 2];
+    const double sxy = si3 + s[6 * j + 3], sxz = si4 + s[6 * j + 4], syz = si5 + s[6 * j + 5];
+    double fx = sxx * wx + sxy * wy + sxz * wz;
+    double fy = sxy * wx + syy * wy + syz * wz;
+    double fz = sxz * wx + syz * wy + szz * wz;
+
+    // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
+    // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h)
+    const double vx = vxi - v[3 * j], vy = vyi - v[3 * j + 1], vz = vzi - v[3 * j + 2];
+    const double fric = minus_dw * t;    // F_ij/(d_i d_j)
+    double tj = kT, tij = kT, factor = 1.0;
+    if constexpr (THERMAL) {
+      tj = temp[j];
+      tij = SDPDVE::pair_temperature(ti, tj);
+      if constexpr (NOISE) factor = SDPDVE::friction_fluctuation_factor(ti, tj, cvi, cv[jt]);
+    }
+    const double wfric = factor * fric;
+    const double a = fa[jt], b = fb[jt];
+    const double vdotr = dx * vx + dy * vy + dz * vz;
+    const double bproj = b * vdotr * inv_r * inv_r;
+    fx -= wfric * (a * vx + bproj * dx);
+    fy -= wfric * (a * vy + bproj * dy);
+    fz -= wfric * (a * vz + bproj * dz);
+
+    // momentum noise (model.md section 5): M . e_ij sqrt(kB T_ij F_ij/(d_i d_j) / dt), M from
+    // the pair's own numbers (drawn before the row), so i-j and j-i cancel exactly
+    double px = 0.0, py = 0.0, pz = 0.0;
+    if constexpr (NOISE) {
+      const double scale = std::sqrt(tij * fric * inv_dt);
+      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
+      const double mxx = noise[k], myy = noise[stride + k], mzz = noise[2 * stride + k];
+      const double mxy = noise[3 * stride + k], mxz = noise[4 * stride + k];
+      const double myz = noise[5 * stride + k];
+      px = scale * (mxx * ex + mxy * ey + mxz * ez);
+      py = scale * (mxy * ex + myy * ey + myz * ez);
+      pz = scale * (mxz * ex + myz * ey + mzz * ez);
+      fx += px;
+      fy += py;
+      fz += pz;
+    }
+
+    // energy equation (model.md section 4, sdpd_ve_thermal.h): viscous heating shared
+    // equally, heat conduction i -> j; the irreversible part over T is the entropy production
+    if constexpr (THERMAL) {
+      const double heating =
+          0.5 * wfric * (a * (vx * vx + vy * vy + vz * vz) + b * vdotr * vdotr * inv_r * inv_r);
+      const double kw = 2.0 * conductivity[jt] * fric;
+      const double conduction = kw * (ti - tj);
+      double de_i = heating - conduction, de_j = heating + conduction;
+      dsi += de_i / ti;
+      odsj[k] = de_j / tj;
+      if constexpr (NOISE) {
+        // the work of the noise impulse, -1/2 dP . v_ij for each (model.md section 5); its Ito
+        // part is in the kinetic-energy bookkeeping of fix sdpd/ve
+        const double work = -0.5 * (px * vx + py * vy + pz * vz);
+        // heat noise C_ij dV_ij, dV_ij = -dV_ji, with C_ij^2 = 4 kappa_T kB T_i T_j F/(di dj),
+        // and its Ito drift
+        const double sign = tagi < tag[j] ? 1.0 : -1.0;
+        const double heat_noise = sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * heat_draw[k];
+        const double drift = kw * SDPDVE::conduction_fluctuation_term(ti, tj, cvi, cv[jt]);
+        de_i += work + heat_noise + drift;
+        de_j += work - heat_noise - drift;
+      }
+      dei += de_i;
+      odej[k] = de_j;
+    }
+
+    fxi += fx;
+    fyi += fy;
+    fzi += fz;
+    ofx[k] = fx;
+    ofy[k] = fy;
+    ofz[k] = fz;
+
+    // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
+    const double vw0 = vx * wx, vw1 = vx * wy, vw2 = vx * wz, vw3 = vy * wx, vw4 = vy * wy;
+    const double vw5 = vy * wz, vw6 = vz * wx, vw7 = vz * wy, vw8 = vz * wz;
+    k0 += vw0;
+    k1 += vw1;
+    k2 += vw2;
+    k3 += vw3;
+    k4 += vw4;
+    k5 += vw5;
+    k6 += vw6;
+    k7 += vw7;
+    k8 += vw8;
+    ovw[k] = vw0;
+    ovw[stride + k] = vw1;
+    ovw[2 * stride + k] = vw2;
+    ovw[3 * stride + k] = vw3;
+    ovw[4 * stride + k] = vw4;
+    ovw[5 * stride + k] = vw5;
+    ovw[6 * stride + k] = vw6;
+    ovw[7 * stride + k] = vw7;
+    ovw[8 * stride + k] = vw8;
+  }
+  sums.f[0] = fxi;
+  sums.f[1] = fyi;
+  sums.f[2] = fzi;
+  const double ks[9] = {k0, k1, k2, k3, k4, k5, k6, k7, k8};
+  for (int c = 0; c < 9; c++) sums.kappa[c] = ks[c];
+  sums.de = dei;
+  sums.ds = dsi;
+}
+
+using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
+
+template <SDPDVE::KernelType K> ForceRowFn force_row_for(bool noise, bool thermal)
+{
+  if (noise) return thermal ? force_row<K, true, true> : force_row<K, true, false>;
+  return thermal ? force_row<K, false, true> : force_row<K, false, false>;
+}
+
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   per type pair constants of the rows, read by the type of j: row i holds ntypes + 1 entries
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::build_rows()
+{
+  const int n = atom->ntypes + 1;
+  rows_.stride = n;
+  for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
+                    &rows_.amp_b, &rows_.conductivity})
+    row->assign((size_t) n * n, 0.0);
+  rows_.cv.assign(n, 1.0);
+  for (int i = 1; i < n; i++) {
+    if (thermal_flag) rows_.cv[i] = heat_capacity_[i];
+    for (int j = 1; j < n; j++) {
+      const size_t k = (size_t) i * n + j;
+      const SDPDVE::Kernel &w = kernel[i][j];
+      rows_.inv_h[k] = w.inv_h();
+      rows_.w0[k] = w.w0();
+      rows_.w0_over_h[k] = w.w0() * w.inv_h();
+      rows_.a[k] = friction[i][j].a;
+      rows_.b[k] = friction[i][j].b;
+      rows_.amp_a[k] = noise_amp[i][j].a;
+      rows_.amp_b[k] = noise_amp[i][j].b;
+      rows_.conductivity[k] = conductivity[i][j];
+    }
+  }
+  rows_stale = false;
+}
+
+/* ----------------------------------------------------------------------
+   stage 1: d_i = sum_j W(r_ij), self term included (Eq. 11); keeps the in-range neighbours of
+   each atom for stage 3 (the positions do not change in between)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::compute_density()
 {
-  double **x = atom->x;
+  if (rows_stale) build_rows();
+  const double *x = atom->x[0];
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
@@ -471,27 +755,46 @@ void PairSDPDVE::compute_density()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  size_t total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+  in_range_j.resize(total);
+  in_range_first.resize(inum + 1);
+  columns_.resize((size_t) NCOL * ROW_CHUNK);
+  double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
+  const int stride = rows_.stride;
+
+  size_t next = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
-    const double *cutsq_i = cutsq[itype];
-    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
-    double di = kernel_i[itype].value(0.0);
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xtmp - x[j][0], dy = ytmp - x[j][1], dz = ztmp - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int jtype = type[j];
-      if (rsq >= cutsq_i[jtype]) continue;
-      const double w = kernel_i[jtype].value(std::sqrt(rsq));
-      di += w;
-      if (newton_pair || j < nlocal) density[j] += w;
+    const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
+    const double *w0 = rows_.w0.data() + (size_t) itype * stride;
+    const double *cutsq_i = cutsq[itype];
+    in_range_first[ii] = next;
+    double di = kernel[itype][itype].value(0.0);
+    for (int start = 0; start < jnum; start += ROW_CHUNK) {
+      const int *chunk = jlist + start;
+      const int m = std::min(ROW_CHUNK, jnum - start);
+      di += kernel_type == SDPDVE::KernelType::QUINTIC
+          ? density_row<SDPDVE::KernelType::QUINTIC>(x + 3 * i, x, chunk, m, type, inv_h, w0, w, rsq)
+          : density_row<SDPDVE::KernelType::WENDLAND_C2>(x + 3 * i, x, chunk, m, type, inv_h, w0,
+                                                         w, rsq);
+      int *in_range = in_range_j.data() + next;
+      int n = 0;
+      for (int k = 0; k < m; k++) {
+        const int j = chunk[k] & NEIGHMASK;
+        if (newton_pair || j < nlocal) density[j] += w[k];
+        // the force pass skips coincident atoms (no direction) and those beyond the support
+        in_range[n] = j;
+        n += (rsq[k] < cutsq_i[type[j]]) & (rsq[k] > 0.0);
+      }
+      next += n;
     }
     density[i] += di;
   }
+  in_range_first[inum] = next;
 
   comm_stage = STAGE_DENSITY;
   if (newton_pair) comm->reverse_comm(this, 1);
@@ -586,7 +889,6 @@ void PairSDPDVE::compute(int eflag, int vflag)
   compute_stress_over_density();
 
   double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -598,7 +900,6 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const int dimension = domain->dimension;
   const int ndraws = SDPDVE::pair_noise_draws(dimension);
   const std::uint64_t step = update->ntimestep;
-  const double inv_dt = 1.0 / update->dt;
 
   const int nclear = newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; i++)
@@ -608,143 +909,106 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  constexpr int stride = ROW_CHUNK;
+  double *columns = columns_.data();
+  const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
+  const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
+  const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
+  double *noise_m = columns + COL_NOISE * stride, *heat_draw = columns + COL_HEAT_DRAW * stride;
+  double *fp = f[0], *kp = kappa[0];
+
+  ForceRowInput in;
+  in.x_all = x[0];
+  in.v_all = atom->v[0];
+  in.s_all = stress_d2[0];
+  in.d_all = density;
+  in.t_all = temperature_;
+  in.cv_type = rows_.cv.data();
+  in.type = type;
+  in.tag_all = tag;
+  in.columns = columns;
+  in.kT = kT;
+  in.inv_dt = 1.0 / update->dt;
+  const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
+      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag)
+      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double *si = stress_d2[i];
-    const double di = density[i];
-    const double *cutsq_i = cutsq[itype];
-    const SDPDVE::Friction *friction_i = friction[itype].data();
-    const SDPDVE::Kernel *kernel_i = kernel[itype].data();
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    double fix_ = 0.0, fiy = 0.0, fiz = 0.0;
-    double ki[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};    // added to kappa[i] below
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xtmp - x[j][0], dy = ytmp - x[j][1], dz = ztmp - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const int jtype = type[j];
-      if (rsq >= cutsq_i[jtype] || rsq == 0.0) continue;
-
-      // one division per pair: t = 1/(r d_i d_j) gives 1/r = t d_i d_j, F_ij = -W'(r)/r and
-      // F_ij/(d_i d_j) = -W'(r) t
-      const double r = std::sqrt(rsq);
-      const double didj = di * density[j];
-      const double t = 1.0 / (r * didj);
-      const double inv_r = t * didj;
-      const double minus_dw = kernel_i[jtype].minus_derivative(r);
-      const double fr = minus_dw * inv_r;    // F_ij
-      // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
-      const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
-      const double *sj = stress_d2[j];
-
-      // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij
-      const double sxx = si[0] + sj[0], syy = si[1] + sj[1], szz = si[2] + sj[2];
-      const double sxy = si[3] + sj[3], sxz = si[4] + sj[4], syz = si[5] + sj[5];
-      double fx = sxx * wx + sxy * wy + sxz * wz;
-      double fy = sxy * wx + syy * wy + syz * wz;
-      double fz = sxz * wx + syz * wy + szz * wz;
-
-      // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
-      // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h), exactly 1 otherwise
-      const double vx = vxi - v[j][0], vy = vyi - v[j][1], vz = vzi - v[j][2];
-      const double fric = minus_dw * t;    // F_ij/(d_i d_j)
-      const SDPDVE::Friction &fc = friction_i[jtype];
-      double ti = kT, tj = kT, tij = kT, factor = 1.0;
-      if (thermal_flag) {
-        ti = temperature_[i];
-        tj = temperature_[j];
-        tij = SDPDVE::pair_temperature(ti, tj);
-        if (noise_flag)
-          factor = SDPDVE::friction_fluctuation_factor(ti, tj, heat_capacity_[itype],
-                                                       heat_capacity_[jtype]);
-      }
-      const double wfric = factor * fric;
-      const double vdotr = dx * vx + dy * vy + dz * vz;
-      const double bproj = fc.b * vdotr * inv_r * inv_r;
-      fx -= wfric * (fc.a * vx + bproj * dx);
-      fy -= wfric * (fc.a * vy + bproj * dy);
-      fz -= wfric * (fc.a * vz + bproj * dz);
-
-      // momentum noise (model.md section 5): the pair's numbers are keyed on its two tags, so
-      // i-j and j-i draw the same and the impulses cancel exactly
-      double impulse[3] = {0.0, 0.0, 0.0};
-      double energy_draw = 0.0;
-      if (noise_flag) {
-        auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
-                                               tag[i], tag[j]);
-        double xi[6];
-        if (gaussian_noise) {
-          for (int k = 0; k < ndraws; k++) xi[k] = rng.gaussian();
-          if (thermal_flag) energy_draw = rng.gaussian();
-        } else {
-          for (int k = 0; k < ndraws; k++) xi[k] = rng.uniform_unit();
-          if (thermal_flag) energy_draw = rng.uniform_unit();
-        }
-        const double scale = std::sqrt(tij * fric * inv_dt);    // sqrt(kT F/(di dj)) / sqrt(dt)
-        const SDPDVE::Friction &amp = noise_amp[itype][jtype];
-        const double e[3] = {dx * inv_r, dy * inv_r, dz * inv_r};
-        SDPDVE::pair_noise_impulse(dimension, scale * amp.a, scale * amp.b, e, xi, impulse);
-        fx += impulse[0];
-        fy += impulse[1];
-        fz += impulse[2];
-      }
-
-      // energy equation (model.md section 4, sdpd_ve_thermal.h): viscous heating shared
-      // equally, heat conduction i -> j; the irreversible part over T is the entropy production
-      if (thermal_flag) {
-        const double heating =
-            0.5 * wfric * (fc.a * (vx * vx + vy * vy + vz * vz) + fc.b * vdotr * vdotr * inv_r * inv_r);
-        const double kw = 2.0 * conductivity[itype][jtype] * fric;
-        const double conduction = kw * (ti - tj);
-        double de_i = heating - conduction, de_j = heating + conduction;
-        entropy_rate_[i] += de_i / ti;
-        if (newton_pair || j < nlocal) entropy_rate_[j] += de_j / tj;
-        if (noise_flag) {
-          // the work of the noise impulse, -1/2 dP . v_ij for each (model.md section 5); its Ito
-          // part is in the kinetic-energy bookkeeping of fix sdpd/ve
-          const double work = -0.5 * (impulse[0] * vx + impulse[1] * vy + impulse[2] * vz);
-          // heat noise C_ij dV_ij, dV_ij = -dV_ji, with C_ij^2 = 4 kappa_T kB T_i T_j F/(di dj),
-          // and its Ito drift
-          const double sign = tag[i] < tag[j] ? 1.0 : -1.0;
-          const double heat_noise = sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * energy_draw;
-          const double drift = kw * SDPDVE::conduction_fluctuation_term(
-                                        ti, tj, heat_capacity_[itype], heat_capacity_[jtype]);
-          de_i += work + heat_noise + drift;
-          de_j += work - heat_noise - drift;
-        }
-        energy_rate_[i] += de_i;
-        if (newton_pair || j < nlocal) energy_rate_[j] += de_j;
-      }
-
-      fix_ += fx;
-      fiy += fy;
-      fiz += fz;
-
-      // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
-      const double vw[9] = {vx * wx, vx * wy, vx * wz, vy * wx, vy * wy,
-                            vy * wz, vz * wx, vz * wy, vz * wz};
-      for (int k = 0; k < 9; k++) ki[k] += vw[k];
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        double *kj = kappa[j];
-        for (int k = 0; k < 9; k++) kj[k] += vw[k];
-      }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
+    const size_t row_offset = (size_t) itype * rows_.stride;
+    for (int c = 0; c < 3; c++) {
+      in.x[c] = x[i][c];
+      in.v[c] = atom->v[i][c];
     }
-    f[i][0] += fix_;
-    f[i][1] += fiy;
-    f[i][2] += fiz;
-    for (int k = 0; k < 9; k++) kappa[i][k] += ki[k];
+    for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
+    in.d = density[i];
+    in.t = temperature_[i];
+    in.cv = rows_.cv[itype];
+    in.tag = tag[i];
+    in.inv_h = rows_.inv_h.data() + row_offset;
+    in.w0_over_h = rows_.w0_over_h.data() + row_offset;
+    in.a = rows_.a.data() + row_offset;
+    in.b = rows_.b.data() + row_offset;
+    in.conductivity = rows_.conductivity.data() + row_offset;
+
+    const int *row_j = in_range_j.data() + in_range_first[ii];
+    const int nrow = (int) (in_range_first[ii + 1] - in_range_first[ii]);
+    for (int start = 0; start < nrow; start += ROW_CHUNK) {
+      const int *jc = row_j + start;
+      const int n = std::min(ROW_CHUNK, nrow - start);
+
+      // the pair's numbers, keyed on its two tags (i-j and j-i draw the same): the noise
+      // matrix per unit amplitude (sdpd_ve_friction.h) and the heat-noise draw
+      if (noise_flag)
+        for (int k = 0; k < n; k++) {
+          const int j = jc[k];
+          auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
+                                                 tag[i], tag[j]);
+          double xi[6], m[6], draw = 0.0;
+          if (gaussian_noise) {
+            for (int c = 0; c < ndraws; c++) xi[c] = rng.gaussian();
+            if (thermal_flag) draw = rng.gaussian();
+          } else {
+            for (int c = 0; c < ndraws; c++) xi[c] = rng.uniform_unit();
+            if (thermal_flag) draw = rng.uniform_unit();
+          }
+          const size_t jt = row_offset + type[j];
+          SDPDVE::pair_noise_matrix(dimension, rows_.amp_a[jt], rows_.amp_b[jt], xi, m);
+          for (int c = 0; c < 6; c++) noise_m[c * stride + k] = m[c];
+          heat_draw[k] = draw;
+        }
+
+      ForceRowSums sums;
+      row(in, jc, n, columns, sums);
+
+      // scatter to the neighbours (newton on, or owned j)
+      for (int k = 0; k < n; k++) {
+        const int j = jc[k];
+        if (!newton_pair && j >= nlocal) continue;
+        double *fj = fp + 3 * j, *kj = kp + 9 * j;
+        fj[0] -= fx[k];
+        fj[1] -= fy[k];
+        fj[2] -= fz[k];
+        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+        if (thermal_flag) {
+          energy_rate_[j] += dej[k];
+          entropy_rate_[j] += dsj[k];
+        }
+      }
+      if (evflag)
+        for (int k = 0; k < n; k++) {
+          const int j = jc[k];
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx[k], fy[k], fz[k],
+                       x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
+        }
+      for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
+      for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
+      if (thermal_flag) {
+        energy_rate_[i] += sums.de;
+        entropy_rate_[i] += sums.ds;
+      }
+    }
   }
 
   comm_stage = STAGE_KAPPA;

@@ -100,6 +100,21 @@ class PairSDPDVE : public Pair {
   double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
   class AtomVecSDPDVE *avec;
 
+  // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
+  // entries) of each, rebuilt after init_one
+  struct TypeRows {
+    int stride = 0;
+    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity;
+    std::vector<double> cv;    // heat capacity per type (1 when isothermal)
+  } rows_;
+  bool rows_stale = true;
+  // the in-range neighbours of list entry ii, found by the density pass:
+  // in_range_j[in_range_first[ii] .. in_range_first[ii + 1])
+  std::vector<int> in_range_j;
+  std::vector<size_t> in_range_first;
+  std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
+  void build_rows();
+
   void allocate();
   void coeff_from_file(int, char **);
   std::vector<std::string> read_fluid(const std::string &file, const std::string &name);

@@ -44,30 +44,36 @@ inline int pair_noise_draws(int dimension)
   return dimension * (dimension + 1) / 2;
 }
 
-// Noise impulse on i from j per unit sqrt(dt): [A Wbar0 + B (tr W / D) 1] . e with e = e_ij.
-// xi holds pair_noise_draws(D) standard normals: the diagonal (xx, yy[, zz]) then xy[, xz, yz].
-// The diagonal of sym(W) has variance 1 and its off-diagonal 1/2, hence the 1/sqrt(2).
+// The noise matrix per unit sqrt(kB T_ij F_ij / (d_i d_j) / dt): M = A Wbar0 + B (tr W / D) 1,
+// symmetric, as (xx, yy, zz, xy, xz, yz); the impulse on i from j is M . e_ij (zero z entries in
+// 2D). xi holds pair_noise_draws(D) numbers of zero mean and unit variance: the diagonal
+// (xx, yy[, zz]) then xy[, xz, yz]. The diagonal of sym(W) has variance 1 and its off-diagonal
+// 1/2, hence the 1/sqrt(2).
+inline void pair_noise_matrix(int dimension, double amp_a, double amp_b, const double *xi,
+                              double *m)
+{
+  const double inv_sqrt2 = 0.70710678118654752440;
+  double trace = 0.0;
+  for (int k = 0; k < dimension; ++k) trace += xi[k];
+  const double mean = trace / dimension;
+  for (int k = 0; k < 6; ++k) m[k] = 0.0;
+  // diagonal: A (W_kk - tr W / D) + B tr W / D
+  for (int k = 0; k < dimension; ++k) m[k] = amp_a * (xi[k] - mean) + amp_b * mean;
+  if (dimension == 2) m[3] = amp_a * inv_sqrt2 * xi[2];
+  if (dimension == 3)
+    for (int k = 0; k < 3; ++k) m[3 + k] = amp_a * inv_sqrt2 * xi[3 + k];
+}
+
+// Noise impulse on i from j per unit sqrt(kB T_ij F_ij / (d_i d_j) / dt): M . e with e = e_ij.
 inline void pair_noise_impulse(int dimension, double amp_a, double amp_b, const double *e,
                                const double *xi, double *impulse)
 {
-  const double inv_sqrt2 = 0.70710678118654752440;
-  double w[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double trace = 0.0;
-  for (int m = 0; m < dimension; ++m) {
-    w[m][m] = xi[m];
-    trace += xi[m];
-  }
-  int k = dimension;
-  for (int m = 0; m < dimension; ++m)
-    for (int n = m + 1; n < dimension; ++n) w[m][n] = w[n][m] = inv_sqrt2 * xi[k++];
-  const double mean = trace / dimension;
-  for (int m = 0; m < dimension; ++m) w[m][m] -= mean;    // traceless part Wbar0
-  for (int m = 0; m < 3; ++m) impulse[m] = 0.0;
-  for (int m = 0; m < dimension; ++m) {
-    double s = amp_b * mean * e[m];
-    for (int n = 0; n < dimension; ++n) s += amp_a * w[m][n] * e[n];
-    impulse[m] = s;
-  }
+  double m[6];
+  pair_noise_matrix(dimension, amp_a, amp_b, xi, m);
+  const double ez = dimension == 3 ? e[2] : 0.0;
+  impulse[0] = m[0] * e[0] + m[3] * e[1] + m[4] * ez;
+  impulse[1] = m[3] * e[0] + m[1] * e[1] + m[5] * ez;
+  impulse[2] = m[4] * e[0] + m[5] * e[1] + m[2] * ez;
 }
 
 }    // namespace SDPDVE

@@ -20,6 +20,38 @@ inline double kernel_support(KernelType type)
   return type == KernelType::QUINTIC ? 3.0 : 2.0;
 }
 
+// The kernels' shapes in s = r/h, without their normalisation w0:
+//   W(r) = w0 shape(s),   -W'(r) = (w0/h) minus_slope(s).
+// Branch-free (the pieces of the spline are ramps), so that the pair loops, which read w0 and
+// 1/h per pair, vectorise over neighbours; zero beyond the support.
+namespace kernel_detail {
+  // max(x, 0) without a branch (exact: x + |x| is 2x or 0): a piece beyond its support adds
+  // exactly 0, and the distances of a neighbour list would mispredict a branch
+  inline double ramp(double x) { return 0.5 * (x + std::fabs(x)); }
+  inline double pow4(double x) { return (x * x) * (x * x); }
+  inline double pow5(double x) { return pow4(x) * x; }
+}    // namespace kernel_detail
+
+template <KernelType K> inline double kernel_shape(double s)
+{
+  using namespace kernel_detail;
+  if constexpr (K == KernelType::QUINTIC)    // Eq. (13)
+    return pow5(ramp(3.0 - s)) - 6.0 * pow5(ramp(2.0 - s)) + 15.0 * pow5(ramp(1.0 - s));
+  else    // Wendland C2 on support 2h: (1 - s/2)^4 (1 + 2s)
+    return pow4(ramp(1.0 - 0.5 * s)) * (1.0 + 2.0 * s);
+}
+
+template <KernelType K> inline double kernel_minus_slope(double s)
+{
+  using namespace kernel_detail;
+  if constexpr (K == KernelType::QUINTIC)    // 5 [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]
+    return 5.0 * (pow4(ramp(3.0 - s)) - 6.0 * pow4(ramp(2.0 - s)) + 15.0 * pow4(ramp(1.0 - s)));
+  else {    // Wendland C2: 5 s (1 - s/2)^3
+    const double t = ramp(1.0 - 0.5 * s);
+    return 5.0 * s * t * t * t;
+  }
+}
+
 class Kernel {
  public:
   Kernel() = default;
@@ -48,10 +80,8 @@ class Kernel {
   double value(double r) const
   {
     const double s = r * inv_h_;
-    if (type_ == KernelType::QUINTIC)
-      return w0_ * (pow5(ramp(3.0 - s)) - 6.0 * pow5(ramp(2.0 - s)) + 15.0 * pow5(ramp(1.0 - s)));
-    const double t = ramp(1.0 - 0.5 * s);
-    return w0_ * pow4(t) * (1.0 + 2.0 * s);
+    return w0_ * (type_ == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
+                                               : kernel_shape<KernelType::WENDLAND_C2>(s));
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
@@ -71,28 +101,20 @@ class Kernel {
     return 5.0 * w0_ * inv_h_ * inv_h_ * t * t * t;
   }
 
-  // -W'(r) >= 0, zero beyond the support: F(r) r without the division, for callers that
-  // already hold 1/r (the pair loop)
+  // -W'(r) >= 0, zero beyond the support: F(r) r without the division
   double minus_derivative(double r) const
   {
     const double s = r * inv_h_;
-    if (type_ == KernelType::QUINTIC) {
-      // -W'(r) = (5 w0/h) [(3-s)^4 - 6(2-s)^4 + 15(1-s)^4]
-      const double d =
-          pow4(ramp(3.0 - s)) - 6.0 * pow4(ramp(2.0 - s)) + 15.0 * pow4(ramp(1.0 - s));
-      return 5.0 * w0_ * inv_h_ * d;
-    }
-    const double t = ramp(1.0 - 0.5 * s);
-    return 5.0 * w0_ * inv_h_ * s * t * t * t;
+    return w0_ * inv_h_ *
+        (type_ == KernelType::QUINTIC ? kernel_minus_slope<KernelType::QUINTIC>(s)
+                                      : kernel_minus_slope<KernelType::WENDLAND_C2>(s));
   }
 
- private:
-  // max(x, 0) without a branch (exact: x + |x| is 2x or 0): the distances of a neighbour list
-  // would mispredict the pieces of the quintic spline; a piece beyond its support adds exactly 0
-  static double ramp(double x) { return 0.5 * (x + std::fabs(x)); }
-  static double pow4(double x) { return (x * x) * (x * x); }
-  static double pow5(double x) { return pow4(x) * x; }
+  // the normalisation and 1/h, for the pair loops (W = w0 shape(r/h))
+  double w0() const { return w0_; }
+  double inv_h() const { return inv_h_; }
 
+ private:
   KernelType type_ = KernelType::QUINTIC;
   double h_ = 1.0, inv_h_ = 1.0, w0_ = 0.0;
 };
