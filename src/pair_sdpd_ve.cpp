@@ -385,6 +385,15 @@ void PairSDPDVE::init_style()
 void PairSDPDVE::setup()
 {
   check_noise_images();
+  // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
+  if (noise_flag && sizeof(tagint) > 4) {
+    tagint local = 0, largest = 0;
+    for (int i = 0; i < atom->nlocal; i++) local = std::max(local, atom->tag[i]);
+    MPI_Allreduce(&local, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    if (largest > (tagint) 0xffffffffu)
+      error->all(FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})",
+                 largest);
+  }
   // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all
   // (AtomVec::pack_comm_vel tests mask[i] of the loop counter, ../shared/lammps-notes.md); the
   // velocity gradient and friction across the sheared boundary would be wrong otherwise
@@ -484,7 +493,8 @@ enum {
   COL_DSJ,
   COL_NOISE,                 // 6: noise matrix M (xx yy zz xy xz yz), then the heat-noise draw
   COL_HEAT_DRAW = COL_NOISE + 6,
-  NCOL,
+  COL_UNIFORM,               // 8: the pair's uniform numbers (uniform noise)
+  NCOL = COL_UNIFORM + 8,
   COL_W = COL_FX,            // density pass: W(r_ij) and r_ij^2
   COL_RSQ = COL_FY
 };
@@ -691,6 +701,47 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
   for (int c = 0; c < 9; c++) sums.kappa[c] = ks[c];
   sums.de = dei;
   sums.ds = dsi;
+}
+
+// The momentum-noise numbers of a chunk with the uniform distribution: for each pair its first
+// Philox block (keyed on both tags, so i-j and j-i draw the same) gives the noise matrix per unit
+// amplitude (sdpd_ve_friction.h) and, thermal, the heat-noise draw
+template <int D, bool THERMAL>
+void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
+                       const tagint *__restrict tag, const int *__restrict jc, int n,
+                       const int *__restrict type, const double *__restrict amp_a,
+                       const double *__restrict amp_b, double *__restrict columns)
+{
+  constexpr int ndraws = D * (D + 1) / 2;    // SDPDVE::pair_noise_draws(D)
+  static_assert(ndraws + (THERMAL ? 1 : 0) <= 8, "a pair draws eight numbers");
+  std::uint32_t lo[ROW_CHUNK], hi[ROW_CHUNK];
+  for (int k = 0; k < n; k++) {
+    const tagint tag_j = tag[jc[k]];
+    lo[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_i : tag_j);
+    hi[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_j : tag_i);
+  }
+  const double *__restrict u = columns + COL_UNIFORM * ROW_CHUNK;
+  SDPDVE::pair_uniform_rows(static_cast<std::uint32_t>(seed), step, lo, hi, n, ROW_CHUNK,
+                            columns + COL_UNIFORM * ROW_CHUNK);
+  double *__restrict noise = columns + COL_NOISE * ROW_CHUNK;
+  double *__restrict heat_draw = columns + COL_HEAT_DRAW * ROW_CHUNK;
+  for (int k = 0; k < n; k++) {
+    const int jt = type[jc[k]];
+    double xi[ndraws], m[6];
+    for (int c = 0; c < ndraws; c++) xi[c] = u[c * ROW_CHUNK + k];
+    SDPDVE::pair_noise_matrix(D, amp_a[jt], amp_b[jt], xi, m);
+    for (int c = 0; c < 6; c++) noise[c * ROW_CHUNK + k] = m[c];
+    if (THERMAL) heat_draw[k] = u[ndraws * ROW_CHUNK + k];
+  }
+}
+
+using NoiseRowFn = void (*)(std::uint64_t, std::uint64_t, tagint, const tagint *, const int *,
+                            int, const int *, const double *, const double *, double *);
+
+NoiseRowFn uniform_noise_row_for(int dimension, bool thermal)
+{
+  if (dimension == 3) return thermal ? uniform_noise_row<3, true> : uniform_noise_row<3, false>;
+  return thermal ? uniform_noise_row<2, true> : uniform_noise_row<2, false>;
 }
 
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
@@ -932,6 +983,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
       ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag)
       : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag);
+  const NoiseRowFn uniform_noise = uniform_noise_row_for(dimension, thermal_flag);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -960,23 +1012,20 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
       // the pair's numbers, keyed on its two tags (i-j and j-i draw the same): the noise
       // matrix per unit amplitude (sdpd_ve_friction.h) and the heat-noise draw
-      if (noise_flag)
+      if (noise_flag && !gaussian_noise)
+        uniform_noise(seed, step, tag[i], tag, jc, n, type, rows_.amp_a.data() + row_offset,
+                      rows_.amp_b.data() + row_offset, columns);
+      if (noise_flag && gaussian_noise)
         for (int k = 0; k < n; k++) {
           const int j = jc[k];
           auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
                                                  tag[i], tag[j]);
-          double xi[6], m[6], draw = 0.0;
-          if (gaussian_noise) {
-            for (int c = 0; c < ndraws; c++) xi[c] = rng.gaussian();
-            if (thermal_flag) draw = rng.gaussian();
-          } else {
-            for (int c = 0; c < ndraws; c++) xi[c] = rng.uniform_unit();
-            if (thermal_flag) draw = rng.uniform_unit();
-          }
+          double xi[6], m[6];
+          for (int c = 0; c < ndraws; c++) xi[c] = rng.gaussian();
           const size_t jt = row_offset + type[j];
           SDPDVE::pair_noise_matrix(dimension, rows_.amp_a[jt], rows_.amp_b[jt], xi, m);
           for (int c = 0; c < 6; c++) noise_m[c * stride + k] = m[c];
-          heat_draw[k] = draw;
+          heat_draw[k] = thermal_flag ? rng.gaussian() : 0.0;
         }
 
       ForceRowSums sums;

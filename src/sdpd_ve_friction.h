@@ -55,7 +55,7 @@ inline void pair_noise_matrix(int dimension, double amp_a, double amp_b, const d
   const double inv_sqrt2 = 0.70710678118654752440;
   double trace = 0.0;
   for (int k = 0; k < dimension; ++k) trace += xi[k];
-  const double mean = trace / dimension;
+  const double mean = trace * (1.0 / dimension);    // a constant when D is one (inlined)
   for (int k = 0; k < 6; ++k) m[k] = 0.0;
   // diagonal: A (W_kk - tr W / D) + B tr W / D
   for (int k = 0; k < dimension; ++k) m[k] = amp_a * (xi[k] - mean) + amp_b * mean;

@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 using namespace SDPDVE;
@@ -61,6 +63,78 @@ TEST(CounterRandom, IsAPureFunctionOfItsKey)
   EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::CONFORMATION, 100, 3, 9).gaussian());
   EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 101, 3, 9).gaussian());
   EXPECT_NE(first, CounterRandom::pair(7, NoiseStream::PAIR_MOMENTUM, 100, 3, 10).gaussian());
+}
+
+TEST(PairUniforms, PhiloxIsRandom123s)
+{
+  // the pair noise's own Philox4x32-10 must be Random123's, word for word
+  const std::uint32_t counters[3][4] = {{0, 0, 0, 0}, {7, 40, 123456, 3}, {~0u, 1u, ~0u, 2u}};
+  for (const auto &c : counters)
+    for (std::uint32_t seed : {1u, 287281u, ~0u}) {
+      const r123::Philox4x32::ctr_type ctr = {{c[0], c[1], c[2], c[3]}};
+      const r123::Philox4x32::key_type key = {{seed, 1u}};
+      const r123::Philox4x32::ctr_type ref = r123::Philox4x32()(ctr, key);
+      const PhiloxWords mine = philox4x32_10(c[0], c[1], c[2], c[3], seed, 1u);
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(mine.w[k], ref[k]) << k;
+    }
+}
+
+TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
+{
+  // a row of 29 pairs: 16 for AVX-512, 8 for AVX2, a scalar tail of 5 (what the CPU has runs),
+  // steps across the 2^32 boundary
+  constexpr int n = 29, stride = 32;
+  std::uint32_t lo[n], hi[n];
+  for (int k = 0; k < n; ++k) {
+    lo[k] = 3 + 17 * k;
+    hi[k] = 1000 + 5 * k * k;
+  }
+  for (std::uint64_t step : {0ull, 99ull, (1ull << 32) + 5}) {
+    std::vector<double> simd(8 * stride), plain(8 * stride);
+    pair_uniform_rows(42, step, lo, hi, n, stride, simd.data(), true);
+    pair_uniform_rows(42, step, lo, hi, n, stride, plain.data(), false);
+    for (int k = 0; k < n; ++k) {
+      double ref[8], swapped[8];
+      pair_uniforms(42, step, lo[k], hi[k], ref);
+      pair_uniforms(42, step, hi[k], lo[k], swapped);    // j-i draws what i-j draws
+      for (int c = 0; c < 8; ++c) {
+        EXPECT_EQ(simd[c * stride + k], ref[c]) << "pair " << k << " number " << c;
+        EXPECT_EQ(plain[c * stride + k], ref[c]) << "pair " << k << " number " << c;
+        EXPECT_EQ(swapped[c], ref[c]);
+      }
+    }
+  }
+  // another step, seed or pair gives other numbers
+  double a[8], b[8], c[8], d[8];
+  pair_uniforms(42, 99, 3, 1000, a);
+  pair_uniforms(43, 99, 3, 1000, b);
+  pair_uniforms(42, 100, 3, 1000, c);
+  pair_uniforms(42, 99, 3, 1001, d);
+  EXPECT_NE(a[0], b[0]);
+  EXPECT_NE(a[0], c[0]);
+  EXPECT_NE(a[0], d[0]);
+}
+
+TEST(PairUniforms, MeanVarianceAndRange)
+{
+  // 8 x 200000 numbers: mean 0 within 5 sigma = 5/sqrt(N); variance 1 within 5 sigma with
+  // Var(u^2) = E u^4 - 1 = 9/5 - 1 = 4/5 for the uniform on (-sqrt 3, sqrt 3)
+  const int pairs = 200000;
+  double sum = 0.0, sum2 = 0.0, largest = 0.0;
+  for (int k = 0; k < pairs; ++k) {
+    double u[8];
+    pair_uniforms(5, 77, k, k + 1, u);
+    for (double x : u) {
+      sum += x;
+      sum2 += x * x;
+      largest = std::max(largest, std::fabs(x));
+    }
+  }
+  const double n = 8.0 * pairs;
+  EXPECT_NEAR(sum / n, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(sum2 / n, 1.0, 5.0 * std::sqrt(0.8 / n));
+  EXPECT_LT(largest, std::sqrt(3.0));
+  EXPECT_EQ(unit_uniform_of_word(0u), -unit_uniform_of_word(~0u));    // symmetric about 0
 }
 
 TEST(CounterRandom, GaussianAndUniformMoments)
