@@ -178,7 +178,10 @@ void AtomVecSDPDVE::write_data_restricted_to_general()
 int AtomVecSDPDVE::property_atom(const std::string &name)
 {
   for (int n = 0; n < NPROPERTY; ++n)
-    if (name == PROPERTY_NAMES[n]) return n;
+    if (name == PROPERTY_NAMES[n]) {
+      if (n >= P_KXX) kappa_requested = true;
+      return n;
+    }
   return -1;
 }
 

@@ -41,6 +41,9 @@ class AtomVecSDPDVE : virtual public AtomVec {
   double **lambda;      // conformation eigenvalues
   double **evec;        // eigenvectors u_0, u_1 (evec[i][3*a+k] = u_a,k); u_2 = u_0 x u_1
   double **kappa;       // velocity gradient kappa[i][3*mu+nu] = dv^mu/dx^nu
+  // set once compute property/atom asks for a component of kappa: the pair style then computes
+  // kappa even where the fluid does not need it (Newtonian, isothermal)
+  bool kappa_requested = false;
 
  private:
   void register_peratom(const char *name, void *address, int cols);

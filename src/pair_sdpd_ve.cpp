@@ -27,7 +27,7 @@
 using namespace LAMMPS_NS;
 
 namespace {
-enum { STAGE_DENSITY, STAGE_KAPPA };
+enum { STAGE_DENSITY, STAGE_FORCE };
 }
 
 /* ---------------------------------------------------------------------- */
@@ -36,7 +36,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr),
     zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
+    thermal_flag(false), kappa_flag(true), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
     avec(nullptr)
 {
@@ -373,6 +373,12 @@ void PairSDPDVE::init_style()
         error->all(FLERR, "Pair style sdpd/ve: thermal yes needs eos ideal for atom type {} (the "
                    "Tait solvent has no temperature dependence)", i);
     }
+  // the velocity gradient: for the conformation (any type with a polymer), the reversible work
+  // of the thermal model, and output (compute property/atom asked the atom style for it);
+  // a Newtonian isothermal fluid with no such output skips it
+  kappa_flag = thermal_flag || avec->kappa_requested;
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (polymer_[i].active()) kappa_flag = true;
   neighbor->add_request(this);
 }
 
@@ -543,7 +549,7 @@ struct ForceRowSums {
 
 // Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
 // with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i
-template <SDPDVE::KernelType K, bool NOISE, bool THERMAL>
+template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA>
 SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                                   double *__restrict columns, ForceRowSums &sums)
 {
@@ -673,26 +679,28 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
     ofz[k] = fz;
 
     // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
-    const double vw0 = vx * wx, vw1 = vx * wy, vw2 = vx * wz, vw3 = vy * wx, vw4 = vy * wy;
-    const double vw5 = vy * wz, vw6 = vz * wx, vw7 = vz * wy, vw8 = vz * wz;
-    k0 += vw0;
-    k1 += vw1;
-    k2 += vw2;
-    k3 += vw3;
-    k4 += vw4;
-    k5 += vw5;
-    k6 += vw6;
-    k7 += vw7;
-    k8 += vw8;
-    ovw[k] = vw0;
-    ovw[stride + k] = vw1;
-    ovw[2 * stride + k] = vw2;
-    ovw[3 * stride + k] = vw3;
-    ovw[4 * stride + k] = vw4;
-    ovw[5 * stride + k] = vw5;
-    ovw[6 * stride + k] = vw6;
-    ovw[7 * stride + k] = vw7;
-    ovw[8 * stride + k] = vw8;
+    if constexpr (KAPPA) {
+      const double vw0 = vx * wx, vw1 = vx * wy, vw2 = vx * wz, vw3 = vy * wx, vw4 = vy * wy;
+      const double vw5 = vy * wz, vw6 = vz * wx, vw7 = vz * wy, vw8 = vz * wz;
+      k0 += vw0;
+      k1 += vw1;
+      k2 += vw2;
+      k3 += vw3;
+      k4 += vw4;
+      k5 += vw5;
+      k6 += vw6;
+      k7 += vw7;
+      k8 += vw8;
+      ovw[k] = vw0;
+      ovw[stride + k] = vw1;
+      ovw[2 * stride + k] = vw2;
+      ovw[3 * stride + k] = vw3;
+      ovw[4 * stride + k] = vw4;
+      ovw[5 * stride + k] = vw5;
+      ovw[6 * stride + k] = vw6;
+      ovw[7 * stride + k] = vw7;
+      ovw[8 * stride + k] = vw8;
+    }
   }
   sums.f[0] = fxi;
   sums.f[1] = fyi;
@@ -746,10 +754,15 @@ NoiseRowFn uniform_noise_row_for(int dimension, bool thermal)
 
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
 
-template <SDPDVE::KernelType K> ForceRowFn force_row_for(bool noise, bool thermal)
+template <SDPDVE::KernelType K, bool KAPPA> ForceRowFn force_row_for(bool noise, bool thermal)
 {
-  if (noise) return thermal ? force_row<K, true, true> : force_row<K, true, false>;
-  return thermal ? force_row<K, false, true> : force_row<K, false, false>;
+  if (noise) return thermal ? force_row<K, true, true, KAPPA> : force_row<K, true, false, KAPPA>;
+  return thermal ? force_row<K, false, true, KAPPA> : force_row<K, false, false, KAPPA>;
+}
+
+template <SDPDVE::KernelType K> ForceRowFn force_row_for(bool noise, bool thermal, bool kappa)
+{
+  return kappa ? force_row_for<K, true>(noise, thermal) : force_row_for<K, false>(noise, thermal);
 }
 
 }    // namespace
@@ -953,8 +966,9 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const std::uint64_t step = update->ntimestep;
 
   const int nclear = newton_pair ? nall : nlocal;
-  for (int i = 0; i < nclear; i++)
-    for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
+  if (kappa_flag)
+    for (int i = 0; i < nclear; i++)
+      for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
   if (thermal_flag)
     for (int i = 0; i < nclear; i++) energy_rate_[i] = entropy_rate_[i] = 0.0;
 
@@ -981,8 +995,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
   const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
-      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag)
-      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag);
+      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag)
+      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag);
   const NoiseRowFn uniform_noise = uniform_noise_row_for(dimension, thermal_flag);
 
   for (int ii = 0; ii < inum; ii++) {
@@ -1039,7 +1053,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
         fj[0] -= fx[k];
         fj[1] -= fy[k];
         fj[2] -= fz[k];
-        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+        if (kappa_flag)
+          for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
         if (thermal_flag) {
           energy_rate_[j] += dej[k];
           entropy_rate_[j] += dsj[k];
@@ -1052,7 +1067,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
                        x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
         }
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
-      for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
+      if (kappa_flag)
+        for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
       if (thermal_flag) {
         energy_rate_[i] += sums.de;
         entropy_rate_[i] += sums.ds;
@@ -1060,10 +1076,12 @@ void PairSDPDVE::compute(int eflag, int vflag)
     }
   }
 
-  comm_stage = STAGE_KAPPA;
-  if (newton_pair) comm->reverse_comm(this, thermal_flag ? 11 : 9);
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < 9; k++) kappa[i][k] /= density[i];
+  comm_stage = STAGE_FORCE;
+  const int nreverse = (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0);
+  if (newton_pair && nreverse) comm->reverse_comm(this, nreverse);
+  if (kappa_flag)
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 9; k++) kappa[i][k] /= density[i];
 
   // reversible work: dE_i = -(Pi_i / d_i^2) : sum_j omega_ij v_ij = -d_i (Pi_i/d_i^2) : kappa_i
   // (model.md section 4), with Pi_i/d_i^2 symmetric
@@ -1101,7 +1119,8 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
   } else {
     for (int i = first; i < first + n; i++) {
-      for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
+      if (kappa_flag)
+        for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
       if (thermal_flag) {
         buf[m++] = energy_rate_[i];
         buf[m++] = entropy_rate_[i];
@@ -1118,7 +1137,8 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
     for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
-      for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
+      if (kappa_flag)
+        for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
       if (thermal_flag) {
         energy_rate_[list[k]] += buf[m++];
         entropy_rate_[list[k]] += buf[m++];

@@ -90,6 +90,7 @@ class PairSDPDVE : public Pair {
   bool noise_flag;                    // momentum noise on
   bool gaussian_noise;                // normal rather than variance-matched uniform numbers
   bool thermal_flag;                  // energies evolve (non-isothermal model)
+  bool kappa_flag;                    // compute the velocity gradient (init_style decides)
   int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 

@@ -79,10 +79,24 @@ inline void jacobi_eigen(Mat3 m, int dimension, Mat3 &q, Vec3 &w)
       for (int b = a + 1; b < dimension; ++b) {
         const double mab = m(a, b);
         if (mab == 0.0) continue;
-        // rotation that zeroes m(a, b) (Numerical Recipes' jacobi, stable for small angles)
-        const double theta = 0.5 * (m(b, b) - m(a, a)) / mab;
-        const double t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
-        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        // rotation that zeroes m(a, b): t = tan(phi) is the small root of t^2 + 2 theta t = 1,
+        // theta = (m_bb - m_aa) / (2 m_ab) (Numerical Recipes' jacobi). Nearly diagonal, the
+        // usual case here, e = 1/(2 theta) is tiny and the series t = e (1 - e^2 + 2 e^4),
+        // c = 1 - t^2/2 + 3 t^4/8 are exact to round-off (next terms e^7, t^6 < 1e-18 for
+        // |e| < 1e-3) without the two square roots and divisions of the general formula.
+        const double half_gap = 0.5 * (m(b, b) - m(a, a));
+        double t, c;
+        if (std::fabs(mab) < 1.0e-3 * std::fabs(half_gap)) {
+          const double e = 0.5 * mab / half_gap, e2 = e * e;
+          t = e * (1.0 - e2 + 2.0 * e2 * e2);
+          const double t2 = t * t;
+          c = 1.0 - 0.5 * t2 + 0.375 * t2 * t2;
+        } else {
+          const double theta = half_gap / mab;
+          t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+          c = 1.0 / std::sqrt(t * t + 1.0);
+        }
+        const double s = t * c;
         for (int k = 0; k < 3; ++k) {    // m <- m J (columns a, b)
           const double mka = m(k, a), mkb = m(k, b);
           m(k, a) = c * mka - s * mkb;

@@ -3,7 +3,9 @@
 // far above the time-discretisation error (second order, ~1e-5 here).
 #include "lammps_fixture.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 using namespace SDPDVETest;
 
@@ -53,6 +55,46 @@ TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, ShearStartupFlow, ::testing::Values(2, 3));
+
+// The velocity gradient of a Newtonian isothermal fluid is computed only for output. With compute
+// property/atom asking for it, it equals the one of the same flow of an Oldroyd-B fluid, which
+// always computes it (at c = 1 the polymer exerts no force, so the first step is the same); and
+// kappa_xy is the shear rate within the lattice-sum error of h = 1.5 dr (measured, relative:
+// 1.5e-6 in 2D, 3.4e-4 in 3D; 1e-3 allowed). Without such a compute the pair skips it and it
+// stays 0.
+TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
+{
+  const int dim = GetParam();
+  const int n = 10;
+  const double rate = 0.3;
+  auto kappa_after_one_step = [&](const std::string &polymer, bool requested) {
+    restart_instance();
+    cmds(lattice_box(dim, n, true, dim == 3 ? 4 : 0));
+    cmds({"pair_style sdpd/ve temperature 1.0e-3",
+          "pair_coeff * * 0.15 viscosity 1.0 eos ideal 1.0 polymer " + polymer,
+          fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+          "fix integrate all sdpd/ve", "timestep 1.0e-6"});
+    if (requested) cmd("compute k all property/atom kxy kyx");
+    cmd("run 1");
+    auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(lmp->atom->avec);
+    std::map<LAMMPS_NS::tagint, std::array<double, 9>> kappa;
+    for (int i = 0; i < lmp->atom->nlocal; ++i)
+      std::copy(av->kappa[i], av->kappa[i] + 9, kappa[lmp->atom->tag[i]].begin());
+    return kappa;
+  };
+  const auto oldroyd = kappa_after_one_step("hookean 10 1.0", false);
+  const auto requested = kappa_after_one_step("none", true);
+  const auto skipped = kappa_after_one_step("none", false);
+  ASSERT_EQ(requested.size(), oldroyd.size());
+  for (const auto &[tag, k] : oldroyd) {
+    for (int c = 0; c < 9; ++c) {
+      EXPECT_NEAR(requested.at(tag)[c], k[c], 1e-14) << "dim " << dim << " component " << c;
+      EXPECT_EQ(skipped.at(tag)[c], 0.0) << "dim " << dim;
+    }
+    EXPECT_NEAR(k[1], rate, 1e-3 * rate) << "dim " << dim;
+  }
+}
 
 // ---- 5. Newtonian Kolmogorov flow (model.md 6.4 with N_p = 0, section 8) ------------------
 
