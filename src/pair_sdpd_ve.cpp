@@ -497,10 +497,8 @@ enum {
   COL_VW,                    // 9: v_ij (x) omega_ij, added to kappa of i and j
   COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
   COL_DSJ,
-  COL_NOISE,                 // 6: noise matrix M (xx yy zz xy xz yz), then the heat-noise draw
-  COL_HEAT_DRAW = COL_NOISE + 6,
-  COL_UNIFORM,               // 8: the pair's uniform numbers (uniform noise)
-  NCOL = COL_UNIFORM + 8,
+  COL_DRAW,                  // 8: the pair's noise numbers: D(D+1)/2 for dW, then one for dV
+  NCOL = COL_DRAW + 8,
   COL_W = COL_FX,            // density pass: W(r_ij) and r_ij^2
   COL_RSQ = COL_FY
 };
@@ -538,8 +536,8 @@ struct ForceRowInput {
   const double *x_all, *v_all, *s_all, *d_all, *t_all, *cv_type;
   const int *type;
   const tagint *tag_all;
-  const double *inv_h, *w0_over_h, *a, *b, *conductivity;
-  const double *columns;    // the noise columns (COL_NOISE ...), filled before the row
+  const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
+  const double *columns;    // the noise numbers (COL_DRAW), drawn before the row
   double kT, inv_dt;
 };
 
@@ -549,7 +547,7 @@ struct ForceRowSums {
 
 // Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
 // with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i
-template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA>
+template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA, int D>
 SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                                   double *__restrict columns, ForceRowSums &sums)
 {
@@ -573,8 +571,10 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
   double *__restrict ovw = columns + COL_VW * stride;
   double *__restrict odej = columns + COL_DEJ * stride;
   double *__restrict odsj = columns + COL_DSJ * stride;
-  const double *__restrict noise = in.columns + COL_NOISE * stride;
-  const double *__restrict heat_draw = in.columns + COL_HEAT_DRAW * stride;
+  const double *__restrict amp_a = in.amp_a;
+  const double *__restrict amp_b = in.amp_b;
+  const double *__restrict draw = in.columns + COL_DRAW * stride;
+  constexpr int ndraws = D * (D + 1) / 2;    // SDPDVE::pair_noise_draws(D); then the heat noise
   const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
   const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
   const double di = in.d, ti = THERMAL ? in.t : in.kT, cvi = in.cv, kT = in.kT;
@@ -632,14 +632,15 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
     // the pair's own numbers (drawn before the row), so i-j and j-i cancel exactly
     double px = 0.0, py = 0.0, pz = 0.0;
     if constexpr (NOISE) {
+      const SDPDVE::SymmetricMatrix m = SDPDVE::noise_matrix<D>(
+          amp_a[jt], amp_b[jt], draw[k], draw[stride + k], draw[2 * stride + k],
+          D == 3 ? draw[3 * stride + k] : 0.0, D == 3 ? draw[4 * stride + k] : 0.0,
+          D == 3 ? draw[5 * stride + k] : 0.0);
       const double scale = std::sqrt(tij * fric * inv_dt);
       const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-      const double mxx = noise[k], myy = noise[stride + k], mzz = noise[2 * stride + k];
-      const double mxy = noise[3 * stride + k], mxz = noise[4 * stride + k];
-      const double myz = noise[5 * stride + k];
-      px = scale * (mxx * ex + mxy * ey + mxz * ez);
-      py = scale * (mxy * ex + myy * ey + myz * ez);
-      pz = scale * (mxz * ex + myz * ey + mzz * ez);
+      px = scale * (m.xx * ex + m.xy * ey + m.xz * ez);
+      py = scale * (m.xy * ex + m.yy * ey + m.yz * ez);
+      pz = scale * (m.xz * ex + m.yz * ey + m.zz * ez);
       fx += px;
       fy += py;
       fz += pz;
@@ -662,7 +663,8 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
         // heat noise C_ij dV_ij, dV_ij = -dV_ji, with C_ij^2 = 4 kappa_T kB T_i T_j F/(di dj),
         // and its Ito drift
         const double sign = tagi < tag[j] ? 1.0 : -1.0;
-        const double heat_noise = sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * heat_draw[k];
+        const double heat_noise =
+            sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * draw[ndraws * stride + k];
         const double drift = kw * SDPDVE::conduction_fluctuation_term(ti, tj, cvi, cv[jt]);
         de_i += work + heat_noise + drift;
         de_j += work - heat_noise - drift;
@@ -711,58 +713,38 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
   sums.ds = dsi;
 }
 
-// The momentum-noise numbers of a chunk with the uniform distribution: for each pair its first
-// Philox block (keyed on both tags, so i-j and j-i draw the same) gives the noise matrix per unit
-// amplitude (sdpd_ve_friction.h) and, thermal, the heat-noise draw
-template <int D, bool THERMAL>
+// The momentum-noise numbers of a chunk with the uniform distribution, into the draw columns:
+// for each pair its Philox numbers, keyed on both tags, so i-j and j-i draw the same
 void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
                        const tagint *__restrict tag, const int *__restrict jc, int n,
-                       const int *__restrict type, const double *__restrict amp_a,
-                       const double *__restrict amp_b, double *__restrict columns)
+                       double *columns)
 {
-  constexpr int ndraws = D * (D + 1) / 2;    // SDPDVE::pair_noise_draws(D)
-  static_assert(ndraws + (THERMAL ? 1 : 0) <= 8, "a pair draws eight numbers");
   std::uint32_t lo[ROW_CHUNK], hi[ROW_CHUNK];
   for (int k = 0; k < n; k++) {
     const tagint tag_j = tag[jc[k]];
     lo[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_i : tag_j);
     hi[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_j : tag_i);
   }
-  const double *__restrict u = columns + COL_UNIFORM * ROW_CHUNK;
   SDPDVE::pair_uniform_rows(static_cast<std::uint32_t>(seed), step, lo, hi, n, ROW_CHUNK,
-                            columns + COL_UNIFORM * ROW_CHUNK);
-  double *__restrict noise = columns + COL_NOISE * ROW_CHUNK;
-  double *__restrict heat_draw = columns + COL_HEAT_DRAW * ROW_CHUNK;
-  for (int k = 0; k < n; k++) {
-    const int jt = type[jc[k]];
-    double xi[ndraws], m[6];
-    for (int c = 0; c < ndraws; c++) xi[c] = u[c * ROW_CHUNK + k];
-    SDPDVE::pair_noise_matrix(D, amp_a[jt], amp_b[jt], xi, m);
-    for (int c = 0; c < 6; c++) noise[c * ROW_CHUNK + k] = m[c];
-    if (THERMAL) heat_draw[k] = u[ndraws * ROW_CHUNK + k];
-  }
-}
-
-using NoiseRowFn = void (*)(std::uint64_t, std::uint64_t, tagint, const tagint *, const int *,
-                            int, const int *, const double *, const double *, double *);
-
-NoiseRowFn uniform_noise_row_for(int dimension, bool thermal)
-{
-  if (dimension == 3) return thermal ? uniform_noise_row<3, true> : uniform_noise_row<3, false>;
-  return thermal ? uniform_noise_row<2, true> : uniform_noise_row<2, false>;
+                            columns + COL_DRAW * ROW_CHUNK);
 }
 
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
 
-template <SDPDVE::KernelType K, bool KAPPA> ForceRowFn force_row_for(bool noise, bool thermal)
+template <SDPDVE::KernelType K, bool KAPPA>
+ForceRowFn force_row_for(bool noise, bool thermal, int dimension)
 {
-  if (noise) return thermal ? force_row<K, true, true, KAPPA> : force_row<K, true, false, KAPPA>;
-  return thermal ? force_row<K, false, true, KAPPA> : force_row<K, false, false, KAPPA>;
+  if (!noise) return thermal ? force_row<K, false, true, KAPPA, 3> : force_row<K, false, false, KAPPA, 3>;
+  if (dimension == 3)
+    return thermal ? force_row<K, true, true, KAPPA, 3> : force_row<K, true, false, KAPPA, 3>;
+  return thermal ? force_row<K, true, true, KAPPA, 2> : force_row<K, true, false, KAPPA, 2>;
 }
 
-template <SDPDVE::KernelType K> ForceRowFn force_row_for(bool noise, bool thermal, bool kappa)
+template <SDPDVE::KernelType K>
+ForceRowFn force_row_for(bool noise, bool thermal, bool kappa, int dimension)
 {
-  return kappa ? force_row_for<K, true>(noise, thermal) : force_row_for<K, false>(noise, thermal);
+  return kappa ? force_row_for<K, true>(noise, thermal, dimension)
+               : force_row_for<K, false>(noise, thermal, dimension);
 }
 
 }    // namespace
@@ -979,7 +961,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
   const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
   const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
-  double *noise_m = columns + COL_NOISE * stride, *heat_draw = columns + COL_HEAT_DRAW * stride;
+  double *draw = columns + COL_DRAW * stride;
   double *fp = f[0], *kp = kappa[0];
 
   ForceRowInput in;
@@ -995,9 +977,9 @@ void PairSDPDVE::compute(int eflag, int vflag)
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
   const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
-      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag)
-      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag);
-  const NoiseRowFn uniform_noise = uniform_noise_row_for(dimension, thermal_flag);
+      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag, dimension)
+      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag,
+                                                       dimension);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -1016,6 +998,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
     in.w0_over_h = rows_.w0_over_h.data() + row_offset;
     in.a = rows_.a.data() + row_offset;
     in.b = rows_.b.data() + row_offset;
+    in.amp_a = rows_.amp_a.data() + row_offset;
+    in.amp_b = rows_.amp_b.data() + row_offset;
     in.conductivity = rows_.conductivity.data() + row_offset;
 
     const int *row_j = in_range_j.data() + in_range_first[ii];
@@ -1024,22 +1008,14 @@ void PairSDPDVE::compute(int eflag, int vflag)
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
 
-      // the pair's numbers, keyed on its two tags (i-j and j-i draw the same): the noise
-      // matrix per unit amplitude (sdpd_ve_friction.h) and the heat-noise draw
-      if (noise_flag && !gaussian_noise)
-        uniform_noise(seed, step, tag[i], tag, jc, n, type, rows_.amp_a.data() + row_offset,
-                      rows_.amp_b.data() + row_offset, columns);
+      // the pair's noise numbers, keyed on its two tags (i-j and j-i draw the same)
+      if (noise_flag && !gaussian_noise) uniform_noise_row(seed, step, tag[i], tag, jc, n, columns);
       if (noise_flag && gaussian_noise)
         for (int k = 0; k < n; k++) {
-          const int j = jc[k];
           auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
-                                                 tag[i], tag[j]);
-          double xi[6], m[6];
-          for (int c = 0; c < ndraws; c++) xi[c] = rng.gaussian();
-          const size_t jt = row_offset + type[j];
-          SDPDVE::pair_noise_matrix(dimension, rows_.amp_a[jt], rows_.amp_b[jt], xi, m);
-          for (int c = 0; c < 6; c++) noise_m[c * stride + k] = m[c];
-          heat_draw[k] = thermal_flag ? rng.gaussian() : 0.0;
+                                                 tag[i], tag[jc[k]]);
+          for (int c = 0; c < ndraws + (thermal_flag ? 1 : 0); c++)
+            draw[c * stride + k] = rng.gaussian();
         }
 
       ForceRowSums sums;

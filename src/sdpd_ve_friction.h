@@ -45,35 +45,49 @@ inline int pair_noise_draws(int dimension)
 }
 
 // The noise matrix per unit sqrt(kB T_ij F_ij / (d_i d_j) / dt): M = A Wbar0 + B (tr W / D) 1,
-// symmetric, as (xx, yy, zz, xy, xz, yz); the impulse on i from j is M . e_ij (zero z entries in
-// 2D). xi holds pair_noise_draws(D) numbers of zero mean and unit variance: the diagonal
-// (xx, yy[, zz]) then xy[, xz, yz]. The diagonal of sym(W) has variance 1 and its off-diagonal
-// 1/2, hence the 1/sqrt(2).
-inline void pair_noise_matrix(int dimension, double amp_a, double amp_b, const double *xi,
-                              double *m)
+// symmetric; the impulse on i from j is M . e_ij (zero z entries in 2D). The pair's numbers
+// (zero mean, unit variance) are the diagonal of sym(W), then its off-diagonal: x0, x1, x2
+// (xx, yy, zz), x3, x4, x5 (xy, xz, yz) in 3D; x0, x1 (xx, yy), x2 (xy) in 2D. The diagonal of
+// sym(W) has variance 1 and its off-diagonal 1/2, hence the 1/sqrt(2). By value and per
+// dimension, so that the vectorised pair loop computes it in its lanes.
+struct SymmetricMatrix {
+  double xx, yy, zz, xy, xz, yz;
+};
+
+template <int D>
+inline SymmetricMatrix noise_matrix(double amp_a, double amp_b, double x0, double x1, double x2,
+                                    double x3 = 0.0, double x4 = 0.0, double x5 = 0.0)
 {
-  const double inv_sqrt2 = 0.70710678118654752440;
-  double trace = 0.0;
-  for (int k = 0; k < dimension; ++k) trace += xi[k];
-  const double mean = trace * (1.0 / dimension);    // a constant when D is one (inlined)
-  for (int k = 0; k < 6; ++k) m[k] = 0.0;
-  // diagonal: A (W_kk - tr W / D) + B tr W / D
-  for (int k = 0; k < dimension; ++k) m[k] = amp_a * (xi[k] - mean) + amp_b * mean;
-  if (dimension == 2) m[3] = amp_a * inv_sqrt2 * xi[2];
-  if (dimension == 3)
-    for (int k = 0; k < 3; ++k) m[3 + k] = amp_a * inv_sqrt2 * xi[3 + k];
+  constexpr double inv_sqrt2 = 0.70710678118654752440;
+  if constexpr (D == 3) {
+    const double mean = (x0 + x1 + x2) * (1.0 / 3.0);    // tr W / D
+    return {amp_a * (x0 - mean) + amp_b * mean, amp_a * (x1 - mean) + amp_b * mean,
+            amp_a * (x2 - mean) + amp_b * mean, amp_a * inv_sqrt2 * x3,
+            amp_a * inv_sqrt2 * x4, amp_a * inv_sqrt2 * x5};
+  } else {
+    const double mean = 0.5 * (x0 + x1);
+    return {amp_a * (x0 - mean) + amp_b * mean, amp_a * (x1 - mean) + amp_b * mean, 0.0,
+            amp_a * inv_sqrt2 * x2, 0.0, 0.0};
+  }
+}
+
+// the same for a dimension known at run time, with the numbers in xi[0 .. D(D+1)/2)
+inline SymmetricMatrix pair_noise_matrix(int dimension, double amp_a, double amp_b,
+                                         const double *xi)
+{
+  if (dimension == 3) return noise_matrix<3>(amp_a, amp_b, xi[0], xi[1], xi[2], xi[3], xi[4], xi[5]);
+  return noise_matrix<2>(amp_a, amp_b, xi[0], xi[1], xi[2]);
 }
 
 // Noise impulse on i from j per unit sqrt(kB T_ij F_ij / (d_i d_j) / dt): M . e with e = e_ij.
 inline void pair_noise_impulse(int dimension, double amp_a, double amp_b, const double *e,
                                const double *xi, double *impulse)
 {
-  double m[6];
-  pair_noise_matrix(dimension, amp_a, amp_b, xi, m);
+  const SymmetricMatrix m = pair_noise_matrix(dimension, amp_a, amp_b, xi);
   const double ez = dimension == 3 ? e[2] : 0.0;
-  impulse[0] = m[0] * e[0] + m[3] * e[1] + m[4] * ez;
-  impulse[1] = m[3] * e[0] + m[1] * e[1] + m[5] * ez;
-  impulse[2] = m[4] * e[0] + m[5] * e[1] + m[2] * ez;
+  impulse[0] = m.xx * e[0] + m.xy * e[1] + m.xz * ez;
+  impulse[1] = m.xy * e[0] + m.yy * e[1] + m.yz * ez;
+  impulse[2] = m.xz * e[0] + m.yz * e[1] + m.zz * ez;
 }
 
 }    // namespace SDPDVE
