@@ -3,10 +3,13 @@
 // noise plus either conformation noise model (keyed on atom IDs and timestep, sdpd_ve_noise.h).
 #include "lammps_fixture.h"
 
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "variable.h"
 
 #include "sdpd_ve_eigenpairs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -197,6 +200,20 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   run_commands(sorted, {"atom_modify sort 1 0.1", "run 40"});
   EXPECT_LT(max_difference(s_ref, gather_state(sorted, MPI_COMM_WORLD)), ROUNDOFF);
   delete sorted;
+
+  // a much larger neighbour skin (5 dr: ~140 entries per atom in the half list, so the pair
+  // style processes each row in two chunks, src/pair_sdpd_ve.cpp) lists more neighbours beyond
+  // the cutoff in another order: the same result
+  auto long_lists = make_lammps(MPI_COMM_WORLD);
+  run_commands(long_lists, system_commands("on", noise));
+  run_commands(long_lists, {fmt::format("neighbor {} bin", 5.0 / N), "run 40"});
+  EXPECT_LT(max_difference(s_ref, gather_state(long_lists, MPI_COMM_WORLD)), ROUNDOFF);
+  auto half = long_lists->neighbor->lists[0];
+  int longest = 0;
+  for (int ii = 0; ii < half->inum; ++ii)
+    longest = std::max(longest, half->numneigh[half->ilist[ii]]);
+  EXPECT_GT(longest, 128) << "the rows must span more than one chunk";
+  delete long_lists;
 
   if (np > 1) {
     // the same run on rank 0 alone
