@@ -105,19 +105,61 @@ void FixSDPDVE::conformation_half_step(bool implicit)
   double **lambda = avec->lambda;
   double **evec = avec->evec;
   double **kappa = avec->kappa;
+  if (rotation == Rotation::CAYLEY) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
+      if (!p.active()) continue;
+      count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension, source),
+                   i);
+    }
+    return;
+  }
+  rediagonalise_in_lanes([&](int i, const SDPDVE::PolymerParams &p) {
+    return implicit
+        ? SDPDVE::implicit_matrix(lambda[i], evec[i], kappa[i], half, p, dimension, source)
+        : SDPDVE::explicit_matrix(lambda[i], evec[i], kappa[i], half, p, dimension, source);
+  });
+}
+
+/* ----------------------------------------------------------------------
+   the new conformation matrix_of(i, polymer) of every particle with a polymer, rediagonalised
+   LANES particles at a time (their Jacobi rotations interleaved, sdpd_ve_conformation.h): the
+   same result as one at a time, faster
+------------------------------------------------------------------------- */
+
+template <class MatrixOf> void FixSDPDVE::rediagonalise_in_lanes(MatrixOf matrix_of)
+{
+  constexpr int LANES = 4;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const int dimension = domain->dimension;
+  SDPDVE::Mat3 m[LANES];
+  double *lane_lambda[LANES], *lane_evec[LANES];
+  int lane_atom[LANES];
+  SDPDVE::StepStatus status[LANES];
+  int lanes = 0;
+  auto rediagonalise_lanes = [&]() {
+    SDPDVE::rediagonalise(m, lanes, dimension, lane_lambda, lane_evec, status);
+    for (int l = 0; l < lanes; l++) {
+      const int i = lane_atom[l];
+      count_status(SDPDVE::check_extension(avec->lambda[i], pair->polymer(type[i]), dimension,
+                                           status[l]), i);
+    }
+    lanes = 0;
+  };
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
     if (!p.active()) continue;
-    SDPDVE::StepStatus s;
-    if (rotation == Rotation::CAYLEY)
-      s = SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
-    else if (implicit)
-      s = SDPDVE::implicit_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
-    else
-      s = SDPDVE::explicit_step(lambda[i], evec[i], kappa[i], half, p, dimension, source);
-    count_status(s, i);
+    m[lanes] = matrix_of(i, p);
+    lane_lambda[lanes] = avec->lambda[i];
+    lane_evec[lanes] = avec->evec[i];
+    lane_atom[lanes] = i;
+    if (++lanes == LANES) rediagonalise_lanes();
   }
+  if (lanes) rediagonalise_lanes();
 }
 
 /* ----------------------------------------------------------------------
@@ -136,6 +178,13 @@ void FixSDPDVE::conformation_noise_step()
   const std::uint64_t step = update->ntimestep;
   double **lambda = avec->lambda;
   double **evec = avec->evec;
+  if (noise_model == SDPDVE::ConformationNoise::TENSOR) {
+    rediagonalise_in_lanes([&](int i, const SDPDVE::PolymerParams &p) {
+      SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
+      return SDPDVE::tensor_noise_matrix(lambda[i], dtv, p, dimension, rng);
+    });
+    return;
+  }
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const SDPDVE::PolymerParams &p = pair->polymer(type[i]);

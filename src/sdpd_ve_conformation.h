@@ -60,73 +60,100 @@ inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams 
   return rate;
 }
 
-// Eigen-decomposition m = q diag(w) q^T of the symmetric top-left DxD block by cyclic Jacobi
-// rotations. M is nearly diagonal here (off-diagonal O(dt) in the old eigenbasis), where
-// Jacobi converges quadratically: two sweeps reach round-off, and a diagonal M (the state at rest)
-// costs no rotation at all. In 2D one rotation is exact. Columns of q stay close to the axes, so
-// the eigen-pairs keep their order.
+// One Jacobi rotation of the pair (a, b): m <- J^T m J, q <- q J with the rotation J that zeroes
+// m(a, b).
+inline void jacobi_rotation(Mat3 &m, Mat3 &q, int a, int b)
+{
+  const double mab = m(a, b);
+  if (mab == 0.0) return;
+  // rotation that zeroes m(a, b): t = tan(phi) is the small root of t^2 + 2 theta t = 1,
+  // theta = (m_bb - m_aa) / (2 m_ab) (Numerical Recipes' jacobi). Nearly diagonal, the
+  // usual case here, e = 1/(2 theta) is tiny and the series t = e (1 - e^2 + 2 e^4),
+  // c = 1 - t^2/2 + 3 t^4/8 are exact to round-off (next terms e^7, t^6 < 1e-18 for
+  // |e| < 1e-3) without the two square roots and divisions of the general formula.
+  const double half_gap = 0.5 * (m(b, b) - m(a, a));
+  double t, c;
+  if (std::fabs(mab) < 1.0e-3 * std::fabs(half_gap)) {
+    const double e = 0.5 * mab / half_gap, e2 = e * e;
+    t = e * (1.0 - e2 + 2.0 * e2 * e2);
+    const double t2 = t * t;
+    c = 1.0 - 0.5 * t2 + 0.375 * t2 * t2;
+  } else {
+    const double theta = half_gap / mab;
+    t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+    c = 1.0 / std::sqrt(t * t + 1.0);
+  }
+  const double s = t * c;
+  for (int k = 0; k < 3; ++k) {    // m <- m J (columns a, b)
+    const double mka = m(k, a), mkb = m(k, b);
+    m(k, a) = c * mka - s * mkb;
+    m(k, b) = s * mka + c * mkb;
+  }
+  for (int k = 0; k < 3; ++k) {    // m <- J^T m (rows a, b)
+    const double mak = m(a, k), mbk = m(b, k);
+    m(a, k) = c * mak - s * mbk;
+    m(b, k) = s * mak + c * mbk;
+  }
+  m(a, b) = m(b, a) = 0.0;
+  for (int k = 0; k < 3; ++k) {    // q <- q J
+    const double qka = q(k, a), qkb = q(k, b);
+    q(k, a) = c * qka - s * qkb;
+    q(k, b) = s * qka + c * qkb;
+  }
+}
+
+// Eigen-decomposition m = q diag(m') q^T of the symmetric top-left DxD blocks of `lanes`
+// matrices by cyclic Jacobi rotations; m is overwritten by its diagonal form m'. M is nearly
+// diagonal here (off-diagonal O(dt) in the old eigenbasis), where Jacobi converges
+// quadratically: two sweeps reach round-off, and a diagonal M (the state at rest) costs no
+// rotation at all. In 2D one rotation is exact. Columns of q stay close to the axes, so the
+// eigen-pairs keep their order. The rotations of one matrix are a serial chain of divisions
+// and square roots; the lanes (independent matrices, up to MAX_LANES) are interleaved so that
+// these overlap, and each lane gets exactly the rotations it would get alone.
+constexpr int MAX_LANES = 8;
+
+inline void jacobi_eigen(Mat3 *m, int lanes, int dimension, Mat3 *q)
+{
+  bool converged[MAX_LANES];
+  for (int l = 0; l < lanes; ++l) {
+    q[l] = Mat3::Identity();
+    converged[l] = false;
+  }
+  for (int sweep = 0; sweep < 16; ++sweep) {
+    int active = 0;
+    for (int l = 0; l < lanes; ++l) {
+      if (converged[l]) continue;
+      double off = 0.0, diag = 0.0;
+      for (int a = 0; a < dimension; ++a) {
+        diag += m[l](a, a) * m[l](a, a);
+        for (int b = a + 1; b < dimension; ++b) off += m[l](a, b) * m[l](a, b);
+      }
+      // off-diagonal below round-off of the diagonal
+      if (!(off > 1.0e-36 * diag)) converged[l] = true;
+      else ++active;
+    }
+    if (active == 0) break;
+    for (int a = 0; a < dimension; ++a)
+      for (int b = a + 1; b < dimension; ++b)
+        for (int l = 0; l < lanes; ++l)
+          if (!converged[l]) jacobi_rotation(m[l], q[l], a, b);
+  }
+}
+
+// one matrix: m = q diag(w) q^T
 inline void jacobi_eigen(Mat3 m, int dimension, Mat3 &q, Vec3 &w)
 {
-  q = Mat3::Identity();
-  for (int sweep = 0; sweep < 16; ++sweep) {
-    double off = 0.0, diag = 0.0;
-    for (int a = 0; a < dimension; ++a) {
-      diag += m(a, a) * m(a, a);
-      for (int b = a + 1; b < dimension; ++b) off += m(a, b) * m(a, b);
-    }
-    if (!(off > 1.0e-36 * diag)) break;    // off-diagonal below round-off of the diagonal
-    for (int a = 0; a < dimension; ++a)
-      for (int b = a + 1; b < dimension; ++b) {
-        const double mab = m(a, b);
-        if (mab == 0.0) continue;
-        // rotation that zeroes m(a, b): t = tan(phi) is the small root of t^2 + 2 theta t = 1,
-        // theta = (m_bb - m_aa) / (2 m_ab) (Numerical Recipes' jacobi). Nearly diagonal, the
-        // usual case here, e = 1/(2 theta) is tiny and the series t = e (1 - e^2 + 2 e^4),
-        // c = 1 - t^2/2 + 3 t^4/8 are exact to round-off (next terms e^7, t^6 < 1e-18 for
-        // |e| < 1e-3) without the two square roots and divisions of the general formula.
-        const double half_gap = 0.5 * (m(b, b) - m(a, a));
-        double t, c;
-        if (std::fabs(mab) < 1.0e-3 * std::fabs(half_gap)) {
-          const double e = 0.5 * mab / half_gap, e2 = e * e;
-          t = e * (1.0 - e2 + 2.0 * e2 * e2);
-          const double t2 = t * t;
-          c = 1.0 - 0.5 * t2 + 0.375 * t2 * t2;
-        } else {
-          const double theta = half_gap / mab;
-          t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
-          c = 1.0 / std::sqrt(t * t + 1.0);
-        }
-        const double s = t * c;
-        for (int k = 0; k < 3; ++k) {    // m <- m J (columns a, b)
-          const double mka = m(k, a), mkb = m(k, b);
-          m(k, a) = c * mka - s * mkb;
-          m(k, b) = s * mka + c * mkb;
-        }
-        for (int k = 0; k < 3; ++k) {    // m <- J^T m (rows a, b)
-          const double mak = m(a, k), mbk = m(b, k);
-          m(a, k) = c * mak - s * mbk;
-          m(b, k) = s * mak + c * mbk;
-        }
-        m(a, b) = m(b, a) = 0.0;
-        for (int k = 0; k < 3; ++k) {    // q <- q J
-          const double qka = q(k, a), qkb = q(k, b);
-          q(k, a) = c * qka - s * qkb;
-          q(k, b) = s * qka + c * qkb;
-        }
-      }
-  }
+  jacobi_eigen(&m, 1, dimension, &q);
   w = Vec3(m(0, 0), m(1, 1), m(2, 2));
 }
 
-// Diagonalise M (given in the basis of the rows of evec) into new eigen-pairs. Eigen-pairs keep
-// the order and sign closest to the old basis, so that at rest nothing is relabelled.
-inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
+// New eigen-pairs from the eigen-decomposition q diag(w) q^T of M given in the basis of the rows
+// of evec. Eigen-pairs keep the order and sign closest to the old basis, so that at rest nothing
+// is relabelled.
+inline StepStatus store_eigenpairs(const Mat3 &q, Vec3 w, int dimension, double *lambda,
+                                   double *evec)
 {
-  if (!m.allFinite()) return StepStatus::NOT_FINITE;
   const int d = dimension;
-  Mat3 q;
-  Vec3 w;
-  jacobi_eigen(m, d, q, w);
   if (d == 2) w(2) = 1.0;
   // match new eigenvectors (columns of q) to old axes greedily by overlap
   int column_of[3] = {0, 1, 2};
@@ -160,6 +187,33 @@ inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, do
   return status;
 }
 
+// Diagonalise M (given in the basis of the rows of evec) into new eigen-pairs.
+inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
+{
+  if (!m.allFinite()) return StepStatus::NOT_FINITE;
+  Mat3 q;
+  Vec3 w;
+  jacobi_eigen(m, dimension, q, w);
+  return store_eigenpairs(q, w, dimension, lambda, evec);
+}
+
+// The same for up to MAX_LANES matrices of different particles at once (interleaved Jacobi):
+// lane l updates lambda[l], evec[l] and sets status[l]; exactly the result of one call per lane.
+inline void rediagonalise(const Mat3 *m, int lanes, int dimension, double *const *lambda,
+                          double *const *evec, StepStatus *status)
+{
+  Mat3 work[MAX_LANES], q[MAX_LANES];
+  for (int l = 0; l < lanes; ++l) {
+    const bool finite = m[l].allFinite();
+    status[l] = finite ? StepStatus::OK : StepStatus::NOT_FINITE;
+    work[l] = finite ? m[l] : Mat3::Identity();
+  }
+  jacobi_eigen(work, lanes, dimension, q);
+  for (int l = 0; l < lanes; ++l)
+    if (status[l] == StepStatus::OK)
+      status[l] = store_eigenpairs(q[l], work[l].diagonal(), dimension, lambda[l], evec[l]);
+}
+
 inline StepStatus check_extension(const double *lambda, const PolymerParams &p, int dimension,
                                   StepStatus status)
 {
@@ -168,20 +222,21 @@ inline StepStatus check_extension(const double *lambda, const PolymerParams &p, 
   return status;
 }
 
-// Explicit (forward Euler) step of length dt with velocity gradient kappa (row-major 3x3).
-inline StepStatus explicit_step(double *lambda, double *evec, const double *kappa, double dt,
-                                const PolymerParams &p, int dimension, double source = 1.0)
+// M after an explicit (forward Euler) step of length dt with velocity gradient kappa (row-major
+// 3x3), in the basis of the current eigenvectors
+inline Mat3 explicit_matrix(const double *lambda, const double *evec, const double *kappa,
+                            double dt, const PolymerParams &p, int dimension, double source = 1.0)
 {
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
   const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
-  const Mat3 m = m0 + dt * conformation_rate(m0, k, p, dimension, source);
-  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+  return m0 + dt * conformation_rate(m0, k, p, dimension, source);
 }
 
-// Implicit (backward Euler) step: solves M = Lambda + dt rate(M) by fixed-point iteration, which
-// contracts by a factor ~ dt (2|K| + f/tau) per sweep (small under the timestep limits of the doc).
-inline StepStatus implicit_step(double *lambda, double *evec, const double *kappa, double dt,
-                                const PolymerParams &p, int dimension, double source = 1.0)
+// M after an implicit (backward Euler) step: solves M = Lambda + dt rate(M) by fixed-point
+// iteration, which contracts by a factor ~ dt (2|K| + f/tau) per sweep (small under the timestep
+// limits of the doc).
+inline Mat3 implicit_matrix(const double *lambda, const double *evec, const double *kappa,
+                            double dt, const PolymerParams &p, int dimension, double source = 1.0)
 {
   const Mat3 k = gradient_in_eigenbasis(evec, kappa);
   const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
@@ -192,6 +247,21 @@ inline StepStatus implicit_step(double *lambda, double *evec, const double *kapp
     m = next;
     if (!(change > 1.0e-15 * (1.0 + m.cwiseAbs().maxCoeff()))) break;
   }
+  return m;
+}
+
+// Explicit and implicit steps of one particle: the matrix above, rediagonalised.
+inline StepStatus explicit_step(double *lambda, double *evec, const double *kappa, double dt,
+                                const PolymerParams &p, int dimension, double source = 1.0)
+{
+  const Mat3 m = explicit_matrix(lambda, evec, kappa, dt, p, dimension, source);
+  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+}
+
+inline StepStatus implicit_step(double *lambda, double *evec, const double *kappa, double dt,
+                                const PolymerParams &p, int dimension, double source = 1.0)
+{
+  const Mat3 m = implicit_matrix(lambda, evec, kappa, dt, p, dimension, source);
   return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
 }
 

@@ -90,9 +90,10 @@ inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParam
   return check_extension(lambda, p, dimension, status);
 }
 
-// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, then rediagonalised
-inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt,
-                                    const PolymerParams &p, int dimension, CounterRandom &rng)
+// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, as M in the basis of
+// the current eigenvectors (rediagonalised by the caller, or by tensor_noise_step)
+inline Mat3 tensor_noise_matrix(const double *lambda, double dt, const PolymerParams &p,
+                                int dimension, CounterRandom &rng)
 {
   const double s = std::sqrt(dt / (p.tau * p.n_polymers));
   // in the eigenbasis c^(1/2) = diag(sqrt(lambda)); B and W are isotropic, so drawing them there
@@ -104,6 +105,13 @@ inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt,
   }
   Mat3 m = a * a.transpose() + s * s * wishart_identity(dimension, p.n_polymers - dimension, rng);
   if (dimension == 2) m(2, 2) = lambda[2];    // the inert out-of-plane axis
+  return m;
+}
+
+inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt,
+                                    const PolymerParams &p, int dimension, CounterRandom &rng)
+{
+  const Mat3 m = tensor_noise_matrix(lambda, dt, p, dimension, rng);
   return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
 }
 

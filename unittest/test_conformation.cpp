@@ -98,6 +98,40 @@ TEST_P(ShearStartup, MatchesClosedFormAtSecondOrder)
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, ShearStartup, ::testing::Values(2, 3));
 
+TEST(Conformation, InterleavedRediagonalisationIsTheSameAsOneAtATime)
+{
+  // fix sdpd/ve rediagonalises several particles at once: each lane must get exactly the result
+  // of its own call, for split, nearly degenerate, exactly diagonal and non-finite matrices
+  const Mat3 rotated = Eigen::AngleAxisd(0.3, Vec3(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
+  Mat3 m[5];
+  m[0] << 2.0, 1e-3, -2e-4, 1e-3, 1.0, 3e-4, -2e-4, 3e-4, 0.5;             // split
+  m[1] << 1.0, 1e-7, 2e-7, 1e-7, 1.0 + 1e-7, -1e-7, 2e-7, -1e-7, 1.0;      // nearly degenerate
+  m[2] = Vec3(1.0, 1.0, 1.0).asDiagonal();                                 // at rest
+  m[3] = rotated * Vec3(3.0, 1.0, 0.2).asDiagonal() * rotated.transpose(); // far from diagonal
+  m[4] = m[0];
+  m[4](0, 1) = m[4](1, 0) = std::nan("");
+  for (int dim : {2, 3}) {
+    double lambda[5][3], evec[5][NEVEC], lambda1[5][3], evec1[5][NEVEC];
+    double *lp[5], *ep[5];
+    StepStatus status[5];
+    for (int l = 0; l < 5; ++l) {
+      for (int a = 0; a < 3; ++a) lambda[l][a] = lambda1[l][a] = 1.0;
+      for (int k = 0; k < NEVEC; ++k) evec[l][k] = evec1[l][k] = (k == 0 || k == 4) ? 1.0 : 0.0;
+      lp[l] = lambda[l];
+      ep[l] = evec[l];
+    }
+    rediagonalise(m, 5, dim, lp, ep, status);
+    for (int l = 0; l < 5; ++l) {
+      EXPECT_EQ(status[l], rediagonalise(m[l], dim, lambda1[l], evec1[l])) << "lane " << l;
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(lambda[l][a], lambda1[l][a]) << "lane " << l;
+      for (int k = 0; k < NEVEC; ++k) EXPECT_EQ(evec[l][k], evec1[l][k]) << "lane " << l;
+    }
+    EXPECT_EQ(status[4], StepStatus::NOT_FINITE);
+    EXPECT_NEAR(lambda[3][0] + lambda[3][1] + (dim == 3 ? lambda[3][2] : 0.0),
+                m[3].topLeftCorner(dim, dim).trace(), 1e-14);
+  }
+}
+
 TEST(Conformation, FenePSteadyShear)
 {
   // model.md 6.3: c_yy = 1/f, c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, f = 1/(1 - (tr c - D)/b)
