@@ -729,6 +729,44 @@ void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
                             columns + COL_DRAW * ROW_CHUNK);
 }
 
+// Adds a chunk's columns to the neighbours j < nlimit (all with newton on, owned ones without):
+// force, velocity-gradient sums and thermal rates
+template <bool KAPPA, bool THERMAL>
+void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__restrict columns,
+                 double *__restrict f, double *__restrict kappa, double *__restrict energy_rate,
+                 double *__restrict entropy_rate)
+{
+  constexpr int stride = ROW_CHUNK;
+  const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
+  const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
+  const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
+  for (int k = 0; k < n; k++) {
+    const int j = jc[k];
+    if (j >= nlimit) continue;
+    double *fj = f + 3 * j;
+    fj[0] -= fx[k];
+    fj[1] -= fy[k];
+    fj[2] -= fz[k];
+    if constexpr (KAPPA) {
+      double *kj = kappa + 9 * j;
+      for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+    }
+    if constexpr (THERMAL) {
+      energy_rate[j] += dej[k];
+      entropy_rate[j] += dsj[k];
+    }
+  }
+}
+
+using ScatterRowFn = void (*)(const int *, int, int, const double *, double *, double *,
+                              double *, double *);
+
+ScatterRowFn scatter_row_for(bool kappa, bool thermal)
+{
+  if (kappa) return thermal ? scatter_row<true, true> : scatter_row<true, false>;
+  return thermal ? scatter_row<false, true> : scatter_row<false, false>;
+}
+
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
 
 template <SDPDVE::KernelType K, bool KAPPA>
@@ -959,8 +997,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   constexpr int stride = ROW_CHUNK;
   double *columns = columns_.data();
   const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
-  const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
-  const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
+  const double *fz = columns + COL_FZ * stride;    // the force columns, for ev_tally
   double *draw = columns + COL_DRAW * stride;
   double *fp = f[0], *kp = kappa[0];
 
@@ -980,6 +1017,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag, dimension)
       : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag,
                                                        dimension);
+  const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -1022,20 +1060,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       row(in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
-      for (int k = 0; k < n; k++) {
-        const int j = jc[k];
-        if (!newton_pair && j >= nlocal) continue;
-        double *fj = fp + 3 * j, *kj = kp + 9 * j;
-        fj[0] -= fx[k];
-        fj[1] -= fy[k];
-        fj[2] -= fz[k];
-        if (kappa_flag)
-          for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
-        if (thermal_flag) {
-          energy_rate_[j] += dej[k];
-          entropy_rate_[j] += dsj[k];
-        }
-      }
+      scatter(jc, n, newton_pair ? nall : nlocal, columns, fp, kp, energy_rate_, entropy_rate_);
       if (evflag)
         for (int k = 0; k < n; k++) {
           const int j = jc[k];
