@@ -585,7 +585,7 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
 
   double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
   double k0 = 0.0, k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0, k5 = 0.0, k6 = 0.0, k7 = 0.0, k8 = 0.0;
-#pragma omp simd reduction(+ : fxi, fyi, fzi, dei, dsi, k0, k1, k2, k3, k4, k5, k6, k7, k8)
+#pragma omp simd reduction(+ : dei, dsi)
   for (int k = 0; k < n; k++) {
     const int j = jc[k];
     const int jt = type[j];
@@ -673,9 +673,6 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
       odej[k] = de_j;
     }
 
-    fxi += fx;
-    fyi += fy;
-    fzi += fz;
     ofx[k] = fx;
     ofy[k] = fy;
     ofz[k] = fz;
@@ -684,15 +681,6 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
     if constexpr (KAPPA) {
       const double vw0 = vx * wx, vw1 = vx * wy, vw2 = vx * wz, vw3 = vy * wx, vw4 = vy * wy;
       const double vw5 = vy * wz, vw6 = vz * wx, vw7 = vz * wy, vw8 = vz * wz;
-      k0 += vw0;
-      k1 += vw1;
-      k2 += vw2;
-      k3 += vw3;
-      k4 += vw4;
-      k5 += vw5;
-      k6 += vw6;
-      k7 += vw7;
-      k8 += vw8;
       ovw[k] = vw0;
       ovw[stride + k] = vw1;
       ovw[2 * stride + k] = vw2;
@@ -702,6 +690,28 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
       ovw[6 * stride + k] = vw6;
       ovw[7 * stride + k] = vw7;
       ovw[8 * stride + k] = vw8;
+    }
+  }
+  // the force on i and kappa_i: sums of the columns, in loops of their own (in the loop above,
+  // twelve more accumulators would not fit the vector registers)
+#pragma omp simd reduction(+ : fxi, fyi, fzi)
+  for (int k = 0; k < n; k++) {
+    fxi += ofx[k];
+    fyi += ofy[k];
+    fzi += ofz[k];
+  }
+  if constexpr (KAPPA) {
+#pragma omp simd reduction(+ : k0, k1, k2, k3, k4, k5, k6, k7, k8)
+    for (int k = 0; k < n; k++) {
+      k0 += ovw[k];
+      k1 += ovw[stride + k];
+      k2 += ovw[2 * stride + k];
+      k3 += ovw[3 * stride + k];
+      k4 += ovw[4 * stride + k];
+      k5 += ovw[5 * stride + k];
+      k6 += ovw[6 * stride + k];
+      k7 += ovw[7 * stride + k];
+      k8 += ovw[8 * stride + k];
     }
   }
   sums.f[0] = fxi;
