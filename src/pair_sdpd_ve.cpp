@@ -902,8 +902,9 @@ void PairSDPDVE::compute_density()
 void PairSDPDVE::compute_stress_over_density()
 {
   const int nall = atom->nlocal + atom->nghost;
-  if (nall > nmax) {
-    nmax = atom->nmax;
+  // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
+  if (nall > nmax || !stress_d2) {
+    nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
     memory->destroy(temperature_);
     memory->destroy(energy_rate_);

@@ -159,3 +159,27 @@ TEST_F(CommTest, AtomsMigrateWithTheirState)
   }
   check_ghosts();    // unsheared box: equality only
 }
+
+TEST_F(CommTest, RankWithoutAtoms)
+{
+  // Fluid in the left quarter of a box that is not periodic in x: with 2 ranks the right one
+  // holds neither atoms nor ghosts. The pair and fix must run there (they take the base
+  // pointers of per-atom arrays that have no entries), with every noise on.
+  int np;
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  cmds({"units lj", "dimension 2", "boundary f p p", "atom_style sdpd/ve", "comm_modify vel yes",
+        fmt::format("processors {} 1 1", np), "region box block 0 4 0 1 -0.05 0.05",
+        "create_box 1 box", "region fluid block 0 1 0 1 -0.05 0.05", "lattice sq 100",
+        "create_atoms 1 region fluid", "mass 1 0.01",
+        "pair_style sdpd/ve temperature 1.0e-3 noise yes seed 5",
+        "pair_coeff 1 1 0.15 viscosity 1.0 eos ideal 1.0 polymer hookean 10 1.0",
+        "fix integrate all sdpd/ve noise tensor seed 3", "fix plane all enforce2d",
+        "timestep 1.0e-4"});
+  const auto natoms = lmp->atom->natoms;
+  cmd("run 10");
+  const double n = lmp->atom->nlocal + lmp->atom->nghost;
+  double fewest = 0.0;
+  MPI_Allreduce(&n, &fewest, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  if (np > 1) EXPECT_EQ(fewest, 0.0) << "a rank without atoms was meant to be tested";
+  EXPECT_EQ(lmp->atom->natoms, natoms);    // none lost
+}
