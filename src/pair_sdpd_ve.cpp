@@ -1267,5 +1267,9 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  return Pair::memory_usage() + 9.0 * nmax * sizeof(double);
+  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt; the in-range neighbour lists; the row scratch
+  return Pair::memory_usage() + 9.0 * nmax * sizeof(double) +
+      (double) in_range_j.capacity() * sizeof(int) +
+      (double) in_range_first.capacity() * sizeof(size_t) +
+      (double) columns_.capacity() * sizeof(double);
 }

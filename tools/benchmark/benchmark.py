@@ -43,6 +43,9 @@ def parse_log(path):
         return float(m.group(1)) if m else 0.0
 
     cpu = re.search(r"(\S+)% CPU use", text)
+    # LAMMPS' own estimate of the memory it allocated (per-atom arrays, neighbour lists, styles'
+    # memory_usage()), Mbytes of 2^20 bytes, averaged over ranks
+    memory = re.search(r"memory allocation \(min/avg/max\) = \S+ \| (\S+) \|", text)
     neigh = re.search(r"Ave neighs/atom = (\S+)", text)
     builds = re.search(r"Neighbor list builds = (\d+)", text)
     return {
@@ -51,6 +54,7 @@ def parse_log(path):
         "neighbours": float(neigh.group(1)) if neigh else float("nan"),
         "builds": int(builds.group(1)) if builds else -1,
         "cpu": float(cpu.group(1)) if cpu else float("nan"),
+        "memory": float(memory.group(1)) if memory else float("nan"),
     }
 
 
@@ -113,7 +117,8 @@ def main():
     print(f"\n{args.n}^3 = {args.n ** 3} atoms, {args.steps} steps, cutoff 3 dr, "
           f"times per atom-step in core-microseconds (ranks x wall), best of {args.repeat}")
     header = ("| style | ranks | neighbours/atom (half list) | loop us/atom-step | pair "
-              "us/atom-step | modify us/atom-step | loop / lj/cut | pair / lj/cut | CPU use |")
+              "us/atom-step | modify us/atom-step | loop / lj/cut | pair / lj/cut | CPU use | "
+              "memory bytes/atom | memory / lj/cut |")
     print(header)
     print("|" + "---|" * (header.count("|") - 1))
     for nprocs in args.np:
@@ -122,9 +127,11 @@ def main():
             r = results[style, nprocs]
             loop, pair = per_atom_step_us(r["loop"], r), per_atom_step_us(r["pair"], r)
             modify = per_atom_step_us(r["modify"], r)
+            memory = r["memory"] * 1048576 * r["ranks"] / r["atoms"]
             print(f"| {STYLES[style]} | {nprocs} | {r['neighbours']:.1f} | {loop:.3f} | "
                   f"{pair:.3f} | {modify:.3f} | {r['loop'] / ref['loop']:.2f} | "
-                  f"{r['pair'] / ref['pair']:.2f} | {r['cpu']:.0f}% |")
+                  f"{r['pair'] / ref['pair']:.2f} | {r['cpu']:.0f}% | {memory:.0f} | "
+                  f"{r['memory'] / ref['memory']:.2f} |")
         neighbours = {results[s, nprocs]["neighbours"] for s in styles}
         if len(neighbours) != 1:
             print(f"WARNING: neighbour counts differ between styles on {nprocs} ranks: "
