@@ -469,10 +469,10 @@ double PairSDPDVE::pressure(int type, double rho) const
 }
 
 /* ----------------------------------------------------------------------
-   The pair loops run in three sweeps over the neighbours of one atom: gather-and-compute over
-   contiguous columns (vectorised: no branch and no store to another atom, so the compiler
-   turns it into SIMD code, cloned for AVX2/FMA where the CPU has it), then a scalar sweep that
-   scatters to the neighbours. The formulas are those of the headers (kernel, friction, noise,
+   The pair loops sweep the neighbours of one atom, in chunks, twice (three times with noise,
+   whose numbers are drawn first): gather-and-compute over contiguous columns (vectorised: no
+   branch and no store to another atom, so the compiler turns it into SIMD code, cloned for
+   AVX2/FMA where the CPU has it), then a scalar sweep that scatters to the neighbours. The formulas are those of the headers (kernel, friction, noise,
    thermal); these functions only lay them out over a row of neighbours.
 ------------------------------------------------------------------------- */
 

@@ -3,6 +3,7 @@
 // far above the time-discretisation error (second order, ~1e-5 here).
 #include "lammps_fixture.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -94,6 +95,42 @@ TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
     }
     EXPECT_NEAR(k[1], rate, 1e-3 * rate) << "dim " << dim;
   }
+}
+
+// fix adapt changes the viscosity through extract(). The forces of a shear wave after the
+// viscosity was adapted from 1 to 2 (with a force computation at 1 before, so that the pair's
+// per type pair tables must be rebuilt after fix adapt's reinit) equal those of a fresh run at
+// 2, to round-off.
+TEST_P(ShearStartupFlow, FixAdaptViscosity)
+{
+  const int dim = GetParam();
+  auto forces = [&](double eta, bool adapt) {
+    restart_instance();
+    cmds(lattice_box(dim, 10, true, dim == 3 ? 4 : 0));
+    cmds({"pair_style sdpd/ve temperature 1.0e-3",
+          fmt::format("pair_coeff * * 0.15 viscosity {} eos ideal 1.0", eta),
+          "variable vx atom 0.1*sin(2*PI*y)", "velocity all set v_vx 0.0 0.0",
+          "fix integrate all sdpd/ve", "run 0"});
+    if (adapt)
+      cmds({"variable eta equal 2.0", "fix a all adapt 1 pair sdpd/ve viscosity * * v_eta",
+            "run 0"});
+    std::map<LAMMPS_NS::tagint, std::array<double, 3>> f;
+    for (int i = 0; i < lmp->atom->nlocal; ++i)
+      std::copy(lmp->atom->f[i], lmp->atom->f[i] + 3, f[lmp->atom->tag[i]].begin());
+    return f;
+  };
+  const auto direct = forces(2.0, false);
+  const auto adapted = forces(1.0, true);
+  const auto other = forces(1.0, false);
+  double adapt_difference = 0.0, viscosity_effect = 0.0, scale = 0.0;
+  for (const auto &[tag, f] : direct)
+    for (int c = 0; c < 3; ++c) {
+      adapt_difference = std::max(adapt_difference, std::fabs(adapted.at(tag)[c] - f[c]));
+      viscosity_effect = std::max(viscosity_effect, std::fabs(other.at(tag)[c] - f[c]));
+      scale = std::max(scale, std::fabs(f[c]));
+    }
+  EXPECT_LT(adapt_difference, 1e-12 * scale) << "dim " << dim;
+  EXPECT_GT(viscosity_effect, 0.1 * scale) << "dim " << dim;    // the viscosity matters here
 }
 
 // ---- 5. Newtonian Kolmogorov flow (model.md 6.4 with N_p = 0, section 8) ------------------
