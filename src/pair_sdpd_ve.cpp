@@ -546,7 +546,8 @@ struct ForceRowSums {
 };
 
 // Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
-// with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i
+// with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i. D is the
+// dimension: in 2D the noise has 3 numbers and the velocity gradient 4 nonzero components.
 template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA, int D>
 SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                                   double *__restrict columns, ForceRowSums &sums)
@@ -679,17 +680,18 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
 
     // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
     if constexpr (KAPPA) {
-      const double vw0 = vx * wx, vw1 = vx * wy, vw2 = vx * wz, vw3 = vy * wx, vw4 = vy * wy;
-      const double vw5 = vy * wz, vw6 = vz * wx, vw7 = vz * wy, vw8 = vz * wz;
-      ovw[k] = vw0;
-      ovw[stride + k] = vw1;
-      ovw[2 * stride + k] = vw2;
-      ovw[3 * stride + k] = vw3;
-      ovw[4 * stride + k] = vw4;
-      ovw[5 * stride + k] = vw5;
-      ovw[6 * stride + k] = vw6;
-      ovw[7 * stride + k] = vw7;
-      ovw[8 * stride + k] = vw8;
+      // in 2D (vz = wz = 0) only the in-plane components are nonzero
+      ovw[k] = vx * wx;
+      ovw[stride + k] = vx * wy;
+      ovw[3 * stride + k] = vy * wx;
+      ovw[4 * stride + k] = vy * wy;
+      if constexpr (D == 3) {
+        ovw[2 * stride + k] = vx * wz;
+        ovw[5 * stride + k] = vy * wz;
+        ovw[6 * stride + k] = vz * wx;
+        ovw[7 * stride + k] = vz * wy;
+        ovw[8 * stride + k] = vz * wz;
+      }
     }
   }
   // the force on i and kappa_i: sums of the columns, in loops of their own (in the loop above,
@@ -700,7 +702,7 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
     fyi += ofy[k];
     fzi += ofz[k];
   }
-  if constexpr (KAPPA) {
+  if constexpr (KAPPA && D == 3) {
 #pragma omp simd reduction(+ : k0, k1, k2, k3, k4, k5, k6, k7, k8)
     for (int k = 0; k < n; k++) {
       k0 += ovw[k];
@@ -712,6 +714,15 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
       k6 += ovw[6 * stride + k];
       k7 += ovw[7 * stride + k];
       k8 += ovw[8 * stride + k];
+    }
+  }
+  if constexpr (KAPPA && D == 2) {
+#pragma omp simd reduction(+ : k0, k1, k3, k4)
+    for (int k = 0; k < n; k++) {
+      k0 += ovw[k];
+      k1 += ovw[stride + k];
+      k3 += ovw[3 * stride + k];
+      k4 += ovw[4 * stride + k];
     }
   }
   sums.f[0] = fxi;
@@ -741,7 +752,7 @@ void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
 
 // Adds a chunk's columns to the neighbours j < nlimit (all with newton on, owned ones without):
 // force, velocity-gradient sums and thermal rates
-template <bool KAPPA, bool THERMAL>
+template <bool KAPPA, bool THERMAL, int D>
 void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__restrict columns,
                  double *__restrict f, double *__restrict kappa, double *__restrict energy_rate,
                  double *__restrict entropy_rate)
@@ -759,7 +770,10 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
     fj[2] -= fz[k];
     if constexpr (KAPPA) {
       double *kj = kappa + 9 * j;
-      for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+      if constexpr (D == 3)
+        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+      else    // the in-plane components xx, xy, yx, yy
+        for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
     }
     if constexpr (THERMAL) {
       energy_rate[j] += dej[k];
@@ -771,10 +785,15 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
 using ScatterRowFn = void (*)(const int *, int, int, const double *, double *, double *,
                               double *, double *);
 
-ScatterRowFn scatter_row_for(bool kappa, bool thermal)
+template <int D> ScatterRowFn scatter_row_for(bool kappa, bool thermal)
 {
-  if (kappa) return thermal ? scatter_row<true, true> : scatter_row<true, false>;
-  return thermal ? scatter_row<false, true> : scatter_row<false, false>;
+  if (kappa) return thermal ? scatter_row<true, true, D> : scatter_row<true, false, D>;
+  return thermal ? scatter_row<false, true, D> : scatter_row<false, false, D>;
+}
+
+ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension)
+{
+  return dimension == 3 ? scatter_row_for<3>(kappa, thermal) : scatter_row_for<2>(kappa, thermal);
 }
 
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
@@ -782,10 +801,14 @@ using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, F
 template <SDPDVE::KernelType K, bool KAPPA>
 ForceRowFn force_row_for(bool noise, bool thermal, int dimension)
 {
-  if (!noise) return thermal ? force_row<K, false, true, KAPPA, 3> : force_row<K, false, false, KAPPA, 3>;
-  if (dimension == 3)
-    return thermal ? force_row<K, true, true, KAPPA, 3> : force_row<K, true, false, KAPPA, 3>;
-  return thermal ? force_row<K, true, true, KAPPA, 2> : force_row<K, true, false, KAPPA, 2>;
+  if (dimension == 3) {
+    if (noise)
+      return thermal ? force_row<K, true, true, KAPPA, 3> : force_row<K, true, false, KAPPA, 3>;
+    return thermal ? force_row<K, false, true, KAPPA, 3> : force_row<K, false, false, KAPPA, 3>;
+  }
+  if (noise)
+    return thermal ? force_row<K, true, true, KAPPA, 2> : force_row<K, true, false, KAPPA, 2>;
+  return thermal ? force_row<K, false, true, KAPPA, 2> : force_row<K, false, false, KAPPA, 2>;
 }
 
 template <SDPDVE::KernelType K>
@@ -1028,7 +1051,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag, dimension)
       : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag,
                                                        dimension);
-  const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag);
+  const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
