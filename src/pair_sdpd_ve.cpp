@@ -472,8 +472,9 @@ double PairSDPDVE::pressure(int type, double rho) const
    The pair loops sweep the neighbours of one atom, in chunks, twice (three times with noise,
    whose numbers are drawn first): gather-and-compute over contiguous columns (vectorised: no
    branch and no store to another atom, so the compiler turns it into SIMD code, cloned for
-   AVX2/FMA where the CPU has it), then a scalar sweep that scatters to the neighbours. The formulas are those of the headers (kernel, friction, noise,
-   thermal); these functions only lay them out over a row of neighbours.
+   AVX2/FMA where the CPU has it), then a scalar sweep that scatters to the neighbours. The
+   formulas are those of the headers (kernel, friction, noise, thermal); these functions only
+   lay them out over a row of neighbours.
 ------------------------------------------------------------------------- */
 
 // GCC >= 12 on x86-64 ELF: an AVX2/FMA clone of each row function beside the baseline one,
@@ -895,7 +896,8 @@ void PairSDPDVE::compute_density()
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
       di += kernel_type == SDPDVE::KernelType::QUINTIC
-          ? density_row<SDPDVE::KernelType::QUINTIC>(x + 3 * i, x, chunk, m, type, inv_h, w0, w, rsq)
+          ? density_row<SDPDVE::KernelType::QUINTIC>(x + 3 * i, x, chunk, m, type, inv_h, w0, w,
+                                                     rsq)
           : density_row<SDPDVE::KernelType::WENDLAND_C2>(x + 3 * i, x, chunk, m, type, inv_h, w0,
                                                          w, rsq);
       int *in_range = in_range_j.data() + next;

@@ -75,7 +75,8 @@ inline SymmetricMatrix noise_matrix(double amp_a, double amp_b, double x0, doubl
 inline SymmetricMatrix pair_noise_matrix(int dimension, double amp_a, double amp_b,
                                          const double *xi)
 {
-  if (dimension == 3) return noise_matrix<3>(amp_a, amp_b, xi[0], xi[1], xi[2], xi[3], xi[4], xi[5]);
+  if (dimension == 3)
+    return noise_matrix<3>(amp_a, amp_b, xi[0], xi[1], xi[2], xi[3], xi[4], xi[5]);
   return noise_matrix<2>(amp_a, amp_b, xi[0], xi[1], xi[2]);
 }
 
