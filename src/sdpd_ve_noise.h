@@ -62,7 +62,7 @@ class CounterRandom {
     return buffer_[next_++];
   }
 
-  // uniform in (0, 1]; one fresh block per call (rare: gamma rejection only)
+  // uniform in (0, 1]; one fresh block per call (the gamma sampler takes one per attempt)
   double uniform()
   {
     const r123::Philox4x64::ctr_type r = next_block();
