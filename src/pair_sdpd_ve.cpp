@@ -538,7 +538,6 @@ struct ForceRowInput {
   const int *type;
   const tagint *tag_all;
   const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
-  const double *columns;    // the noise numbers (COL_DRAW), drawn before the row
   double kT, inv_dt;
 };
 
@@ -575,8 +574,8 @@ SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict
   double *__restrict odsj = columns + COL_DSJ * stride;
   const double *__restrict amp_a = in.amp_a;
   const double *__restrict amp_b = in.amp_b;
-  const double *__restrict draw = in.columns + COL_DRAW * stride;
-  constexpr int ndraws = D * (D + 1) / 2;    // SDPDVE::pair_noise_draws(D); then the heat noise
+  const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
+  constexpr int ndraws = SDPDVE::pair_noise_draws(D);    // then the heat-noise number
   const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
   const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
   const double di = in.d, ti = THERMAL ? in.t : in.kT, cvi = in.cv, kT = in.kT;
@@ -1021,6 +1020,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const int ndraws = SDPDVE::pair_noise_draws(dimension);
   const std::uint64_t step = update->ntimestep;
 
+  // the atoms whose sums this rank accumulates: with newton on the ghosts too (reverse comm)
   const int nclear = newton_pair ? nall : nlocal;
   if (kappa_flag)
     for (int i = 0; i < nclear; i++)
@@ -1046,7 +1046,6 @@ void PairSDPDVE::compute(int eflag, int vflag)
   in.cv_type = rows_.cv.data();
   in.type = type;
   in.tag_all = tag;
-  in.columns = columns;
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
   const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
@@ -1096,7 +1095,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       row(in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
-      scatter(jc, n, newton_pair ? nall : nlocal, columns, fp, kp, energy_rate_, entropy_rate_);
+      scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);
       if (evflag)
         for (int k = 0; k < n; k++) {
           const int j = jc[k];

@@ -140,13 +140,6 @@ inline void jacobi_eigen(Mat3 *m, int lanes, int dimension, Mat3 *q)
   }
 }
 
-// one matrix: m = q diag(w) q^T
-inline void jacobi_eigen(Mat3 m, int dimension, Mat3 &q, Vec3 &w)
-{
-  jacobi_eigen(&m, 1, dimension, &q);
-  w = Vec3(m(0, 0), m(1, 1), m(2, 2));
-}
-
 // New eigen-pairs from the eigen-decomposition q diag(w) q^T of M given in the basis of the rows
 // of evec. Eigen-pairs keep the order and sign closest to the old basis, so that at rest nothing
 // is relabelled.
@@ -187,18 +180,9 @@ inline StepStatus store_eigenpairs(const Mat3 &q, Vec3 w, int dimension, double 
   return status;
 }
 
-// Diagonalise M (given in the basis of the rows of evec) into new eigen-pairs.
-inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
-{
-  if (!m.allFinite()) return StepStatus::NOT_FINITE;
-  Mat3 q;
-  Vec3 w;
-  jacobi_eigen(m, dimension, q, w);
-  return store_eigenpairs(q, w, dimension, lambda, evec);
-}
-
-// The same for up to MAX_LANES matrices of different particles at once (interleaved Jacobi):
-// lane l updates lambda[l], evec[l] and sets status[l]; exactly the result of one call per lane.
+// Diagonalise the matrices M of up to MAX_LANES particles (each given in the basis of the rows
+// of its evec) into new eigen-pairs, their Jacobi rotations interleaved: lane l updates
+// lambda[l], evec[l] and sets status[l], exactly as a call with that lane alone would.
 inline void rediagonalise(const Mat3 *m, int lanes, int dimension, double *const *lambda,
                           double *const *evec, StepStatus *status)
 {
@@ -212,6 +196,14 @@ inline void rediagonalise(const Mat3 *m, int lanes, int dimension, double *const
   for (int l = 0; l < lanes; ++l)
     if (status[l] == StepStatus::OK)
       status[l] = store_eigenpairs(q[l], work[l].diagonal(), dimension, lambda[l], evec[l]);
+}
+
+// one particle
+inline StepStatus rediagonalise(const Mat3 &m, int dimension, double *lambda, double *evec)
+{
+  StepStatus status;
+  rediagonalise(&m, 1, dimension, &lambda, &evec, &status);
+  return status;
 }
 
 inline StepStatus check_extension(const double *lambda, const PolymerParams &p, int dimension,

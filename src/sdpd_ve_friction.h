@@ -39,7 +39,7 @@ inline Friction noise_amplitudes(int dimension, const Friction &fr)
 
 // Number of standard normals one pair uses for its momentum noise: the independent entries of the
 // symmetric matrix dWbar = sym(dW): D diagonal, D(D-1)/2 off-diagonal.
-inline int pair_noise_draws(int dimension)
+constexpr int pair_noise_draws(int dimension)
 {
   return dimension * (dimension + 1) / 2;
 }

@@ -28,7 +28,7 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
-#define SDPD_VE_PHILOX_AVX2 1
+#define SDPD_VE_PHILOX_X86_SIMD 1
 #endif
 
 namespace SDPDVE {
@@ -197,7 +197,7 @@ inline void pair_uniforms(std::uint32_t seed, std::uint64_t timestep, std::uint3
   }
 }
 
-#ifdef SDPD_VE_PHILOX_AVX2
+#ifdef SDPD_VE_PHILOX_X86_SIMD
 // Eight pairs at once: 32-bit lanes, _mm256_mul_epu32 multiplies the even lanes, and the odd
 // lanes after a shift; the high and low words are blended back into lane order.
 __attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i &c0, __m256i &c1,
@@ -334,7 +334,7 @@ inline void pair_uniform_rows(std::uint32_t seed, std::uint64_t timestep, const 
                               const std::uint32_t *hi, int n, int stride, double *out,
                               bool allow_simd = true)
 {
-#ifdef SDPD_VE_PHILOX_AVX2
+#ifdef SDPD_VE_PHILOX_X86_SIMD
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx512 && allow_simd) {
