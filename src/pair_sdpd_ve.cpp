@@ -87,8 +87,11 @@ void PairSDPDVE::allocate()
   polymer_.assign(n, SDPDVE::PolymerParams());
   heat_capacity_.assign(n, 0.0);
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
-  friction.assign(n, std::vector<SDPDVE::Friction>(n));
-  noise_amp.assign(n, std::vector<SDPDVE::Friction>(n));
+  rows_.stride = n;
+  for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
+                    &rows_.amp_b, &rows_.conductivity})
+    row->assign((size_t) n * n, 0.0);
+  rows_.cv.assign(n, 1.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -446,14 +449,27 @@ double PairSDPDVE::init_one(int i, int j)
   eta[j][i] = eta[i][j];
   zeta[j][i] = zeta[i][j];
   const int dimension = domain->dimension;
-  friction[i][j] = friction[j][i] = SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
-  noise_amp[i][j] = noise_amp[j][i] = SDPDVE::noise_amplitudes(dimension, friction[i][j]);
-  if (friction[i][j].a < 0.0)
+  const SDPDVE::Friction fr = SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
+  if (fr.a < 0.0)
     error->all(FLERR, "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
                "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
+  const SDPDVE::Friction amp = SDPDVE::noise_amplitudes(dimension, fr);
   kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
   cut[i][j] = cut[j][i] = kernel[i][j].cutoff();
-  rows_stale = true;
+  // the constants the pair loops read by the type of j (this is also where fix adapt's reinit
+  // lands): entries (i, j) and (j, i) of the rows
+  const SDPDVE::Kernel &w = kernel[i][j];
+  for (const size_t k : {(size_t) i * rows_.stride + j, (size_t) j * rows_.stride + i}) {
+    rows_.inv_h[k] = w.inv_h();
+    rows_.w0[k] = w.w0();
+    rows_.w0_over_h[k] = w.w0() * w.inv_h();
+    rows_.a[k] = fr.a;
+    rows_.b[k] = fr.b;
+    rows_.amp_a[k] = amp.a;
+    rows_.amp_b[k] = amp.b;
+    rows_.conductivity[k] = conductivity[i][j];
+  }
+  for (const int t : {i, j}) rows_.cv[t] = thermal_flag ? heat_capacity_[t] : 1.0;
   return cut[i][j];
 }
 
@@ -820,35 +836,6 @@ ForceRowFn force_row_for(bool noise, bool thermal, bool kappa, int dimension)
 
 }    // namespace
 
-/* ----------------------------------------------------------------------
-   per type pair constants of the rows, read by the type of j: row i holds ntypes + 1 entries
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::build_rows()
-{
-  const int n = atom->ntypes + 1;
-  rows_.stride = n;
-  for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
-                    &rows_.amp_b, &rows_.conductivity})
-    row->assign((size_t) n * n, 0.0);
-  rows_.cv.assign(n, 1.0);
-  for (int i = 1; i < n; i++) {
-    if (thermal_flag) rows_.cv[i] = heat_capacity_[i];
-    for (int j = 1; j < n; j++) {
-      const size_t k = (size_t) i * n + j;
-      const SDPDVE::Kernel &w = kernel[i][j];
-      rows_.inv_h[k] = w.inv_h();
-      rows_.w0[k] = w.w0();
-      rows_.w0_over_h[k] = w.w0() * w.inv_h();
-      rows_.a[k] = friction[i][j].a;
-      rows_.b[k] = friction[i][j].b;
-      rows_.amp_a[k] = noise_amp[i][j].a;
-      rows_.amp_b[k] = noise_amp[i][j].b;
-      rows_.conductivity[k] = conductivity[i][j];
-    }
-  }
-  rows_stale = false;
-}
 
 /* ----------------------------------------------------------------------
    stage 1: d_i = sum_j W(r_ij), self term included (Eq. 11); keeps the in-range neighbours of
@@ -857,7 +844,6 @@ void PairSDPDVE::build_rows()
 
 void PairSDPDVE::compute_density()
 {
-  if (rows_stale) build_rows();
   const double *x = atom->x[0];
   const int *type = atom->type;
   const int nlocal = atom->nlocal;

@@ -85,8 +85,6 @@ class PairSDPDVE : public Pair {
   double **cut;                       // per type pair cutoff = kernel support
   double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
   double **conductivity;              // per type pair: thermal conductivity kappa_T
-  std::vector<std::vector<SDPDVE::Friction>> friction;    // per type pair: a, b (model.md 4)
-  std::vector<std::vector<SDPDVE::Friction>> noise_amp;   // per type pair: A, B without F/(di dj)
   bool noise_flag;                    // momentum noise on
   bool gaussian_noise;                // normal rather than variance-matched uniform numbers
   bool thermal_flag;                  // energies evolve (non-isothermal model)
@@ -102,19 +100,18 @@ class PairSDPDVE : public Pair {
   class AtomVecSDPDVE *avec;
 
   // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
-  // entries) of each, rebuilt after init_one
+  // entries) of each, set by init_one. Kernel: 1/h, w0, w0/h; friction a, b (model.md 4); noise
+  // amplitudes A, B without F/(di dj) (model.md 5); conductivity kappa_T
   struct TypeRows {
     int stride = 0;
     std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity;
     std::vector<double> cv;    // heat capacity per type (1 when isothermal)
   } rows_;
-  bool rows_stale = true;
   // the in-range neighbours of list entry ii, found by the density pass:
   // in_range_j[in_range_first[ii] .. in_range_first[ii + 1])
   std::vector<int> in_range_j;
   std::vector<size_t> in_range_first;
   std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
-  void build_rows();
 
   void allocate();
   void coeff_from_file(int, char **);
