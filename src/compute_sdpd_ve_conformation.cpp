@@ -51,7 +51,7 @@ void ComputeSDPDVEConformation::init()
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Compute sdpd/ve/conformation requires atom style sdpd/ve");
   // N_p, the Peterlin factor and kB T of the polymer stress belong to the pair style
-  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("sdpd/ve", 1));
+  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("^sdpd/ve", 0));
   if (!pair)
     error->all(FLERR, "Compute sdpd/ve/conformation requires pair style sdpd/ve (it holds N_p, "
                "the polymer model and kB T of the polymer stress)");
