@@ -10,6 +10,18 @@
 
 using namespace SDPDVETest;
 
+namespace {
+// the rows of a per-atom array of the owned atoms, by atom ID (one rank)
+template <int N>
+std::map<LAMMPS_NS::tagint, std::array<double, N>> by_tag(LAMMPS_NS::LAMMPS *lmp, double **array)
+{
+  std::map<LAMMPS_NS::tagint, std::array<double, N>> rows;
+  for (int i = 0; i < lmp->atom->nlocal; ++i)
+    std::copy(array[i], array[i] + N, rows[lmp->atom->tag[i]].begin());
+  return rows;
+}
+}    // namespace
+
 // ---- 1. homogeneous start-up of shear under Lees-Edwards (model.md 6.2) --------------------
 
 class ShearStartupFlow : public LammpsTest, public ::testing::WithParamInterface<int> {};
@@ -79,10 +91,7 @@ TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
     if (requested) cmd("compute k all property/atom kxy kyx");
     cmd("run 1");
     auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(lmp->atom->avec);
-    std::map<LAMMPS_NS::tagint, std::array<double, 9>> kappa;
-    for (int i = 0; i < lmp->atom->nlocal; ++i)
-      std::copy(av->kappa[i], av->kappa[i] + 9, kappa[lmp->atom->tag[i]].begin());
-    return kappa;
+    return by_tag<9>(lmp, av->kappa);
   };
   const auto oldroyd = kappa_after_one_step("hookean 10 1.0", false);
   const auto requested = kappa_after_one_step("none", true);
@@ -114,10 +123,7 @@ TEST_P(ShearStartupFlow, FixAdaptViscosity)
     if (adapt)
       cmds({"variable eta equal 2.0", "fix a all adapt 1 pair sdpd/ve viscosity * * v_eta",
             "run 0"});
-    std::map<LAMMPS_NS::tagint, std::array<double, 3>> f;
-    for (int i = 0; i < lmp->atom->nlocal; ++i)
-      std::copy(lmp->atom->f[i], lmp->atom->f[i] + 3, f[lmp->atom->tag[i]].begin());
-    return f;
+    return by_tag<3>(lmp, lmp->atom->f);
   };
   const auto direct = forces(2.0, false);
   const auto adapted = forces(1.0, true);
