@@ -108,7 +108,7 @@ TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
 
 // fix adapt changes the viscosity through extract(). The forces of a shear wave after the
 // viscosity was adapted from 1 to 2 (with a force computation at 1 before, so that the pair's
-// per type pair tables must be rebuilt after fix adapt's reinit) equal those of a fresh run at
+// per type pair constants must be updated by fix adapt's reinit) equal those of a fresh run at
 // 2, to round-off.
 TEST_P(ShearStartupFlow, FixAdaptViscosity)
 {
