@@ -87,11 +87,13 @@ set(SDPD_VE_POTENTIALS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/potentials)
 if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.18)
   set_source_files_properties(${SDPD_VE_SRC}/pair_sdpd_ve.cpp TARGET_DIRECTORY lammps PROPERTIES
     COMPILE_DEFINITIONS SDPD_VE_POTENTIALS_DIR="${SDPD_VE_POTENTIALS_DIR}")
-  # the pair loops are written to vectorise over neighbours (`#pragma omp simd`, no OpenMP
-  # runtime) and take square roots without errno; only this package's sources get the flags
+  # the pair loops (over neighbours) and the conformation step (over particles) are written to
+  # vectorise (`#pragma omp simd`, no OpenMP runtime): square roots without errno, and divisions
+  # and square roots computed on both sides of a select (no floating-point traps); values are
+  # unchanged (IEEE operations). Only this package's sources get the flags
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${SDPD_VE_SOURCES} TARGET_DIRECTORY lammps PROPERTIES
-      COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno")
+      COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
   endif()
 endif()
 

@@ -115,11 +115,32 @@ void FixSDPDVE::conformation_half_step(bool implicit)
     }
     return;
   }
-  rediagonalise_in_lanes([&](int i, const SDPDVE::PolymerParams &p) {
-    return implicit
-        ? SDPDVE::implicit_matrix(lambda[i], evec[i], kappa[i], half, p, dimension, source)
-        : SDPDVE::explicit_matrix(lambda[i], evec[i], kappa[i], half, p, dimension, source);
-  });
+  // LANES particles at a time (sdpd_ve_conformation.h): the same result as one at a time
+  constexpr int LANES = SDPDVE::LANES;
+  double *lane_lambda[LANES], *lane_evec[LANES];
+  const double *lane_kappa[LANES];
+  const SDPDVE::PolymerParams *lane_polymer[LANES];
+  int lane_atom[LANES];
+  SDPDVE::StepStatus status[LANES];
+  int lanes = 0;
+  auto step_lanes = [&]() {
+    SDPDVE::conformation_steps(implicit, lanes, lane_lambda, lane_evec, lane_kappa, lane_polymer,
+                               half, dimension, source, status);
+    for (int l = 0; l < lanes; l++) count_status(status[l], lane_atom[l]);
+    lanes = 0;
+  };
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
+    if (!p.active()) continue;
+    lane_lambda[lanes] = lambda[i];
+    lane_evec[lanes] = evec[i];
+    lane_kappa[lanes] = kappa[i];
+    lane_polymer[lanes] = &p;
+    lane_atom[lanes] = i;
+    if (++lanes == LANES) step_lanes();
+  }
+  if (lanes) step_lanes();
 }
 
 /* ----------------------------------------------------------------------
@@ -130,7 +151,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
 
 template <class MatrixOf> void FixSDPDVE::rediagonalise_in_lanes(MatrixOf matrix_of)
 {
-  constexpr int LANES = 4;
+  constexpr int LANES = SDPDVE::LANES;
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const int *type = atom->type;

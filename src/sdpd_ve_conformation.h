@@ -23,7 +23,9 @@
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_polymer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace SDPDVE {
 
@@ -43,100 +45,120 @@ inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
   return u * k * u.transpose();
 }
 
-// dc/dt in a fixed basis: K M + M K^T + (1/tau)(source 1 - f M) (model.md section 4).
-// source = 1 is the deterministic model; the tensor noise model (sdpd_ve_conformation_noise.h)
-// takes source = 0 here because its Brownian sub-step supplies the (1/tau) 1 itself.
-inline Mat3 conformation_rate(const Mat3 &m, const Mat3 &k, const PolymerParams &p, int dimension,
-                              double source = 1.0)
-{
-  const double trace = (dimension == 2) ? m(0, 0) + m(1, 1) : m.trace();
-  const double f = p.peterlin(trace, dimension);
-  Mat3 one = Mat3::Identity();
-  Mat3 rate = k * m + m * k.transpose() + (source * one - f * m) / p.tau;
-  if (dimension == 2) {
-    rate.row(2).setZero();
-    rate.col(2).setZero();
-  }
-  return rate;
-}
+// The step works on LANES particles at once, stored lane-minor (element k of the row-major 3x3
+// matrix of lane l at e[k][l]), so that every operation below is one loop over the lanes that
+// the compiler turns into SIMD code. The lanes never mix: each lane gets bit for bit the result
+// it would get alone (a single particle is one lane, the others idle).
+constexpr int LANES = 4;
 
-// One Jacobi rotation of the pair (a, b): m <- J^T m J, q <- q J with the rotation J that zeroes
-// m(a, b).
-inline void jacobi_rotation(Mat3 &m, Mat3 &q, int a, int b)
+struct LaneMatrices {
+  alignas(64) double e[9][LANES];
+  void set(int lane, const Mat3 &m)
+  {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) e[3 * r + c][lane] = m(r, c);
+  }
+  Mat3 get(int lane) const
+  {
+    Mat3 m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m(r, c) = e[3 * r + c][lane];
+    return m;
+  }
+};
+
+// One Jacobi rotation of the pair (a, b) in every lane with rotate[l] = 1: m <- J^T m J,
+// q <- q J with the rotation J that zeroes m(a, b); the other lanes keep their values. m is
+// symmetric and only its upper triangle is read and updated.
+inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int dimension,
+                            const int *rotate)
 {
-  const double mab = m(a, b);
-  if (mab == 0.0) return;
-  // rotation that zeroes m(a, b): t = tan(phi) is the small root of t^2 + 2 theta t = 1,
-  // theta = (m_bb - m_aa) / (2 m_ab) (Numerical Recipes' jacobi). Nearly diagonal, the
-  // usual case here, e = 1/(2 theta) is tiny and the series t = e (1 - e^2 + 2 e^4),
-  // c = 1 - t^2/2 + 3 t^4/8 are exact to round-off (next terms e^7, t^6 < 1e-18 for
-  // |e| < 1e-3) without the two square roots and divisions of the general formula.
-  const double half_gap = 0.5 * (m(b, b) - m(a, a));
-  double t, c;
-  if (std::fabs(mab) < 1.0e-3 * std::fabs(half_gap)) {
-    const double e = 0.5 * mab / half_gap, e2 = e * e;
-    t = e * (1.0 - e2 + 2.0 * e2 * e2);
-    const double t2 = t * t;
-    c = 1.0 - 0.5 * t2 + 0.375 * t2 * t2;
-  } else {
-    const double theta = half_gap / mab;
-    t = (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
-    c = 1.0 / std::sqrt(t * t + 1.0);
+  const int aa = 4 * a, bb = 4 * b, ab = 3 * a + b;
+  double t_rot[LANES], sine[LANES], tau[LANES], keep[LANES];
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    const double mab = m.e[ab][l];
+    // t = tan(phi) is the small root of t^2 + 2 theta t = 1, theta = (m_bb - m_aa) / (2 m_ab)
+    // (Numerical Recipes' jacobi). Nearly diagonal, the usual case here, e = 1/(2 theta) is
+    // tiny and the series t = e (1 - e^2 + 2 e^4), c = 1 - t^2/2 + 3 t^4/8 are exact to
+    // round-off (next terms e^7, t^6 < 1e-18 for |e| < 1e-3) without the square roots and
+    // divisions of the general formula. Both are formed and one is selected (no branch).
+    const double half_gap = 0.5 * (m.e[bb][l] - m.e[aa][l]);
+    const bool series = std::fabs(mab) < 1.0e-3 * std::fabs(half_gap);
+    const double safe_gap = series ? half_gap : 1.0, safe_mab = mab != 0.0 ? mab : 1.0;
+    const double e = 0.5 * mab / safe_gap, e2 = e * e;
+    const double t_series = e * (1.0 - e2 + 2.0 * e2 * e2);
+    const double theta = half_gap / safe_mab;
+    const double t_general =
+        (theta >= 0.0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+    const double c_general = 1.0 / std::sqrt(t_general * t_general + 1.0);
+    const double ts2 = t_series * t_series;
+    const double c_series = 1.0 - 0.5 * ts2 + 0.375 * ts2 * ts2;
+    const bool turn = (rotate[l] != 0) & (mab != 0.0);
+    const double t = turn ? (series ? t_series : t_general) : 0.0;
+    const double c = turn ? (series ? c_series : c_general) : 1.0;
+    t_rot[l] = t;
+    sine[l] = t * c;
+    tau[l] = t * c / (1.0 + c);    // s/(1 + c) = (1 - c)/s: rotations as x - s (y + tau x)
+    keep[l] = turn ? 0.0 : 1.0;
   }
-  const double s = t * c;
-  for (int k = 0; k < 3; ++k) {    // m <- m J (columns a, b)
-    const double mka = m(k, a), mkb = m(k, b);
-    m(k, a) = c * mka - s * mkb;
-    m(k, b) = s * mka + c * mkb;
+  // the pair itself: m_aa - t m_ab, m_bb + t m_ab, m_ab -> 0 (NR's form, exact for J's t)
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    const double mab = m.e[ab][l];
+    m.e[aa][l] -= t_rot[l] * mab;
+    m.e[bb][l] += t_rot[l] * mab;
+    m.e[ab][l] = keep[l] * mab;    // zeroed where rotated (m is finite here)
   }
-  for (int k = 0; k < 3; ++k) {    // m <- J^T m (rows a, b)
-    const double mak = m(a, k), mbk = m(b, k);
-    m(a, k) = c * mak - s * mbk;
-    m(b, k) = s * mak + c * mbk;
+  // the third axis (3D): (m_ak, m_bk) rotate like a vector
+  if (dimension == 3) {
+    const int k = 3 - a - b;
+    double *mak = m.e[a < k ? 3 * a + k : 3 * k + a], *mbk = m.e[b < k ? 3 * b + k : 3 * k + b];
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) {
+      const double x = mak[l], y = mbk[l];
+      mak[l] = x - sine[l] * (y + tau[l] * x);
+      mbk[l] = y + sine[l] * (x - tau[l] * y);
+    }
   }
-  m(a, b) = m(b, a) = 0.0;
   for (int k = 0; k < 3; ++k) {    // q <- q J
-    const double qka = q(k, a), qkb = q(k, b);
-    q(k, a) = c * qka - s * qkb;
-    q(k, b) = s * qka + c * qkb;
+    double *qka = q.e[3 * k + a], *qkb = q.e[3 * k + b];
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) {
+      const double x = qka[l], y = qkb[l];
+      qka[l] = x - sine[l] * (y + tau[l] * x);
+      qkb[l] = y + sine[l] * (x - tau[l] * y);
+    }
   }
 }
 
-// Eigen-decomposition m = q diag(m') q^T of the symmetric top-left DxD blocks of `lanes`
-// matrices by cyclic Jacobi rotations; m is overwritten by its diagonal form m'. M is nearly
-// diagonal here (off-diagonal O(dt) in the old eigenbasis), where Jacobi converges
+// Eigen-decomposition m = q diag(m') q^T of the symmetric top-left DxD blocks of the lanes'
+// matrices by cyclic Jacobi rotations (upper triangles read; the diagonal of m ends as m'). M is
+// nearly diagonal here (off-diagonal O(dt) in the old eigenbasis), where Jacobi converges
 // quadratically: two sweeps reach round-off, and a diagonal M (the state at rest) costs no
 // rotation at all. In 2D one rotation is exact. Columns of q stay close to the axes, so the
-// eigen-pairs keep their order. The rotations of one matrix are a serial chain of divisions
-// and square roots; the lanes (independent matrices, up to MAX_LANES) are interleaved so that
-// these overlap, and each lane gets exactly the rotations it would get alone.
-constexpr int MAX_LANES = 8;
-
-inline void jacobi_eigen(Mat3 *m, int lanes, int dimension, Mat3 *q)
+// eigen-pairs keep their order. A lane stops rotating when its own off-diagonal is below
+// round-off, so that it does not depend on the other lanes.
+inline void jacobi_eigen(LaneMatrices &m, int dimension, LaneMatrices &q)
 {
-  bool converged[MAX_LANES];
-  for (int l = 0; l < lanes; ++l) {
-    q[l] = Mat3::Identity();
-    converged[l] = false;
-  }
+  for (int k = 0; k < 9; ++k)
+    for (int l = 0; l < LANES; ++l) q.e[k][l] = (k % 4 == 0) ? 1.0 : 0.0;
   for (int sweep = 0; sweep < 16; ++sweep) {
-    int active = 0;
-    for (int l = 0; l < lanes; ++l) {
-      if (converged[l]) continue;
-      double off = 0.0, diag = 0.0;
-      for (int a = 0; a < dimension; ++a) {
-        diag += m[l](a, a) * m[l](a, a);
-        for (int b = a + 1; b < dimension; ++b) off += m[l](a, b) * m[l](a, b);
+    int rotate[LANES], active = 0;
+#pragma omp simd reduction(+ : active)
+    for (int l = 0; l < LANES; ++l) {
+      double off = m.e[1][l] * m.e[1][l], diag = m.e[0][l] * m.e[0][l] + m.e[4][l] * m.e[4][l];
+      if (dimension == 3) {
+        off += m.e[2][l] * m.e[2][l] + m.e[5][l] * m.e[5][l];
+        diag += m.e[8][l] * m.e[8][l];
       }
       // off-diagonal below round-off of the diagonal
-      if (!(off > 1.0e-36 * diag)) converged[l] = true;
-      else ++active;
+      rotate[l] = off > 1.0e-36 * diag;
+      active += rotate[l];
     }
     if (active == 0) break;
     for (int a = 0; a < dimension; ++a)
-      for (int b = a + 1; b < dimension; ++b)
-        for (int l = 0; l < lanes; ++l)
-          if (!converged[l]) jacobi_rotation(m[l], q[l], a, b);
+      for (int b = a + 1; b < dimension; ++b) jacobi_rotation(m, q, a, b, dimension, rotate);
   }
 }
 
@@ -180,22 +202,39 @@ inline StepStatus store_eigenpairs(const Mat3 &q, Vec3 w, int dimension, double 
   return status;
 }
 
-// Diagonalise the matrices M of up to MAX_LANES particles (each given in the basis of the rows
-// of its evec) into new eigen-pairs, their Jacobi rotations interleaved: lane l updates
-// lambda[l], evec[l] and sets status[l], exactly as a call with that lane alone would.
-inline void rediagonalise(const Mat3 *m, int lanes, int dimension, double *const *lambda,
+// Diagonalise the matrices M of up to LANES particles, given lane-minor, each in the basis of
+// the rows of its evec, into new eigen-pairs: lane l updates lambda[l], evec[l] and sets
+// status[l], exactly as a call with that particle alone would.
+inline void rediagonalise(LaneMatrices m, int lanes, int dimension, double *const *lambda,
                           double *const *evec, StepStatus *status)
 {
-  Mat3 work[MAX_LANES], q[MAX_LANES];
-  for (int l = 0; l < lanes; ++l) {
-    const bool finite = m[l].allFinite();
-    status[l] = finite ? StepStatus::OK : StepStatus::NOT_FINITE;
-    work[l] = finite ? m[l] : Mat3::Identity();
+  for (int l = 0; l < LANES; ++l) {
+    bool finite = true;
+    for (int e = 0; e < 9; ++e) finite = finite && std::isfinite(m.e[e][l]);
+    if (l < lanes) status[l] = finite ? StepStatus::OK : StepStatus::NOT_FINITE;
+    // idle and non-finite lanes: nothing to rotate
+    if (!finite || l >= lanes)
+      for (int e = 0; e < 9; ++e) m.e[e][l] = e % 4 == 0 ? 1.0 : 0.0;
   }
-  jacobi_eigen(work, lanes, dimension, q);
+  LaneMatrices q;
+  jacobi_eigen(m, dimension, q);
   for (int l = 0; l < lanes; ++l)
-    if (status[l] == StepStatus::OK)
-      status[l] = store_eigenpairs(q[l], work[l].diagonal(), dimension, lambda[l], evec[l]);
+    if (status[l] == StepStatus::OK) {
+      const Vec3 w(m.e[0][l], m.e[4][l], m.e[8][l]);
+      status[l] = store_eigenpairs(q.get(l), w, dimension, lambda[l], evec[l]);
+    }
+}
+
+// the same for `count` matrices
+inline void rediagonalise(const Mat3 *m, int count, int dimension, double *const *lambda,
+                          double *const *evec, StepStatus *status)
+{
+  for (int first = 0; first < count; first += LANES) {
+    const int lanes = std::min(LANES, count - first);
+    LaneMatrices work;
+    for (int l = 0; l < lanes; ++l) work.set(l, m[first + l]);
+    rediagonalise(work, lanes, dimension, lambda + first, evec + first, status + first);
+  }
 }
 
 // one particle
@@ -214,47 +253,180 @@ inline StepStatus check_extension(const double *lambda, const PolymerParams &p, 
   return status;
 }
 
-// M after an explicit (forward Euler) step of length dt with velocity gradient kappa (row-major
-// 3x3), in the basis of the current eigenvectors
-inline Mat3 explicit_matrix(const double *lambda, const double *evec, const double *kappa,
-                            double dt, const PolymerParams &p, int dimension, double source = 1.0)
-{
-  const Mat3 k = gradient_in_eigenbasis(evec, kappa);
-  const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
-  return m0 + dt * conformation_rate(m0, k, p, dimension, source);
-}
-
-// M after an implicit (backward Euler) step: solves M = Lambda + dt rate(M) by fixed-point
-// iteration, which contracts by a factor ~ dt (2|K| + f/tau) per sweep (small under the timestep
-// limits of the doc).
-inline Mat3 implicit_matrix(const double *lambda, const double *evec, const double *kappa,
-                            double dt, const PolymerParams &p, int dimension, double source = 1.0)
-{
-  const Mat3 k = gradient_in_eigenbasis(evec, kappa);
-  const Mat3 m0 = Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal();
-  Mat3 m = m0;
-  for (int iter = 0; iter < 50; ++iter) {
-    const Mat3 next = m0 + dt * conformation_rate(m, k, p, dimension, source);
-    const double change = (next - m).cwiseAbs().maxCoeff();
-    m = next;
-    if (!(change > 1.0e-15 * (1.0 + m.cwiseAbs().maxCoeff()))) break;
+// The deterministic half steps, LANES particles at a time (sdpd_ve_conformation.h header
+// comment): per lane the eigen-pairs, the velocity gradient kappa (row-major 3x3) and the
+// polymer's tau and FENE-P b (infinite for Hookean, so that f = 1 exactly).
+struct StepLanes {
+  alignas(64) double lambda[3][LANES];
+  LaneMatrices u, kappa;    // rows of U: the eigenvectors
+  double tau[LANES], b[LANES];
+  void set(int lane, const double *lambda_l, const double *evec, const double *kappa_l,
+           const PolymerParams &p)
+  {
+    const Mat3 u_l = eigenvector_matrix(evec);
+    for (int a = 0; a < 3; ++a) lambda[a][lane] = lambda_l[a];
+    for (int k = 0; k < 9; ++k) {
+      u.e[k][lane] = u_l(k / 3, k % 3);
+      kappa.e[k][lane] = kappa_l[k];
+    }
+    tau[lane] = p.tau;
+    b[lane] = p.model == PolymerModel::FENE_P ? p.b : std::numeric_limits<double>::infinity();
   }
-  return m;
+  void set_idle(int lane)    // c = 1 at rest
+  {
+    const double one[3] = {1.0, 1.0, 1.0}, axes[NEVEC] = {1, 0, 0, 0, 1, 0}, zero[9] = {};
+    set(lane, one, axes, zero, PolymerParams{PolymerModel::HOOKEAN, 1.0, 1.0});
+  }
+};
+
+// K = U kappa U^T, the velocity gradient in the eigenbasis (Eq. 81)
+inline void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &k)
+{
+  LaneMatrices uk;    // U kappa
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l)
+        uk.e[3 * r + c][l] = in.u.e[3 * r][l] * in.kappa.e[c][l] +
+            in.u.e[3 * r + 1][l] * in.kappa.e[3 + c][l] + in.u.e[3 * r + 2][l] * in.kappa.e[6 + c][l];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l)
+        k.e[3 * r + c][l] = uk.e[3 * r][l] * in.u.e[3 * c][l] +
+            uk.e[3 * r + 1][l] * in.u.e[3 * c + 1][l] + uk.e[3 * r + 2][l] * in.u.e[3 * c + 2][l];
 }
 
-// Explicit and implicit steps of one particle: the matrix above, rediagonalised.
+// One sweep towards M = m0 + dt rate(M), with dc/dt in a fixed basis
+//   rate(M) = K M + M K^T + (1/tau)(source 1 - f M)   (model.md section 4),
+// from the estimate m: explicit, next = m0 + dt rate(m); implicit, the relaxation taken at
+// the new M, next = (m0 + dt (K m + m K^T + source/tau 1)) / (1 + dt f(m)/tau), a fixed point of
+// the same equation that contracts by ~ 2 dt |K| per sweep (by dt (2|K| + f/tau) if the
+// relaxation were iterated too). M symmetric, so M K^T = (K M)^T and next is exactly symmetric.
+// source = 1 is the deterministic model; the tensor noise model (sdpd_ve_conformation_noise.h)
+// takes source = 0 because its Brownian sub-step supplies the (1/tau) 1 itself. In 2D the
+// out-of-plane row and column do not move.
+inline void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatrices &k,
+                  const StepLanes &in, bool implicit, double dt, int dimension, double source,
+                  LaneMatrices &next)
+{
+  double f[LANES], dt_over_tau[LANES], inv_denominator[LANES];
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    const double trace = m.e[0][l] + m.e[4][l] + (dimension == 3 ? m.e[8][l] : 0.0);
+    f[l] = 1.0 / (1.0 - (trace - dimension) / in.b[l]);    // the Peterlin factor (polymer.h)
+    dt_over_tau[l] = dt / in.tau[l];
+    inv_denominator[l] = 1.0 / (1.0 + dt_over_tau[l] * f[l]);
+  }
+  LaneMatrices km;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l)
+        km.e[3 * r + c][l] = k.e[3 * r][l] * m.e[c][l] + k.e[3 * r + 1][l] * m.e[3 + c][l] +
+            k.e[3 * r + 2][l] * m.e[6 + c][l];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const int rc = 3 * r + c, cr = 3 * c + r;
+      const double one = r == c ? source : 0.0;
+      const bool moves = r < dimension && c < dimension;
+      if (!moves) {
+        for (int l = 0; l < LANES; ++l) next.e[rc][l] = m0.e[rc][l];
+      } else if (implicit) {
+#pragma omp simd
+        for (int l = 0; l < LANES; ++l)
+          next.e[rc][l] = (m0.e[rc][l] + dt * (km.e[rc][l] + km.e[cr][l]) + dt_over_tau[l] * one) *
+              inv_denominator[l];
+      } else {
+#pragma omp simd
+        for (int l = 0; l < LANES; ++l)
+          next.e[rc][l] = m0.e[rc][l] + dt * (km.e[rc][l] + km.e[cr][l]) +
+              dt_over_tau[l] * (one - f[l] * m.e[rc][l]);
+      }
+    }
+}
+
+// M after an explicit (forward Euler, implicit = false) or implicit (backward Euler) step of
+// length dt, in the basis of the current eigenvectors. The implicit M = Lambda + dt rate(M) is
+// solved by the sweeps above (small contraction under the timestep limits of the doc); each
+// lane iterates until its own change is below round-off.
+inline void step_matrix(const StepLanes &in, bool implicit, double dt, int dimension,
+                        double source, LaneMatrices &m)
+{
+  LaneMatrices k, m0, next;
+  gradient_in_eigenbasis(in, k);
+  for (int e = 0; e < 9; ++e)
+    for (int l = 0; l < LANES; ++l) m0.e[e][l] = e % 4 == 0 ? in.lambda[e / 4][l] : 0.0;
+  if (!implicit) {
+    sweep(m0, m0, k, in, false, dt, dimension, source, m);
+    return;
+  }
+  m = m0;
+  int iterating[LANES];
+  for (int l = 0; l < LANES; ++l) iterating[l] = 1;
+  for (int iter = 0; iter < 50; ++iter) {
+    sweep(m0, m, k, in, true, dt, dimension, source, next);
+    int go_on[LANES], active = 0;
+#pragma omp simd reduction(+ : active)
+    for (int l = 0; l < LANES; ++l) {
+      double change = 0.0, size = 0.0;
+      for (int e = 0; e < 9; ++e) {
+        change = std::max(change, std::fabs(next.e[e][l] - m.e[e][l]));
+        size = std::max(size, std::fabs(next.e[e][l]));
+      }
+      // (a NaN, skipped by max, is reported by the rediagonalisation)
+      go_on[l] = iterating[l] & (change > 1.0e-15 * (1.0 + size));
+      active += go_on[l];
+    }
+    // a lane takes the sweep while it iterates, and keeps the M it stopped with after
+    for (int e = 0; e < 9; ++e)
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l) m.e[e][l] = iterating[l] ? next.e[e][l] : m.e[e][l];
+    for (int l = 0; l < LANES; ++l) iterating[l] = go_on[l];
+    if (active == 0) break;
+  }
+}
+
+// Half steps of `count` particles, LANES at a time: M of step_matrix, rediagonalised into new
+// eigen-pairs; status as for rediagonalise, then FENE-P overextension.
+inline void conformation_steps(bool implicit, int count, double *const *lambda,
+                               double *const *evec, const double *const *kappa,
+                               const PolymerParams *const *p, double dt, int dimension,
+                               double source, StepStatus *status)
+{
+  for (int first = 0; first < count; first += LANES) {
+    const int lanes = std::min(LANES, count - first);
+    StepLanes in;
+    for (int l = 0; l < LANES; ++l) {
+      if (l < lanes) in.set(l, lambda[first + l], evec[first + l], kappa[first + l], *p[first + l]);
+      else in.set_idle(l);
+    }
+    LaneMatrices m;
+    step_matrix(in, implicit, dt, dimension, source, m);
+    rediagonalise(m, lanes, dimension, lambda + first, evec + first, status + first);
+    for (int l = 0; l < lanes; ++l)
+      status[first + l] =
+          check_extension(lambda[first + l], *p[first + l], dimension, status[first + l]);
+  }
+}
+
+// Explicit and implicit half steps of one particle (one lane of the above).
 inline StepStatus explicit_step(double *lambda, double *evec, const double *kappa, double dt,
                                 const PolymerParams &p, int dimension, double source = 1.0)
 {
-  const Mat3 m = explicit_matrix(lambda, evec, kappa, dt, p, dimension, source);
-  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+  StepStatus status;
+  const PolymerParams *pp = &p;
+  conformation_steps(false, 1, &lambda, &evec, &kappa, &pp, dt, dimension, source, &status);
+  return status;
 }
 
 inline StepStatus implicit_step(double *lambda, double *evec, const double *kappa, double dt,
                                 const PolymerParams &p, int dimension, double source = 1.0)
 {
-  const Mat3 m = implicit_matrix(lambda, evec, kappa, dt, p, dimension, source);
-  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
+  StepStatus status;
+  const PolymerParams *pp = &p;
+  conformation_steps(true, 1, &lambda, &evec, &kappa, &pp, dt, dimension, source, &status);
+  return status;
 }
 
 // Cayley step (Appendix C): eigenvalues by Eq. (84) with the Peterlin factor, eigenvectors by
