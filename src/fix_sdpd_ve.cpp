@@ -14,11 +14,31 @@
 #include "update.h"
 
 #include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_simd.h"
 
 #include <cmath>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+
+namespace {
+// the lanes of the conformation step, compiled for AVX2/FMA beside the baseline (sdpd_ve_simd.h)
+SDPD_VE_CLONES __attribute__((flatten)) void simd_conformation_steps(bool implicit, int count, double *const *lambda,
+                                       double *const *evec, const double *const *kappa,
+                                       const SDPDVE::PolymerParams *const *p, double dt,
+                                       int dimension, double source, SDPDVE::StepStatus *status)
+{
+  SDPDVE::conformation_steps(implicit, count, lambda, evec, kappa, p, dt, dimension, source,
+                             status);
+}
+
+SDPD_VE_CLONES __attribute__((flatten)) void simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension,
+                                  double *const *lambda, double *const *evec,
+                                  SDPDVE::StepStatus *status)
+{
+  SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
+}
+}    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group sdpd/ve [rotation jacobi|cayley] [noise none|eigen|tensor] [seed S]
@@ -124,7 +144,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
   SDPDVE::StepStatus status[LANES];
   int lanes = 0;
   auto step_lanes = [&]() {
-    SDPDVE::conformation_steps(implicit, lanes, lane_lambda, lane_evec, lane_kappa, lane_polymer,
+    simd_conformation_steps(implicit, lanes, lane_lambda, lane_evec, lane_kappa, lane_polymer,
                                half, dimension, source, status);
     for (int l = 0; l < lanes; l++) count_status(status[l], lane_atom[l]);
     lanes = 0;
@@ -162,7 +182,7 @@ template <class MatrixOf> void FixSDPDVE::rediagonalise_in_lanes(MatrixOf matrix
   SDPDVE::StepStatus status[LANES];
   int lanes = 0;
   auto rediagonalise_lanes = [&]() {
-    SDPDVE::rediagonalise(m, lanes, dimension, lane_lambda, lane_evec, status);
+    simd_rediagonalise(m, lanes, dimension, lane_lambda, lane_evec, status);
     for (int l = 0; l < lanes; l++) {
       const int i = lane_atom[l];
       count_status(SDPDVE::check_extension(avec->lambda[i], pair->polymer(type[i]), dimension,

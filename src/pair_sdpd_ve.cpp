@@ -19,6 +19,7 @@
 
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
+#include "sdpd_ve_simd.h"
 
 #include <algorithm>
 #include <cmath>
@@ -493,15 +494,6 @@ double PairSDPDVE::pressure(int type, double rho) const
    lay them out over a row of neighbours.
 ------------------------------------------------------------------------- */
 
-// GCC >= 12 on x86-64 ELF: an AVX2/FMA clone of each row function beside the baseline one,
-// chosen at load time by the CPU (no -march needed, the binary runs anywhere)
-#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__) && \
-    (__GNUC__ >= 12) && !defined(SDPD_VE_NO_CLONES)
-#define SDPD_VE_ROW_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define SDPD_VE_ROW_CLONES
-#endif
-
 namespace {
 
 // A row of neighbours is processed in chunks of ROW_CHUNK, so that its scratch columns have a
@@ -523,7 +515,7 @@ enum {
 // Stage 1 for one atom: W(r_ij) and r_ij^2 of every neighbour (zero weight beyond the support);
 // returns sum_j W(r_ij)
 template <SDPDVE::KernelType K>
-SDPD_VE_ROW_CLONES double density_row(const double *xi, const double *__restrict x,
+SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
                                       const int *__restrict jlist, int jnum,
                                       const int *__restrict type, const double *__restrict inv_h,
                                       const double *__restrict w0, double *__restrict w_out,
@@ -565,7 +557,7 @@ struct ForceRowSums {
 // with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i. D is the
 // dimension: in 2D the noise has 3 numbers and the velocity gradient 4 nonzero components.
 template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA, int D>
-SDPD_VE_ROW_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
+SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                                   double *__restrict columns, ForceRowSums &sums)
 {
   const double *__restrict x = in.x_all;

@@ -1,0 +1,21 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// SDPD_VE_CLONES before a function that holds vectorised loops (the pair rows, the conformation
+// lanes): with GCC >= 12 on x86-64 ELF an AVX2/FMA clone is built beside the baseline one and
+// chosen at load time by the CPU, so no -march is needed and the binary runs anywhere. The
+// clones round differently (FMA), so results are reproducible on one kind of CPU, not across
+// kinds. -DSDPD_VE_NO_CLONES turns it off.
+
+#ifndef SDPD_VE_SIMD_H
+#define SDPD_VE_SIMD_H
+
+#if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__) && \
+    (__GNUC__ >= 12) && !defined(SDPD_VE_NO_CLONES)
+#define SDPD_VE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SDPD_VE_CLONES
+#endif
+
+#endif
