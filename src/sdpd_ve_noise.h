@@ -19,7 +19,6 @@
 #ifndef SDPD_VE_NOISE_H
 #define SDPD_VE_NOISE_H
 
-#include <Random123/boxmuller.hpp>
 #include <Random123/philox.h>
 #include <Random123/uniform.hpp>
 
@@ -55,7 +54,7 @@ class CounterRandom {
                          tag_i < tag_j ? tag_j : tag_i);
   }
 
-  // standard normal; four per Philox block (two Box-Muller pairs)
+  // standard normal; on average pi per Philox block (polar method, refill below)
   double gaussian()
   {
     if (next_ == count_ || uniform_buffered_) refill();
@@ -92,7 +91,9 @@ class CounterRandom {
       if (t <= 0.0) continue;
       const double v = t * t * t;
       const double u = uniform();
-      if (std::log(u) < 0.5 * x * x + d - d * v + d * std::log(v)) return d * v;
+      const double x2 = x * x;
+      if (u < 1.0 - 0.0331 * x2 * x2) return d * v;    // their squeeze: most accept here
+      if (std::log(u) < 0.5 * x2 + d - d * v + d * std::log(v)) return d * v;
     }
   }
 
@@ -128,17 +129,27 @@ class CounterRandom {
     count_ = 8;
     uniform_buffered_ = true;
   }
+  // Marsaglia's polar method: each half of a block is a point (u, v) uniform in [-1, 1]^2, kept
+  // if inside the unit disc (probability pi/4), and gives the two independent normals
+  // (u, v) sqrt(-2 ln s / s), s = u^2 + v^2: one logarithm and no sine or cosine per pair (the
+  // Box-Muller transform's sincos is the dearer half). A block gives 4, 2 or 0 normals; with 0
+  // the next block is drawn.
   void refill()
   {
-    const r123::Philox4x64::ctr_type r = next_block();
-    const r123::double2 a = r123::boxmuller(r[0], r[1]);
-    const r123::double2 b = r123::boxmuller(r[2], r[3]);
-    buffer_[0] = a.x;
-    buffer_[1] = a.y;
-    buffer_[2] = b.x;
-    buffer_[3] = b.y;
+    count_ = 0;
+    while (count_ == 0) {
+      const r123::Philox4x64::ctr_type r = next_block();
+      for (int k = 0; k < 2; ++k) {
+        const double u = r123::uneg11<double>(r[2 * k]), v = r123::uneg11<double>(r[2 * k + 1]);
+        const double s = u * u + v * v;
+        if (s < 1.0) {    // s > 0: uneg11 is never 0
+          const double scale = std::sqrt(-2.0 * std::log(s) / s);
+          buffer_[count_++] = u * scale;
+          buffer_[count_++] = v * scale;
+        }
+      }
+    }
     next_ = 0;
-    count_ = 4;
     uniform_buffered_ = false;
   }
 };
