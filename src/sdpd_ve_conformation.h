@@ -162,44 +162,72 @@ inline void jacobi_eigen(LaneMatrices &m, int dimension, LaneMatrices &q)
   }
 }
 
-// New eigen-pairs from the eigen-decomposition q diag(w) q^T of M given in the basis of the rows
-// of evec. Eigen-pairs keep the order and sign closest to the old basis, so that at rest nothing
-// is relabelled.
-inline StepStatus store_eigenpairs(const Mat3 &q, Vec3 w, int dimension, double *lambda,
-                                   double *evec)
+// New eigen-pairs of the lanes from their eigen-decompositions q diag(w) q^T of M (w the
+// diagonal of m after jacobi_eigen), each M given in the basis of the rows of its evec.
+// Eigen-pairs keep the order and sign closest to the old basis, so that at rest nothing is
+// relabelled; lanes with status other than OK are left as they are.
+inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int lanes,
+                             int dimension, double *const *lambda, double *const *evec,
+                             StepStatus *status)
 {
   const int d = dimension;
-  if (d == 2) w(2) = 1.0;
-  // match new eigenvectors (columns of q) to old axes greedily by overlap
-  int column_of[3] = {0, 1, 2};
-  bool taken[3] = {false, false, false};
-  for (int a = 0; a < d; ++a) {
-    int best = -1;
-    for (int c = 0; c < d; ++c)
-      if (!taken[c] && (best < 0 || std::fabs(q(a, c)) > std::fabs(q(a, best)))) best = c;
-    taken[best] = true;
-    column_of[a] = best;
-  }
-  const Mat3 u = eigenvector_matrix(evec);
-  Mat3 unew = u;
-  StepStatus status = StepStatus::OK;
-  for (int a = 0; a < d; ++a) {
-    Vec3 col = q.col(column_of[a]);
-    if (col(a) < 0.0) col = -col;
-    unew.row(a) = col.transpose() * u;    // u'_a = sum_b Q_ba u_b
-    lambda[a] = w(column_of[a]);
-    if (!(lambda[a] > EIGENVALUE_FLOOR)) {
-      lambda[a] = EIGENVALUE_FLOOR;
-      status = StepStatus::REPAIRED;
+  // per lane: match the new eigenvectors (columns of q) to the old axes greedily by overlap;
+  // p_ab = +-q(b, column of a), the sign making p_aa >= 0
+  LaneMatrices p;
+  double old_u[6][LANES];
+  for (int l = 0; l < LANES; ++l) {
+    const bool store = l < lanes && status[l] == StepStatus::OK;
+    int column_of[3] = {0, 1, 2};
+    bool taken[3] = {false, false, false};
+    for (int a = 0; a < d; ++a) {
+      int best = -1;
+      for (int c = 0; c < d; ++c)
+        if (!taken[c] && (best < 0 || std::fabs(q.e[3 * a + c][l]) > std::fabs(q.e[3 * a + best][l])))
+          best = c;
+      taken[best] = true;
+      column_of[a] = best;
+    }
+    for (int a = 0; a < 3; ++a) {
+      const int c = column_of[a];
+      const double sign = q.e[3 * a + c][l] < 0.0 ? -1.0 : 1.0;
+      for (int b = 0; b < 3; ++b) p.e[3 * a + b][l] = sign * q.e[3 * b + c][l];
+    }
+    for (int k = 0; k < NEVEC; ++k) old_u[k][l] = store ? evec[l][k] : (k % 4 == 0 ? 1.0 : 0.0);
+    if (!store) continue;
+    for (int a = 0; a < d; ++a) {
+      lambda[l][a] = m.e[4 * column_of[a]][l];
+      if (!(lambda[l][a] > EIGENVALUE_FLOOR)) {
+        lambda[l][a] = EIGENVALUE_FLOOR;
+        status[l] = StepStatus::REPAIRED;
+      }
     }
   }
-  // Gram-Schmidt on u_0, u_1: products of rotations would otherwise drift from orthonormality by
-  // ~1e-16 per step; exact unit vectors (the state at rest) pass through unchanged
-  unew.row(0).normalize();
-  unew.row(1) -= unew.row(1).dot(unew.row(0)) * unew.row(0);
-  unew.row(1).normalize();
-  store_eigenvectors(unew, evec);
-  return status;
+  // u'_a = sum_b p_ab u_b for a = 0, 1 (u_2 = u_0 x u_1 is implied), then Gram-Schmidt on
+  // u'_0, u'_1: products of rotations would otherwise drift from orthonormality by ~1e-16 per
+  // step; exact unit vectors (the state at rest) pass through unchanged
+  double u_new[6][LANES];
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    double u[9];
+    for (int k = 0; k < 6; ++k) u[k] = old_u[k][l];
+    u[6] = u[1] * u[5] - u[2] * u[4];
+    u[7] = u[2] * u[3] - u[0] * u[5];
+    u[8] = u[0] * u[4] - u[1] * u[3];
+    double r[6];
+    for (int a = 0; a < 2; ++a)
+      for (int k = 0; k < 3; ++k)
+        r[3 * a + k] = p.e[3 * a][l] * u[k] + p.e[3 * a + 1][l] * u[3 + k] + p.e[3 * a + 2][l] * u[6 + k];
+    const double n0 = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    for (int k = 0; k < 3; ++k) r[k] /= n0;
+    const double overlap = r[3] * r[0] + r[4] * r[1] + r[5] * r[2];
+    for (int k = 0; k < 3; ++k) r[3 + k] -= overlap * r[k];
+    const double n1 = std::sqrt(r[3] * r[3] + r[4] * r[4] + r[5] * r[5]);
+    for (int k = 0; k < 3; ++k) r[3 + k] /= n1;
+    for (int k = 0; k < 6; ++k) u_new[k][l] = r[k];
+  }
+  for (int l = 0; l < lanes; ++l)
+    if (status[l] == StepStatus::OK || status[l] == StepStatus::REPAIRED)
+      for (int k = 0; k < NEVEC; ++k) evec[l][k] = u_new[k][l];
 }
 
 // Diagonalise the matrices M of up to LANES particles, given lane-minor, each in the basis of
@@ -218,11 +246,7 @@ inline void rediagonalise(LaneMatrices m, int lanes, int dimension, double *cons
   }
   LaneMatrices q;
   jacobi_eigen(m, dimension, q);
-  for (int l = 0; l < lanes; ++l)
-    if (status[l] == StepStatus::OK) {
-      const Vec3 w(m.e[0][l], m.e[4][l], m.e[8][l]);
-      status[l] = store_eigenpairs(q.get(l), w, dimension, lambda[l], evec[l]);
-    }
+  store_eigenpairs(q, m, lanes, dimension, lambda, evec, status);
 }
 
 // the same for `count` matrices
