@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace SDPDVE {
@@ -50,6 +51,8 @@ inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
 // the compiler turns into SIMD code. The lanes never mix: each lane gets bit for bit the result
 // it would get alone (a single particle is one lane, the others idle).
 constexpr int LANES = 4;
+// per-lane flags as wide as a double, so that flags and values share the vector lanes
+using LaneFlag = std::int64_t;
 
 struct LaneMatrices {
   alignas(64) double e[9][LANES];
@@ -71,7 +74,7 @@ struct LaneMatrices {
 // q <- q J with the rotation J that zeroes m(a, b); the other lanes keep their values. m is
 // symmetric and only its upper triangle is read and updated.
 inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int dimension,
-                            const int *rotate)
+                            const LaneFlag *rotate)
 {
   const int aa = 4 * a, bb = 4 * b, ab = 3 * a + b;
   double t_rot[LANES], sine[LANES], tau[LANES], keep[LANES];
@@ -144,7 +147,7 @@ inline void jacobi_eigen(LaneMatrices &m, int dimension, LaneMatrices &q)
   for (int k = 0; k < 9; ++k)
     for (int l = 0; l < LANES; ++l) q.e[k][l] = (k % 4 == 0) ? 1.0 : 0.0;
   for (int sweep = 0; sweep < 16; ++sweep) {
-    int rotate[LANES], active = 0;
+    LaneFlag rotate[LANES], active = 0;
 #pragma omp simd reduction(+ : active)
     for (int l = 0; l < LANES; ++l) {
       double off = m.e[1][l] * m.e[1][l], diag = m.e[0][l] * m.e[0][l] + m.e[4][l] * m.e[4][l];
@@ -386,11 +389,11 @@ inline void step_matrix(const StepLanes &in, bool implicit, double dt, int dimen
     return;
   }
   m = m0;
-  int iterating[LANES];
+  LaneFlag iterating[LANES];
   for (int l = 0; l < LANES; ++l) iterating[l] = 1;
   for (int iter = 0; iter < 50; ++iter) {
     sweep(m0, m, k, in, true, dt, dimension, source, next);
-    int go_on[LANES], active = 0;
+    LaneFlag go_on[LANES], active = 0;
 #pragma omp simd reduction(+ : active)
     for (int l = 0; l < LANES; ++l) {
       double change = 0.0, size = 0.0;
