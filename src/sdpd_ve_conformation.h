@@ -61,13 +61,6 @@ struct LaneMatrices {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) e[3 * r + c][lane] = m(r, c);
   }
-  Mat3 get(int lane) const
-  {
-    Mat3 m;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) m(r, c) = e[3 * r + c][lane];
-    return m;
-  }
 };
 
 // One Jacobi rotation of the pair (a, b) in every lane with rotate[l] = 1: m <- J^T m J,
@@ -280,8 +273,8 @@ inline StepStatus check_extension(const double *lambda, const PolymerParams &p, 
   return status;
 }
 
-// The deterministic half steps, LANES particles at a time (sdpd_ve_conformation.h header
-// comment): per lane the eigen-pairs, the velocity gradient kappa (row-major 3x3) and the
+// The deterministic half steps (the scheme at the top of this file), LANES particles at a time:
+// per lane the eigen-pairs, the velocity gradient kappa (row-major 3x3) and the
 // polymer's tau and FENE-P b (infinite for Hookean, so that f = 1 exactly).
 struct StepLanes {
   alignas(64) double lambda[3][LANES];
