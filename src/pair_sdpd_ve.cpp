@@ -379,7 +379,8 @@ void PairSDPDVE::init_style()
     }
   // the velocity gradient: for the conformation (any type with a polymer), the reversible work
   // of the thermal model, and output (compute property/atom asked the atom style for it);
-  // a Newtonian isothermal fluid with no such output skips it
+  // a Newtonian isothermal fluid with no such output skips it. The force row relies on this:
+  // without kappa the stress is isotropic
   kappa_flag = thermal_flag || avec->kappa_requested;
   for (int i = 1; i <= atom->ntypes; i++)
     if (polymer_[i].active()) kappa_flag = true;
@@ -612,12 +613,22 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
     // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
     const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
 
-    // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij
-    const double sxx = si0 + s[6 * j], syy = si1 + s[6 * j + 1], szz = si2 + s[6 * j + 2];
-    const double sxy = si3 + s[6 * j + 3], sxz = si4 + s[6 * j + 4], syz = si5 + s[6 * j + 5];
-    double fx = sxx * wx + sxy * wy + sxz * wz;
-    double fy = sxy * wx + syy * wy + syz * wz;
-    double fz = sxz * wx + syz * wy + szz * wz;
+    // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij. Without the velocity gradient there is
+    // no polymer (a polymer always asks for kappa, PairSDPDVE::init_style), so Pi = P 1 and
+    // one number of j is read instead of six
+    double fx, fy, fz;
+    if constexpr (KAPPA) {
+      const double sxx = si0 + s[6 * j], syy = si1 + s[6 * j + 1], szz = si2 + s[6 * j + 2];
+      const double sxy = si3 + s[6 * j + 3], sxz = si4 + s[6 * j + 4], syz = si5 + s[6 * j + 5];
+      fx = sxx * wx + sxy * wy + sxz * wz;
+      fy = sxy * wx + syy * wy + syz * wz;
+      fz = sxz * wx + syz * wy + szz * wz;
+    } else {
+      const double p = si0 + s[6 * j];
+      fx = p * wx;
+      fy = p * wy;
+      fz = p * wz;
+    }
 
     // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
     // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h)
