@@ -91,11 +91,11 @@ TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
     if (requested) cmd("compute k all property/atom kxy kyx");
     cmd("run 1");
     auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(lmp->atom->avec);
-    return by_tag<9>(lmp, av->kappa);
+    return std::make_pair(by_tag<9>(lmp, av->kappa), by_tag<3>(lmp, lmp->atom->f));
   };
-  const auto oldroyd = kappa_after_one_step("hookean 10 1.0", false);
-  const auto requested = kappa_after_one_step("none", true);
-  const auto skipped = kappa_after_one_step("none", false);
+  const auto oldroyd = kappa_after_one_step("hookean 10 1.0", false).first;
+  const auto [requested, forces_requested] = kappa_after_one_step("none", true);
+  const auto [skipped, forces_skipped] = kappa_after_one_step("none", false);
   ASSERT_EQ(requested.size(), oldroyd.size());
   for (const auto &[tag, k] : oldroyd) {
     for (int c = 0; c < 9; ++c) {
@@ -103,6 +103,12 @@ TEST_P(ShearStartupFlow, NewtonianVelocityGradientOnRequest)
       EXPECT_EQ(skipped.at(tag)[c], 0.0) << "dim " << dim;
     }
     EXPECT_NEAR(k[1], rate, 1e-3 * rate) << "dim " << dim;
+    // without kappa the force row takes the stress as isotropic (one number per neighbour):
+    // the same forces as the full stress tensor of the run that computes kappa, to the
+    // round-off of the pair terms (pressure over h, O(10), ~1e-15; the sums cancel to ~1e-10
+    // on this lattice, so a relative test would be meaningless)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(forces_skipped.at(tag)[c], forces_requested.at(tag)[c], 1e-14) << "dim " << dim;
   }
 }
 
