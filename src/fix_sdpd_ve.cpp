@@ -22,19 +22,20 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// the lanes of the conformation step, compiled for AVX2/FMA beside the baseline (sdpd_ve_simd.h)
-SDPD_VE_CLONES __attribute__((flatten)) void simd_conformation_steps(bool implicit, int count, double *const *lambda,
-                                       double *const *evec, const double *const *kappa,
-                                       const SDPDVE::PolymerParams *const *p, double dt,
-                                       int dimension, double source, SDPDVE::StepStatus *status)
+// the lanes of the conformation step, everything they call inlined (flatten) and compiled for
+// AVX2/FMA beside the baseline (sdpd_ve_simd.h)
+SDPD_VE_CLONES __attribute__((flatten)) void
+simd_conformation_steps(bool implicit, int count, double *const *lambda, double *const *evec,
+                        const double *const *kappa, const SDPDVE::PolymerParams *const *p,
+                        double dt, int dimension, double source, SDPDVE::StepStatus *status)
 {
   SDPDVE::conformation_steps(implicit, count, lambda, evec, kappa, p, dt, dimension, source,
                              status);
 }
 
-SDPD_VE_CLONES __attribute__((flatten)) void simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension,
-                                  double *const *lambda, double *const *evec,
-                                  SDPDVE::StepStatus *status)
+SDPD_VE_CLONES __attribute__((flatten)) void
+simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *const *lambda,
+                   double *const *evec, SDPDVE::StepStatus *status)
 {
   SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
 }
@@ -145,7 +146,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
   int lanes = 0;
   auto step_lanes = [&]() {
     simd_conformation_steps(implicit, lanes, lane_lambda, lane_evec, lane_kappa, lane_polymer,
-                               half, dimension, source, status);
+                            half, dimension, source, status);
     for (int l = 0; l < lanes; l++) count_status(status[l], lane_atom[l]);
     lanes = 0;
   };

@@ -178,7 +178,8 @@ inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int l
     for (int a = 0; a < d; ++a) {
       int best = -1;
       for (int c = 0; c < d; ++c)
-        if (!taken[c] && (best < 0 || std::fabs(q.e[3 * a + c][l]) > std::fabs(q.e[3 * a + best][l])))
+        if (!taken[c] &&
+            (best < 0 || std::fabs(q.e[3 * a + c][l]) > std::fabs(q.e[3 * a + best][l])))
           best = c;
       taken[best] = true;
       column_of[a] = best;
@@ -212,7 +213,8 @@ inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int l
     double r[6];
     for (int a = 0; a < 2; ++a)
       for (int k = 0; k < 3; ++k)
-        r[3 * a + k] = p.e[3 * a][l] * u[k] + p.e[3 * a + 1][l] * u[3 + k] + p.e[3 * a + 2][l] * u[6 + k];
+        r[3 * a + k] =
+            p.e[3 * a][l] * u[k] + p.e[3 * a + 1][l] * u[3 + k] + p.e[3 * a + 2][l] * u[6 + k];
     const double n0 = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
     for (int k = 0; k < 3; ++k) r[k] /= n0;
     const double overlap = r[3] * r[0] + r[4] * r[1] + r[5] * r[2];
@@ -308,7 +310,8 @@ inline void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &k)
 #pragma omp simd
       for (int l = 0; l < LANES; ++l)
         uk.e[3 * r + c][l] = in.u.e[3 * r][l] * in.kappa.e[c][l] +
-            in.u.e[3 * r + 1][l] * in.kappa.e[3 + c][l] + in.u.e[3 * r + 2][l] * in.kappa.e[6 + c][l];
+            in.u.e[3 * r + 1][l] * in.kappa.e[3 + c][l] +
+            in.u.e[3 * r + 2][l] * in.kappa.e[6 + c][l];
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c)
 #pragma omp simd
