@@ -301,23 +301,28 @@ struct StepLanes {
   }
 };
 
-// K = U kappa U^T, the velocity gradient in the eigenbasis (Eq. 81)
-inline void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &k)
+// K = U kappa U^T, the velocity gradient in the eigenbasis (Eq. 81). D is the dimension: in 2D
+// the eigenvectors u_0, u_1 and kappa lie in the plane, so the in-plane block of K is formed from
+// in-plane components only (the rest of K is zero and not read).
+template <int D> void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &k)
 {
   LaneMatrices uk;    // U kappa
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c)
 #pragma omp simd
-      for (int l = 0; l < LANES; ++l)
-        uk.e[3 * r + c][l] = in.u.e[3 * r][l] * in.kappa.e[c][l] +
-            in.u.e[3 * r + 1][l] * in.kappa.e[3 + c][l] +
-            in.u.e[3 * r + 2][l] * in.kappa.e[6 + c][l];
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
+      for (int l = 0; l < LANES; ++l) {
+        double sum = 0.0;
+        for (int p = 0; p < D; ++p) sum += in.u.e[3 * r + p][l] * in.kappa.e[3 * p + c][l];
+        uk.e[3 * r + c][l] = sum;
+      }
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c)
 #pragma omp simd
-      for (int l = 0; l < LANES; ++l)
-        k.e[3 * r + c][l] = uk.e[3 * r][l] * in.u.e[3 * c][l] +
-            uk.e[3 * r + 1][l] * in.u.e[3 * c + 1][l] + uk.e[3 * r + 2][l] * in.u.e[3 * c + 2][l];
+      for (int l = 0; l < LANES; ++l) {
+        double sum = 0.0;
+        for (int p = 0; p < D; ++p) sum += uk.e[3 * r + p][l] * in.u.e[3 * c + p][l];
+        k.e[3 * r + c][l] = sum;
+      }
 }
 
 // One sweep towards M = m0 + dt rate(M), with dc/dt in a fixed basis
@@ -327,33 +332,34 @@ inline void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &k)
 // the same equation that contracts by ~ 2 dt |K| per sweep (by dt (2|K| + f/tau) if the
 // relaxation were iterated too). M symmetric, so M K^T = (K M)^T and next is exactly symmetric.
 // source = 1 is the deterministic model; the tensor noise model (sdpd_ve_conformation_noise.h)
-// takes source = 0 because its Brownian sub-step supplies the (1/tau) 1 itself. In 2D the
-// out-of-plane row and column do not move.
-inline void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatrices &k,
-                  const StepLanes &in, bool implicit, double dt, int dimension, double source,
-                  LaneMatrices &next)
+// takes source = 0 because its Brownian sub-step supplies the (1/tau) 1 itself. Only the DxD
+// block moves: in 2D the out-of-plane row and column keep their values of m0.
+template <int D>
+void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatrices &k,
+           const StepLanes &in, bool implicit, double dt, double source, LaneMatrices &next)
 {
   double f[LANES], dt_over_tau[LANES], inv_denominator[LANES];
 #pragma omp simd
   for (int l = 0; l < LANES; ++l) {
-    const double trace = m.e[0][l] + m.e[4][l] + (dimension == 3 ? m.e[8][l] : 0.0);
-    f[l] = 1.0 / (1.0 - (trace - dimension) / in.b[l]);    // the Peterlin factor (polymer.h)
+    const double trace = m.e[0][l] + m.e[4][l] + (D == 3 ? m.e[8][l] : 0.0);
+    f[l] = 1.0 / (1.0 - (trace - D) / in.b[l]);    // the Peterlin factor (polymer.h)
     dt_over_tau[l] = dt / in.tau[l];
     inv_denominator[l] = 1.0 / (1.0 + dt_over_tau[l] * f[l]);
   }
   LaneMatrices km;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c)
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c)
 #pragma omp simd
-      for (int l = 0; l < LANES; ++l)
-        km.e[3 * r + c][l] = k.e[3 * r][l] * m.e[c][l] + k.e[3 * r + 1][l] * m.e[3 + c][l] +
-            k.e[3 * r + 2][l] * m.e[6 + c][l];
+      for (int l = 0; l < LANES; ++l) {
+        double sum = 0.0;
+        for (int p = 0; p < D; ++p) sum += k.e[3 * r + p][l] * m.e[3 * p + c][l];
+        km.e[3 * r + c][l] = sum;
+      }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
       const int rc = 3 * r + c, cr = 3 * c + r;
       const double one = r == c ? source : 0.0;
-      const bool moves = r < dimension && c < dimension;
-      if (!moves) {
+      if (r >= D || c >= D) {
         for (int l = 0; l < LANES; ++l) next.e[rc][l] = m0.e[rc][l];
       } else if (implicit) {
 #pragma omp simd
@@ -373,30 +379,31 @@ inline void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatri
 // length dt, in the basis of the current eigenvectors. The implicit M = Lambda + dt rate(M) is
 // solved by the sweeps above (small contraction under the timestep limits of the doc); each
 // lane iterates until its own change is below round-off.
-inline void step_matrix(const StepLanes &in, bool implicit, double dt, int dimension,
-                        double source, LaneMatrices &m)
+template <int D>
+void step_matrix(const StepLanes &in, bool implicit, double dt, double source, LaneMatrices &m)
 {
   LaneMatrices k, m0, next;
-  gradient_in_eigenbasis(in, k);
+  gradient_in_eigenbasis<D>(in, k);
   for (int e = 0; e < 9; ++e)
     for (int l = 0; l < LANES; ++l) m0.e[e][l] = e % 4 == 0 ? in.lambda[e / 4][l] : 0.0;
   if (!implicit) {
-    sweep(m0, m0, k, in, false, dt, dimension, source, m);
+    sweep<D>(m0, m0, k, in, false, dt, source, m);
     return;
   }
   m = m0;
   LaneFlag iterating[LANES];
   for (int l = 0; l < LANES; ++l) iterating[l] = 1;
   for (int iter = 0; iter < 50; ++iter) {
-    sweep(m0, m, k, in, true, dt, dimension, source, next);
+    sweep<D>(m0, m, k, in, true, dt, source, next);
     LaneFlag go_on[LANES], active = 0;
 #pragma omp simd reduction(+ : active)
     for (int l = 0; l < LANES; ++l) {
       double change = 0.0, size = 0.0;
-      for (int e = 0; e < 9; ++e) {
-        change = std::max(change, std::fabs(next.e[e][l] - m.e[e][l]));
-        size = std::max(size, std::fabs(next.e[e][l]));
-      }
+      for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) {
+          change = std::max(change, std::fabs(next.e[3 * r + c][l] - m.e[3 * r + c][l]));
+          size = std::max(size, std::fabs(next.e[3 * r + c][l]));
+        }
       // (a NaN, skipped by max, is reported by the rediagonalisation)
       go_on[l] = iterating[l] & (change > 1.0e-15 * (1.0 + size));
       active += go_on[l];
@@ -425,7 +432,8 @@ inline void conformation_steps(bool implicit, int count, double *const *lambda,
       else in.set_idle(l);
     }
     LaneMatrices m;
-    step_matrix(in, implicit, dt, dimension, source, m);
+    if (dimension == 3) step_matrix<3>(in, implicit, dt, source, m);
+    else step_matrix<2>(in, implicit, dt, source, m);
     rediagonalise(m, lanes, dimension, lambda + first, evec + first, status + first);
     for (int l = 0; l < lanes; ++l)
       status[first + l] =
