@@ -517,10 +517,10 @@ enum {
 // returns sum_j W(r_ij)
 template <SDPDVE::KernelType K>
 SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
-                                      const int *__restrict jlist, int jnum,
-                                      const int *__restrict type, const double *__restrict inv_h,
-                                      const double *__restrict w0, double *__restrict w_out,
-                                      double *__restrict rsq_out)
+                                  const int *__restrict jlist, int jnum,
+                                  const int *__restrict type, const double *__restrict inv_h,
+                                  const double *__restrict w0, double *__restrict w_out,
+                                  double *__restrict rsq_out)
 {
   const double xt = xi[0], yt = xi[1], zt = xi[2];
   double sum = 0.0;
@@ -559,7 +559,7 @@ struct ForceRowSums {
 // dimension: in 2D the noise has 3 numbers and the velocity gradient 4 nonzero components.
 template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA, int D>
 SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
-                                  double *__restrict columns, ForceRowSums &sums)
+                              double *__restrict columns, ForceRowSums &sums)
 {
   const double *__restrict x = in.x_all;
   const double *__restrict v = in.v_all;
