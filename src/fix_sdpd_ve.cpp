@@ -111,14 +111,34 @@ void FixSDPDVE::init()
 }
 
 /* ----------------------------------------------------------------------
+   calls step(atoms, n) for the local atoms of the group that carry a polymer, up to
+   SDPDVE::LANES of them at a time (the lanes of sdpd_ve_conformation.h)
+------------------------------------------------------------------------- */
+
+template <class Step> void FixSDPDVE::for_polymer_atoms(Step step)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  int atoms[SDPDVE::LANES], n = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) || !pair->polymer(type[i]).active()) continue;
+    atoms[n++] = i;
+    if (n == SDPDVE::LANES) {
+      step(atoms, n);
+      n = 0;
+    }
+  }
+  if (n) step(atoms, n);
+}
+
+/* ----------------------------------------------------------------------
    half a step of the conformation: explicit with the velocity gradient at the start of the
    step, implicit with the one at its end (trapezoidal rule, sdpd_ve_conformation.h)
 ------------------------------------------------------------------------- */
 
 void FixSDPDVE::conformation_half_step(bool implicit)
 {
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
   const int *type = atom->type;
   const int dimension = domain->dimension;
   const double half = 0.5 * dtv;
@@ -127,81 +147,32 @@ void FixSDPDVE::conformation_half_step(bool implicit)
   double **evec = avec->evec;
   double **kappa = avec->kappa;
   if (rotation == Rotation::CAYLEY) {
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
-      if (!p.active()) continue;
-      count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, p, dimension, source),
-                   i);
-    }
+    for_polymer_atoms([&](const int *atoms, int n) {
+      for (int a = 0; a < n; a++) {
+        const int i = atoms[a];
+        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half,
+                                         pair->polymer(type[i]), dimension, source), i);
+      }
+    });
     return;
   }
-  // LANES particles at a time (sdpd_ve_conformation.h): the same result as one at a time
-  constexpr int LANES = SDPDVE::LANES;
-  double *lane_lambda[LANES], *lane_evec[LANES];
-  const double *lane_kappa[LANES];
-  const SDPDVE::PolymerParams *lane_polymer[LANES];
-  int lane_atom[LANES];
-  SDPDVE::StepStatus status[LANES];
-  int lanes = 0;
-  auto step_lanes = [&]() {
-    simd_conformation_steps(implicit, lanes, lane_lambda, lane_evec, lane_kappa, lane_polymer,
-                            half, dimension, source, status);
-    for (int l = 0; l < lanes; l++) count_status(status[l], lane_atom[l]);
-    lanes = 0;
-  };
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
-    if (!p.active()) continue;
-    lane_lambda[lanes] = lambda[i];
-    lane_evec[lanes] = evec[i];
-    lane_kappa[lanes] = kappa[i];
-    lane_polymer[lanes] = &p;
-    lane_atom[lanes] = i;
-    if (++lanes == LANES) step_lanes();
-  }
-  if (lanes) step_lanes();
-}
-
-/* ----------------------------------------------------------------------
-   the new conformation matrix_of(i, polymer) of every particle with a polymer, rediagonalised
-   LANES particles at a time (their Jacobi rotations interleaved, sdpd_ve_conformation.h): the
-   same result as one at a time, faster
-------------------------------------------------------------------------- */
-
-template <class MatrixOf> void FixSDPDVE::rediagonalise_in_lanes(MatrixOf matrix_of)
-{
-  constexpr int LANES = SDPDVE::LANES;
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  const int *type = atom->type;
-  const int dimension = domain->dimension;
-  SDPDVE::Mat3 m[LANES];
-  double *lane_lambda[LANES], *lane_evec[LANES];
-  int lane_atom[LANES];
-  SDPDVE::StepStatus status[LANES];
-  int lanes = 0;
-  auto rediagonalise_lanes = [&]() {
-    simd_rediagonalise(m, lanes, dimension, lane_lambda, lane_evec, status);
-    for (int l = 0; l < lanes; l++) {
-      const int i = lane_atom[l];
-      count_status(SDPDVE::check_extension(avec->lambda[i], pair->polymer(type[i]), dimension,
-                                           status[l]), i);
+  // the lanes together (sdpd_ve_conformation.h): the same result as one at a time
+  for_polymer_atoms([&](const int *atoms, int n) {
+    double *lane_lambda[SDPDVE::LANES], *lane_evec[SDPDVE::LANES];
+    const double *lane_kappa[SDPDVE::LANES];
+    const SDPDVE::PolymerParams *lane_polymer[SDPDVE::LANES];
+    SDPDVE::StepStatus status[SDPDVE::LANES];
+    for (int a = 0; a < n; a++) {
+      const int i = atoms[a];
+      lane_lambda[a] = lambda[i];
+      lane_evec[a] = evec[i];
+      lane_kappa[a] = kappa[i];
+      lane_polymer[a] = &pair->polymer(type[i]);
     }
-    lanes = 0;
-  };
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
-    if (!p.active()) continue;
-    m[lanes] = matrix_of(i, p);
-    lane_lambda[lanes] = avec->lambda[i];
-    lane_evec[lanes] = avec->evec[i];
-    lane_atom[lanes] = i;
-    if (++lanes == LANES) rediagonalise_lanes();
-  }
-  if (lanes) rediagonalise_lanes();
+    simd_conformation_steps(implicit, n, lane_lambda, lane_evec, lane_kappa, lane_polymer, half,
+                            dimension, source, status);
+    for (int a = 0; a < n; a++) count_status(status[a], atoms[a]);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -212,29 +183,40 @@ template <class MatrixOf> void FixSDPDVE::rediagonalise_in_lanes(MatrixOf matrix
 void FixSDPDVE::conformation_noise_step()
 {
   if (noise_model == SDPDVE::ConformationNoise::NONE) return;
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int dimension = domain->dimension;
   const std::uint64_t step = update->ntimestep;
   double **lambda = avec->lambda;
   double **evec = avec->evec;
-  if (noise_model == SDPDVE::ConformationNoise::TENSOR) {
-    rediagonalise_in_lanes([&](int i, const SDPDVE::PolymerParams &p) {
+  for_polymer_atoms([&](const int *atoms, int n) {
+    if (noise_model == SDPDVE::ConformationNoise::EIGEN) {
+      for (int a = 0; a < n; a++) {
+        const int i = atoms[a];
+        SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
+        count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension,
+                                              rng), i);
+      }
+      return;
+    }
+    // tensor: the Wishart sub-step's matrices, rediagonalised in lanes
+    SDPDVE::Mat3 m[SDPDVE::LANES];
+    double *lane_lambda[SDPDVE::LANES], *lane_evec[SDPDVE::LANES];
+    SDPDVE::StepStatus status[SDPDVE::LANES];
+    for (int a = 0; a < n; a++) {
+      const int i = atoms[a];
       SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-      return SDPDVE::tensor_noise_matrix(lambda[i], dtv, p, dimension, rng);
-    });
-    return;
-  }
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const SDPDVE::PolymerParams &p = pair->polymer(type[i]);
-    if (!p.active()) continue;
-    SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-    count_status(SDPDVE::conformation_noise_step(noise_model, lambda[i], evec[i], dtv, p,
-                                                 dimension, rng), i);
-  }
+      m[a] = SDPDVE::tensor_noise_matrix(lambda[i], dtv, pair->polymer(type[i]), dimension, rng);
+      lane_lambda[a] = lambda[i];
+      lane_evec[a] = evec[i];
+    }
+    simd_rediagonalise(m, n, dimension, lane_lambda, lane_evec, status);
+    for (int a = 0; a < n; a++) {
+      const int i = atoms[a];
+      count_status(SDPDVE::check_extension(lambda[i], pair->polymer(type[i]), dimension,
+                                           status[a]), i);
+    }
+  });
 }
 
 void FixSDPDVE::count_status(SDPDVE::StepStatus s, int i)

@@ -48,7 +48,7 @@ class FixSDPDVE : public Fix {
 
   void conformation_half_step(bool implicit);
   void conformation_noise_step();
-  template <class MatrixOf> void rediagonalise_in_lanes(MatrixOf matrix_of);
+  template <class Step> void for_polymer_atoms(Step step);
   void energy_half_step(double kick_share);
   void count_status(SDPDVE::StepStatus, int i);
 };
