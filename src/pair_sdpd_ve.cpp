@@ -20,6 +20,7 @@
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_simd.h"
+#include "sdpd_ve_virial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +46,9 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
   single_enable = 0;
   one_coeff = 0;
   manybody_flag = 1;    // forces depend on the density of all neighbours
+  // the virial is tallied per pair, by the parts of the force (sdpd_ve_virial.h): sum_i x_i f_i
+  // would store r_x f_y as xy, the stress only of central forces
+  no_virial_fdotr_compute = 1;
   comm_forward = 1;
   comm_reverse = 11;    // kappa (9), and dE/dt, dS/dt of the thermal model
 }
@@ -90,7 +94,7 @@ void PairSDPDVE::allocate()
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
   rows_.stride = n;
   for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
-                    &rows_.amp_b, &rows_.conductivity})
+                    &rows_.amp_b, &rows_.conductivity, &rows_.virial_weight})
     row->assign((size_t) n * n, 0.0);
   rows_.cv.assign(n, 1.0);
 }
@@ -470,6 +474,7 @@ double PairSDPDVE::init_one(int i, int j)
     rows_.amp_a[k] = amp.a;
     rows_.amp_b[k] = amp.b;
     rows_.conductivity[k] = conductivity[i][j];
+    rows_.virial_weight[k] = SDPDVE::dissipative_virial_weight(fr);
   }
   for (const int t : {i, j}) rows_.cv[t] = thermal_flag ? heat_capacity_[t] : 1.0;
   return cut[i][j];
@@ -508,7 +513,8 @@ enum {
   COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
   COL_DSJ,
   COL_DRAW,                  // 8: the pair's noise numbers: D(D+1)/2 for dW, then one for dV
-  NCOL = COL_DRAW + 8,
+  COL_REV = COL_DRAW + 8,    // 3: the reversible part of the force on i from j (for the virial)
+  NCOL = COL_REV + 3,
   COL_W = COL_FX,            // density pass: W(r_ij) and r_ij^2
   COL_RSQ = COL_FY
 };
@@ -557,7 +563,8 @@ struct ForceRowSums {
 // Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
 // with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i. D is the
 // dimension: in 2D the noise has 3 numbers and the velocity gradient 4 nonzero components.
-template <SDPDVE::KernelType K, bool NOISE, bool THERMAL, bool KAPPA, int D>
+// VIRIAL: the reversible part of each pair force is kept too, for the virial tally.
+template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL>
 SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                               double *__restrict columns, ForceRowSums &sums)
 {
@@ -581,6 +588,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   double *__restrict ovw = columns + COL_VW * stride;
   double *__restrict odej = columns + COL_DEJ * stride;
   double *__restrict odsj = columns + COL_DSJ * stride;
+  double *__restrict orev = columns + COL_REV * stride;
   const double *__restrict amp_a = in.amp_a;
   const double *__restrict amp_b = in.amp_b;
   const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
@@ -628,6 +636,11 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
       fx = p * wx;
       fy = p * wy;
       fz = p * wz;
+    }
+    if constexpr (VIRIAL) {
+      orev[k] = fx;
+      orev[stride + k] = fy;
+      orev[2 * stride + k] = fz;
     }
 
     // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
@@ -817,24 +830,27 @@ ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension)
 
 using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
 
-template <SDPDVE::KernelType K, bool KAPPA>
-ForceRowFn force_row_for(bool noise, bool thermal, int dimension)
+// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL> for the run-time flags, in that order: each flag
+// picks one of two instantiations
+template <SDPDVE::KernelType K, int D, bool... F> ForceRowFn select_force_row(const bool *flag)
 {
-  if (dimension == 3) {
-    if (noise)
-      return thermal ? force_row<K, true, true, KAPPA, 3> : force_row<K, true, false, KAPPA, 3>;
-    return thermal ? force_row<K, false, true, KAPPA, 3> : force_row<K, false, false, KAPPA, 3>;
-  }
-  if (noise)
-    return thermal ? force_row<K, true, true, KAPPA, 2> : force_row<K, true, false, KAPPA, 2>;
-  return thermal ? force_row<K, false, true, KAPPA, 2> : force_row<K, false, false, KAPPA, 2>;
+  if constexpr (sizeof...(F) == 4)
+    return force_row<K, D, F...>;
+  else
+    return *flag ? select_force_row<K, D, F..., true>(flag + 1)
+                 : select_force_row<K, D, F..., false>(flag + 1);
 }
 
-template <SDPDVE::KernelType K>
-ForceRowFn force_row_for(bool noise, bool thermal, bool kappa, int dimension)
+ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
+                         bool kappa, bool virial)
 {
-  return kappa ? force_row_for<K, true>(noise, thermal, dimension)
-               : force_row_for<K, false>(noise, thermal, dimension);
+  using SDPDVE::KernelType;
+  const bool flags[4] = {noise, thermal, kappa, virial};
+  if (kernel == KernelType::QUINTIC)
+    return dimension == 3 ? select_force_row<KernelType::QUINTIC, 3>(flags)
+                          : select_force_row<KernelType::QUINTIC, 2>(flags);
+  return dimension == 3 ? select_force_row<KernelType::WENDLAND_C2, 3>(flags)
+                        : select_force_row<KernelType::WENDLAND_C2, 2>(flags);
 }
 
 }    // namespace
@@ -1021,8 +1037,6 @@ void PairSDPDVE::compute(int eflag, int vflag)
   const int *ilist = list->ilist;
   constexpr int stride = ROW_CHUNK;
   double *columns = columns_.data();
-  const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
-  const double *fz = columns + COL_FZ * stride;    // the force columns, for ev_tally
   double *draw = columns + COL_DRAW * stride;
   double *fp = f[0], *kp = kappa[0];
 
@@ -1037,10 +1051,8 @@ void PairSDPDVE::compute(int eflag, int vflag)
   in.tag_all = tag;
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
-  const ForceRowFn row = kernel_type == SDPDVE::KernelType::QUINTIC
-      ? force_row_for<SDPDVE::KernelType::QUINTIC>(noise_flag, thermal_flag, kappa_flag, dimension)
-      : force_row_for<SDPDVE::KernelType::WENDLAND_C2>(noise_flag, thermal_flag, kappa_flag,
-                                                       dimension);
+  const ForceRowFn row = force_row_for(kernel_type, dimension, noise_flag, thermal_flag,
+                                       kappa_flag, vflag_either != 0);
   const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
   for (int ii = 0; ii < inum; ii++) {
@@ -1085,12 +1097,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
       // scatter to the neighbours (newton on, or owned j)
       scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);
-      if (evflag)
-        for (int k = 0; k < n; k++) {
-          const int j = jc[k];
-          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx[k], fy[k], fz[k],
-                       x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]);
-        }
+      if (vflag_either) tally_row_virial(i, jc, n, rows_.virial_weight.data() + row_offset);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
@@ -1118,8 +1125,32 @@ void PairSDPDVE::compute(int eflag, int vflag)
           s[3] * (k[1] + k[3]) + s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
       energy_rate_[i] -= density[i] * contraction;
     }
+}
 
-  if (vflag_fdotr) virial_fdotr_compute();
+/* ----------------------------------------------------------------------
+   the virial of the pairs of atom i in the chunk jc[0..n) just computed by the force row:
+   each pair force split into its reversible and dissipative parts (sdpd_ve_virial.h)
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *weight)
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int dimension = domain->dimension;
+  const double *columns = columns_.data();
+  const double *fx = columns + COL_FX * ROW_CHUNK, *fy = columns + COL_FY * ROW_CHUNK;
+  const double *fz = columns + COL_FZ * ROW_CHUNK, *rev = columns + COL_REV * ROW_CHUNK;
+  for (int k = 0; k < n; k++) {
+    const int j = jc[k];
+    const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double f_rev[3] = {rev[k], rev[ROW_CHUNK + k], rev[2 * ROW_CHUNK + k]};
+    const double f_diss[3] = {fx[k] - f_rev[0], fy[k] - f_rev[1], fz[k] - f_rev[2]};
+    const SDPDVE::SymmetricMatrix v =
+        SDPDVE::pair_virial(dimension, r, f_rev, f_diss, weight[type[j]]);
+    v_tally_tensor(i, j, nlocal, newton_pair, v.xx, v.yy, v.zz, v.xy, v.xz, v.yz);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -101,10 +101,11 @@ class PairSDPDVE : public Pair {
 
   // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
   // entries) of each, set by init_one. Kernel: 1/h, w0, w0/h; friction a, b (model.md 4); noise
-  // amplitudes A, B without F/(di dj) (model.md 5); conductivity kappa_T
+  // amplitudes A, B without F/(di dj) (model.md 5); conductivity kappa_T; the weight w = a/(a+b)
+  // of the dissipative virial (sdpd_ve_virial.h)
   struct TypeRows {
     int stride = 0;
-    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity;
+    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight;
     std::vector<double> cv;    // heat capacity per type (1 when isothermal)
   } rows_;
   // the in-range neighbours of list entry ii, found by the density pass:
@@ -120,6 +121,7 @@ class PairSDPDVE : public Pair {
   void compute_density();
   void compute_stress_over_density();
   void check_noise_images();
+  void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };
 
 }    // namespace LAMMPS_NS

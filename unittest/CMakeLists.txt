@@ -65,3 +65,5 @@ sdpd_ve_add_test(test_shear LAMMPS SOURCES test_shear.cpp LABELS validation)
 # runs examples/kolmogorov/in.kolmogorov at reduced resolution
 sdpd_ve_add_test(test_kolmogorov LAMMPS SOURCES test_kolmogorov.cpp LABELS validation)
 sdpd_ve_add_test(test_thermal LAMMPS SOURCES test_thermal.cpp LABELS validation)
+# the stress output (virial of the non-central pair forces) against closed forms
+sdpd_ve_add_test(test_stress LAMMPS SOURCES test_stress.cpp LABELS validation)

@@ -3,6 +3,7 @@
 // noise plus either conformation noise model (keyed on atom IDs and timestep, sdpd_ve_noise.h).
 #include "lammps_fixture.h"
 
+#include "domain.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "variable.h"
@@ -224,6 +225,67 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
       run_commands(one, system_commands("on", noise));
       run_commands(one, {"run 40"});
       EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+      delete one;
+      MPI_Comm_free(&single);
+    }
+  }
+}
+
+TEST_P(Determinism, VirialPerAtomSumsToGlobal)
+{
+  // compute stress/atom summed over the atoms is minus the global virial of compute pressure
+  // (both from the per-pair tally, sdpd_ve_virial.h), to round-off, with every noise on; the
+  // virial is the same with newton on and off and on any number of ranks (each pair is tallied
+  // once with newton on, half on each side without)
+  const std::string noise = GetParam();
+  std::vector<double> reference;
+  for (const char *newton : {"on", "off"}) {
+    auto lmp = make_lammps(MPI_COMM_WORLD);
+    run_commands(lmp, system_commands(newton, noise));
+    run_commands(lmp, {"compute pv all pressure NULL virial",
+                       "compute sa all stress/atom NULL virial",
+                       "compute ss all reduce sum c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]",
+                       "thermo_style custom step c_pv[1] c_ss[1]", "thermo 10", "run 10"});
+    auto *pv = lmp->modify->get_compute_by_id("pv");
+    auto *ss = lmp->modify->get_compute_by_id("ss");
+    pv->compute_vector();
+    ss->compute_vector();
+    const double volume = lmp->domain->xprd * lmp->domain->yprd;    // 2D
+    const double scale = std::fabs(pv->vector[0]) * volume;
+    std::vector<double> virial;
+    for (int k = 0; k < 6; k++) {
+      if (k == 2 || k == 4 || k == 5) continue;    // 2D: xx yy xy
+      EXPECT_NEAR(ss->vector[k], -pv->vector[k] * volume, 1e-12 * scale)
+          << "component " << k << " newton " << newton << " noise " << noise;
+      virial.push_back(pv->vector[k] * volume);
+    }
+    EXPECT_GT(std::fabs(virial[2]), 1e-8 * scale) << "the shear virial must not be zero";
+    if (reference.empty())
+      reference = virial;
+    else
+      for (size_t k = 0; k < virial.size(); k++)
+        EXPECT_NEAR(virial[k], reference[k], 1e-11 * scale) << "newton on/off, component " << k;
+    delete lmp;
+  }
+  // the same on rank 0 alone
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (np > 1) {
+    MPI_Comm single;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
+    if (me == 0) {
+      auto one = make_lammps(single);
+      run_commands(one, system_commands("on", noise));
+      run_commands(one, {"compute pv all pressure NULL virial", "thermo_style custom step c_pv[1]",
+                         "thermo 10", "run 10"});
+      auto *pv = one->modify->get_compute_by_id("pv");
+      pv->compute_vector();
+      const double volume = one->domain->xprd * one->domain->yprd;
+      const double scale = std::fabs(reference[0]);
+      const int comps[3] = {0, 1, 3};
+      for (int k = 0; k < 3; k++)
+        EXPECT_NEAR(pv->vector[comps[k]] * volume, reference[k], 1e-11 * scale) << "1 rank vs 2";
       delete one;
       MPI_Comm_free(&single);
     }

@@ -1,4 +1,4 @@
-// [validation] Kolmogorov flow, g = g0 sin(ky) x (model.md 6.4; the paper's Figs. 4-9), in 2D and
+// [validation] Kolmogorov flow, g = g0 sin(ky) x (Howto_sdpd_ve §6.4; the paper's Figs. 4-9), in 2D and
 // in a thin periodic 3D slab, by running examples/kolmogorov/in.kolmogorov at reduced resolution:
 // steady profiles, start-up at the paper's three Weissenberg numbers, Newtonian flow in 3D.
 //
@@ -9,6 +9,7 @@
 // slide past each other: a slow drift of U proportional to cs^2 t / eta (measured), absent with a
 // Tait solvent whose pressure vanishes at the lattice density. With that solvent the runs follow
 // the closed forms with eta -> p eta, G -> q^2 G, C -> q C to 1e-4.
+#include "closed_forms.h"
 #include "lammps_fixture.h"
 
 #include "fix.h"
@@ -28,7 +29,7 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 
-// Fluid of model.md 6.4 with unit density and box: viscosity eta, polymer modulus G = n kB T,
+// Fluid of Howto_sdpd_ve §6.4 with unit density and box: viscosity eta, polymer modulus G = n kB T,
 // relaxation time tau, k = 2 pi.
 struct Kolmogorov {
   double eta, G, tau, v0;
@@ -53,48 +54,6 @@ struct Kolmogorov {
     return gam * gam < 4.0 * rho * tau * k * k * (eta + G * tau);
   }
 };
-
-// Quintic spline (model.md 1), written out here independently of src/: W'(r) for support 3h.
-double quintic_dw(double r, double h, int dim)
-{
-  const double s = r / h;
-  const double w0 = dim == 2 ? 7.0 / (478.0 * M_PI * h * h) : 1.0 / (120.0 * M_PI * h * h * h);
-  auto t4 = [s](double a) { return s < a ? std::pow(a - s, 4) : 0.0; };
-  return -5.0 * w0 / h * (t4(3.0) - 6.0 * t4(2.0) + 15.0 * t4(1.0));
-}
-double quintic_w(double r, double h, int dim)
-{
-  const double s = r / h;
-  const double w0 = dim == 2 ? 7.0 / (478.0 * M_PI * h * h) : 1.0 / (120.0 * M_PI * h * h * h);
-  auto t5 = [s](double a) { return s < a ? std::pow(a - s, 5) : 0.0; };
-  return w0 * (t5(3.0) - 6.0 * t5(2.0) + 15.0 * t5(1.0));
-}
-
-// Lattice transfer factors of the SPH operators for the mode sin(ky) on the undistorted square
-// (simple-cubic) lattice of n across, h = hfac dr: with F = -W'/r, d = sum_j W (self included),
-//   velocity gradient / stress divergence: q = sum_j F y_j sin(k y_j) / (k d),
-//   viscous term (a v_ij + b e_ij (e_ij . v_ij)), zeta = 0:
-//                 p = sum_j F (1 - cos k y_j) (a + b e_x^2) / (eta k^2 d).
-// Both tend to 1 as the continuum moments of W are reached (model.md 2, 8).
-std::pair<double, double> lattice_factors(int n, double hfac, int dim)
-{
-  const double dr = 1.0 / n, h = hfac * dr, k = kTwoPi;
-  const double a = (dim + 2.0) / dim, b = (dim + 2.0) * (dim - 2.0) / dim;    // per unit eta
-  const int m = static_cast<int>(std::ceil(3.0 * hfac));
-  double d = 0.0, sq = 0.0, sp = 0.0;
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= m; ++j)
-      for (int l = (dim == 3 ? -m : 0); l <= (dim == 3 ? m : 0); ++l) {
-        const double x = i * dr, y = j * dr, z = l * dr, r = std::sqrt(x * x + y * y + z * z);
-        if (r >= 3.0 * h) continue;
-        d += quintic_w(r, h, dim);
-        if (r == 0.0) continue;
-        const double f = -quintic_dw(r, h, dim) / r;
-        sq += f * y * std::sin(k * y);
-        sp += f * (1.0 - std::cos(k * y)) * (a + b * x * x / (r * r));
-      }
-  return {sq / (k * d), sp / (k * k * d)};
-}
 
 // Amplitudes of a profile f(y) sampled at n equally spaced bin centres over one period:
 // f = mean + s sin ky + c cos ky + c2 cos 2ky + residual (the modes are orthogonal on such a grid).
@@ -373,7 +332,7 @@ INSTANTIATE_TEST_SUITE_P(Weissenberg, KolmogorovStartupLattice,
                                            StartupCase{2, 2.0, 10.0, 0.02, 0.01, 0.01},
                                            StartupCase{2, 200.0, 20.0, 0.02, 0.01, 0.01}));
 
-// ---- Newtonian Kolmogorov flow in 3D (N_p = 0; model.md 6.4 with n kB T = 0, section 8) -------
+// ---- Newtonian Kolmogorov flow in 3D (N_p = 0; Howto_sdpd_ve §6.4 with n kB T = 0, §8) ---
 // As NewtonianKolmogorov.SteadyAmplitude2D in test_flow.cpp, in a periodic slab of 4 layers:
 // eta = 0.1, cs = 1, v0 = 0.01, h = 1.5 dr, from the closed-form profile for two viscous times.
 // 40 across (6400 particles, ~16 s; 60 across would take ~80 s). Measured

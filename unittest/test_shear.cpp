@@ -1,5 +1,6 @@
 // [validation] Steady simple shear under Lees-Edwards: the paper's Figs. 2-3 (Oldroyd-B,
-// model.md 6.1) and FENE-P steady shear (model.md 6.3), in 2D and in a thin 3D slab.
+// Howto_sdpd_ve §6.1) and FENE-P steady shear (Howto_sdpd_ve §6.3), in 2D and in a thin 3D slab.
+#include "closed_forms.h"
 #include "lammps_fixture.h"
 
 #include <cmath>
@@ -11,21 +12,6 @@ namespace {
 struct Conformation {
   double xx, yy, zz, xy;
 };
-
-// FENE-P steady simple shear at Wi = tau gamma_dot (model.md 6.3): c_yy = c_zz = 1/f,
-// c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, with f = 1/(1 - (tr c - D)/b). Written as
-// g(f) = f (1 + D/b) - 2 Wi^2/(b f^2) - (1 + D/b) = 0, g increases with f and g(1) < 0: bisection.
-double fenep_peterlin_factor(double wi, double b, int dim)
-{
-  auto g = [&](double f) { return f * (1.0 + dim / b) - 2.0 * wi * wi / (b * f * f) - (1.0 + dim / b); };
-  double lo = 1.0, hi = 2.0;
-  while (g(hi) < 0.0) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (g(mid) < 0.0 ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 }    // namespace
 
@@ -61,7 +47,7 @@ class SteadyShear : public LammpsTest, public ::testing::WithParamInterface<int>
 
 TEST_P(SteadyShear, OldroydBSweep)
 {
-  // model.md 6.1: c_xy = Wi, c_xx - c_yy = 2 Wi^2, c_yy = c_zz = 1, over the paper's range of Wi.
+  // Howto_sdpd_ve §6.1: c_xy = Wi, c_xx - c_yy = 2 Wi^2, c_yy = c_zz = 1, over the paper's range of Wi.
   // At t = 10 tau the start-up transient (6.2) is Wi e^-10 in c_xy (relative 5e-5) and
   // 2 Wi^2 11 e^-10 in N1 (relative 5e-4). The lattice is sheared affinely; a square lattice
   // sheared by an integer strain is the square lattice again, so the velocity gradient's lattice
@@ -85,7 +71,7 @@ TEST_P(SteadyShear, OldroydBSweep)
 
 TEST_P(SteadyShear, FenePSteadyState)
 {
-  // model.md 6.3 with b = 10: at Wi = 2 the Peterlin factor is f = 1.360 (2D), 1.342 (3D), so
+  // Howto_sdpd_ve §6.3 with b = 10: at Wi = 2 the Peterlin factor is f = 1.360 (2D), 1.342 (3D), so
   // c_xy = Wi/f^2 is about half its Oldroyd-B value and c_yy = 1/f is 26% below 1 (at Wi = 0.5:
   // f = 1.04). The relaxation rate f/tau is faster than Oldroyd-B's, so the transient is smaller
   // still at 10 tau. Same resolution argument as OldroydBSweep: measured c_xy, N1, c_yy within
