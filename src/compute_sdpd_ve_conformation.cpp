@@ -78,7 +78,7 @@ void ComputeSDPDVEConformation::compute_vector()
     sums[NORMAL_DIFFERENCE] += c(0, 0) - c(1, 1);
     sums[NVALUES] += 1.0;
 
-    // model.md section 3: tau_p = n kB T (f c - 1), n = N_p d; in 2D the out-of-plane pair
+    // Howto_sdpd_ve §3: tau_p = n kB T (f c - 1), n = N_p d; in 2D the out-of-plane pair
     // carries no stress (as in the pair style)
     const SDPDVE::PolymerParams &pp = pair->polymer(type[i]);
     if (!pp.active()) continue;

@@ -16,7 +16,7 @@ ComputeStyle(sdpd/ve/conformation,ComputeSDPDVEConformation);
 namespace LAMMPS_NS {
 
 // Group averages of the conformation tensor c, of c_xx - c_yy and of the polymer stress
-// tau_p = n kB T (f c - 1), n = N_p d (model.md section 3), as one global vector:
+// tau_p = n kB T (f c - 1), n = N_p d (Howto_sdpd_ve §3), as one global vector:
 //   1-6 c_xx c_yy c_zz c_xy c_xz c_yz, 7 c_xx - c_yy, 8-13 tau_p in the same component order.
 class ComputeSDPDVEConformation : public Compute {
  public:

@@ -282,8 +282,8 @@ void FixSDPDVE::final_integrate()
    v^{n+1/2}; the kicks by F^{n+1} change the kinetic energy by dt F . v^{n+1/2} +
    dt^2 |F|^2 / (2m), the second term split 1/8 (final_integrate) and 3/8 (next
    initial_integrate, before the kick). Taking it from E_i conserves kinetic + internal energy to
-   round-off, and with noise it is the Ito heating of the momentum noise (which model.md's
-   energy noise leaves out).
+   round-off, and with noise it is the Ito heating of the momentum noise, which the Ito drift
+   kB d/dx . M of GENERIC removes from E (Howto_sdpd_ve §5.3).
 ------------------------------------------------------------------------- */
 
 void FixSDPDVE::energy_half_step(double kick_share)

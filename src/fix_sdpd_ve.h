@@ -22,7 +22,7 @@ namespace LAMMPS_NS {
 
 // Integrates positions, velocities (velocity Verlet) and the conformation tensor in its
 // eigen-representation (sdpd_ve_conformation.h) of the atoms in the group, with the conformation
-// noise of model.md section 5 (sdpd_ve_conformation_noise.h) as a Strang-split sub-step.
+// noise of Howto_sdpd_ve §5 (sdpd_ve_conformation_noise.h) as a Strang-split sub-step.
 class FixSDPDVE : public Fix {
  public:
   FixSDPDVE(class LAMMPS *, int, char **);

@@ -14,12 +14,12 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair_sdpd_ve_rows.h"
 #include "potential_file_reader.h"
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
-#include "sdpd_ve_simd.h"
 #include "sdpd_ve_virial.h"
 
 #include <algorithm>
@@ -27,6 +27,7 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
 enum { STAGE_DENSITY, STAGE_FORCE };
@@ -409,9 +410,11 @@ void PairSDPDVE::setup()
       error->all(FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})",
                  largest);
   }
-  // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all
-  // (AtomVec::pack_comm_vel tests mask[i] of the loop counter, ../shared/lammps-notes.md); the
-  // velocity gradient and friction across the sheared boundary would be wrong otherwise
+  // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all:
+  // AtomVec::pack_comm_vel() and pack_border_vel() test mask[i] of the loop counter i instead of
+  // mask[j] of the atom j being packed when they add the box-rate shift, so with any other group
+  // a ghost gets the shift or not according to an unrelated atom; the velocity gradient and
+  // friction across the sheared boundary would be wrong otherwise
   if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
     error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
                "shifts ghost velocities correctly only then)");
@@ -484,376 +487,9 @@ double PairSDPDVE::init_one(int i, int j)
 
 double PairSDPDVE::pressure(int type, double rho) const
 {
-  const Solvent &s = solvent[type];
-  const double c2 = s.sound_speed * s.sound_speed;
-  if (s.eos == EOS::IDEAL) return c2 * rho;    // the paper's isothermal ideal gas P = cs^2 rho
-  // Tait: P = (rho0 cs^2 / gamma) [(rho/rho0)^gamma - 1]
-  return s.rho0 * c2 / s.gamma * (std::pow(rho / s.rho0, s.gamma) - 1.0);
+  return solvent[type].pressure(rho);
 }
 
-/* ----------------------------------------------------------------------
-   The pair loops sweep the neighbours of one atom, in chunks, twice (three times with noise,
-   whose numbers are drawn first): gather-and-compute over contiguous columns (vectorised: no
-   branch and no store to another atom, so the compiler turns it into SIMD code, cloned for
-   AVX2/FMA where the CPU has it), then a scalar sweep that scatters to the neighbours. The
-   formulas are those of the headers (kernel, friction, noise, thermal); these functions only
-   lay them out over a row of neighbours.
-------------------------------------------------------------------------- */
-
-namespace {
-
-// A row of neighbours is processed in chunks of ROW_CHUNK, so that its scratch columns have a
-// fixed stride (addresses are immediate offsets) and stay in the L1 cache
-constexpr int ROW_CHUNK = 128;
-
-// columns of the per-neighbour scratch of one chunk
-enum {
-  COL_FX, COL_FY, COL_FZ,    // force on i from j
-  COL_VW,                    // 9: v_ij (x) omega_ij, added to kappa of i and j
-  COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
-  COL_DSJ,
-  COL_DRAW,                  // 8: the pair's noise numbers: D(D+1)/2 for dW, then one for dV
-  COL_REV = COL_DRAW + 8,    // 3: the reversible part of the force on i from j (for the virial)
-  NCOL = COL_REV + 3,
-  COL_W = COL_FX,            // density pass: W(r_ij) and r_ij^2
-  COL_RSQ = COL_FY
-};
-
-// Stage 1 for one atom: W(r_ij) and r_ij^2 of every neighbour (zero weight beyond the support);
-// returns sum_j W(r_ij)
-template <SDPDVE::KernelType K>
-SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
-                                  const int *__restrict jlist, int jnum,
-                                  const int *__restrict type, const double *__restrict inv_h,
-                                  const double *__restrict w0, double *__restrict w_out,
-                                  double *__restrict rsq_out)
-{
-  const double xt = xi[0], yt = xi[1], zt = xi[2];
-  double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-  for (int jj = 0; jj < jnum; jj++) {
-    const int j = jlist[jj] & NEIGHMASK;
-    const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    const int jt = type[j];
-    const double w = w0[jt] * SDPDVE::kernel_shape<K>(std::sqrt(rsq) * inv_h[jt]);
-    w_out[jj] = w;
-    rsq_out[jj] = rsq;
-    sum += w;
-  }
-  return sum;
-}
-
-// Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per atom,
-// stress: 6) or, for the per type pair rows, by the type of j.
-struct ForceRowInput {
-  double x[3], v[3], s[6], d, t, cv;
-  tagint tag;
-  const double *x_all, *v_all, *s_all, *d_all, *t_all, *cv_type;
-  const int *type;
-  const tagint *tag_all;
-  const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
-  double kT, inv_dt;
-};
-
-struct ForceRowSums {
-  double f[3], kappa[9], de, ds;
-};
-
-// Forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26) and the thermal rates of one atom
-// with its in-range neighbours jc[0..n): per neighbour into the columns, summed for i. D is the
-// dimension: in 2D the noise has 3 numbers and the velocity gradient 4 nonzero components.
-// VIRIAL: the reversible part of each pair force is kept too, for the virial tally.
-template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL>
-SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
-                              double *__restrict columns, ForceRowSums &sums)
-{
-  const double *__restrict x = in.x_all;
-  const double *__restrict v = in.v_all;
-  const double *__restrict s = in.s_all;
-  const double *__restrict d = in.d_all;
-  const double *__restrict temp = in.t_all;
-  const double *__restrict cv = in.cv_type;
-  const int *__restrict type = in.type;
-  const tagint *__restrict tag = in.tag_all;
-  const double *__restrict inv_h = in.inv_h;
-  const double *__restrict w0_over_h = in.w0_over_h;
-  const double *__restrict fa = in.a;
-  const double *__restrict fb = in.b;
-  const double *__restrict conductivity = in.conductivity;
-  constexpr int stride = ROW_CHUNK;
-  double *__restrict ofx = columns + COL_FX * stride;
-  double *__restrict ofy = columns + COL_FY * stride;
-  double *__restrict ofz = columns + COL_FZ * stride;
-  double *__restrict ovw = columns + COL_VW * stride;
-  double *__restrict odej = columns + COL_DEJ * stride;
-  double *__restrict odsj = columns + COL_DSJ * stride;
-  double *__restrict orev = columns + COL_REV * stride;
-  const double *__restrict amp_a = in.amp_a;
-  const double *__restrict amp_b = in.amp_b;
-  const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
-  constexpr int ndraws = SDPDVE::pair_noise_draws(D);    // then the heat-noise number
-  const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
-  const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
-  const double di = in.d, ti = THERMAL ? in.t : in.kT, cvi = in.cv, kT = in.kT;
-  const double inv_dt = in.inv_dt;
-  const double *si = in.s;
-  const double si0 = si[0], si1 = si[1], si2 = si[2], si3 = si[3], si4 = si[4], si5 = si[5];
-  const tagint tagi = in.tag;
-
-  double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
-  double k0 = 0.0, k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0, k5 = 0.0, k6 = 0.0, k7 = 0.0, k8 = 0.0;
-#pragma omp simd reduction(+ : dei, dsi)
-  for (int k = 0; k < n; k++) {
-    const int j = jc[k];
-    const int jt = type[j];
-    const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-
-    // one division per pair: t = 1/(r d_i d_j) gives 1/r = t d_i d_j, F_ij = -W'(r)/r and
-    // F_ij/(d_i d_j) = -W'(r) t
-    const double r = std::sqrt(rsq);
-    const double didj = di * d[j];
-    const double t = 1.0 / (r * didj);
-    const double inv_r = t * didj;
-    const double minus_dw = w0_over_h[jt] * SDPDVE::kernel_minus_slope<K>(r * inv_h[jt]);
-    const double fr = minus_dw * inv_r;    // F_ij
-    // omega_ij = -W'(r) e_ij = F_ij (x_i - x_j)
-    const double wx = fr * dx, wy = fr * dy, wz = fr * dz;
-
-    // reversible: (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij. Without the velocity gradient there is
-    // no polymer (a polymer always asks for kappa, PairSDPDVE::init_style), so Pi = P 1 and
-    // one number of j is read instead of six
-    double fx, fy, fz;
-    if constexpr (KAPPA) {
-      const double sxx = si0 + s[6 * j], syy = si1 + s[6 * j + 1], szz = si2 + s[6 * j + 2];
-      const double sxy = si3 + s[6 * j + 3], sxz = si4 + s[6 * j + 4], syz = si5 + s[6 * j + 5];
-      fx = sxx * wx + sxy * wy + sxz * wz;
-      fy = sxy * wx + syy * wy + syz * wz;
-      fz = sxz * wx + syz * wy + szz * wz;
-    } else {
-      const double p = si0 + s[6 * j];
-      fx = p * wx;
-      fy = p * wy;
-      fz = p * wz;
-    }
-    if constexpr (VIRIAL) {
-      orev[k] = fx;
-      orev[stride + k] = fy;
-      orev[2 * stride + k] = fz;
-    }
-
-    // friction: -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)]; with thermal noise scaled
-    // by the Ito factor 1 + kB c_ij (sdpd_ve_thermal.h)
-    const double vx = vxi - v[3 * j], vy = vyi - v[3 * j + 1], vz = vzi - v[3 * j + 2];
-    const double fric = minus_dw * t;    // F_ij/(d_i d_j)
-    double tj = kT, tij = kT, factor = 1.0;
-    if constexpr (THERMAL) {
-      tj = temp[j];
-      tij = SDPDVE::pair_temperature(ti, tj);
-      if constexpr (NOISE) factor = SDPDVE::friction_fluctuation_factor(ti, tj, cvi, cv[jt]);
-    }
-    const double wfric = factor * fric;
-    const double a = fa[jt], b = fb[jt];
-    const double vdotr = dx * vx + dy * vy + dz * vz;
-    const double bproj = b * vdotr * inv_r * inv_r;
-    fx -= wfric * (a * vx + bproj * dx);
-    fy -= wfric * (a * vy + bproj * dy);
-    fz -= wfric * (a * vz + bproj * dz);
-
-    // momentum noise (model.md section 5): M . e_ij sqrt(kB T_ij F_ij/(d_i d_j) / dt), M from
-    // the pair's own numbers (drawn before the row), so i-j and j-i cancel exactly
-    double px = 0.0, py = 0.0, pz = 0.0;
-    if constexpr (NOISE) {
-      const SDPDVE::SymmetricMatrix m = SDPDVE::noise_matrix<D>(
-          amp_a[jt], amp_b[jt], draw[k], draw[stride + k], draw[2 * stride + k],
-          D == 3 ? draw[3 * stride + k] : 0.0, D == 3 ? draw[4 * stride + k] : 0.0,
-          D == 3 ? draw[5 * stride + k] : 0.0);
-      const double scale = std::sqrt(tij * fric * inv_dt);
-      const double ex = dx * inv_r, ey = dy * inv_r, ez = dz * inv_r;
-      px = scale * (m.xx * ex + m.xy * ey + m.xz * ez);
-      py = scale * (m.xy * ex + m.yy * ey + m.yz * ez);
-      pz = scale * (m.xz * ex + m.yz * ey + m.zz * ez);
-      fx += px;
-      fy += py;
-      fz += pz;
-    }
-
-    // energy equation (model.md section 4, sdpd_ve_thermal.h): viscous heating shared
-    // equally, heat conduction i -> j; the irreversible part over T is the entropy production
-    if constexpr (THERMAL) {
-      const double heating =
-          0.5 * wfric * (a * (vx * vx + vy * vy + vz * vz) + b * vdotr * vdotr * inv_r * inv_r);
-      const double kw = 2.0 * conductivity[jt] * fric;
-      const double conduction = kw * (ti - tj);
-      double de_i = heating - conduction, de_j = heating + conduction;
-      dsi += de_i / ti;
-      odsj[k] = de_j / tj;
-      if constexpr (NOISE) {
-        // the work of the noise impulse, -1/2 dP . v_ij for each (model.md section 5); its Ito
-        // part is in the kinetic-energy bookkeeping of fix sdpd/ve
-        const double work = -0.5 * (px * vx + py * vy + pz * vz);
-        // heat noise C_ij dV_ij, dV_ij = -dV_ji, with C_ij^2 = 4 kappa_T kB T_i T_j F/(di dj),
-        // and its Ito drift
-        const double sign = tagi < tag[j] ? 1.0 : -1.0;
-        const double heat_noise =
-            sign * std::sqrt(2.0 * kw * ti * tj * inv_dt) * draw[ndraws * stride + k];
-        const double drift = kw * SDPDVE::conduction_fluctuation_term(ti, tj, cvi, cv[jt]);
-        de_i += work + heat_noise + drift;
-        de_j += work - heat_noise - drift;
-      }
-      dei += de_i;
-      odej[k] = de_j;
-    }
-
-    ofx[k] = fx;
-    ofy[k] = fy;
-    ofz[k] = fz;
-
-    // velocity gradient sums: v_ij (x) omega_ij, the same for i and j
-    if constexpr (KAPPA) {
-      // in 2D (vz = wz = 0) only the in-plane components are nonzero
-      ovw[k] = vx * wx;
-      ovw[stride + k] = vx * wy;
-      ovw[3 * stride + k] = vy * wx;
-      ovw[4 * stride + k] = vy * wy;
-      if constexpr (D == 3) {
-        ovw[2 * stride + k] = vx * wz;
-        ovw[5 * stride + k] = vy * wz;
-        ovw[6 * stride + k] = vz * wx;
-        ovw[7 * stride + k] = vz * wy;
-        ovw[8 * stride + k] = vz * wz;
-      }
-    }
-  }
-  // the force on i and kappa_i: sums of the columns, in loops of their own (in the loop above,
-  // twelve more accumulators would not fit the vector registers)
-#pragma omp simd reduction(+ : fxi, fyi, fzi)
-  for (int k = 0; k < n; k++) {
-    fxi += ofx[k];
-    fyi += ofy[k];
-    fzi += ofz[k];
-  }
-  if constexpr (KAPPA && D == 3) {
-#pragma omp simd reduction(+ : k0, k1, k2, k3, k4, k5, k6, k7, k8)
-    for (int k = 0; k < n; k++) {
-      k0 += ovw[k];
-      k1 += ovw[stride + k];
-      k2 += ovw[2 * stride + k];
-      k3 += ovw[3 * stride + k];
-      k4 += ovw[4 * stride + k];
-      k5 += ovw[5 * stride + k];
-      k6 += ovw[6 * stride + k];
-      k7 += ovw[7 * stride + k];
-      k8 += ovw[8 * stride + k];
-    }
-  }
-  if constexpr (KAPPA && D == 2) {
-#pragma omp simd reduction(+ : k0, k1, k3, k4)
-    for (int k = 0; k < n; k++) {
-      k0 += ovw[k];
-      k1 += ovw[stride + k];
-      k3 += ovw[3 * stride + k];
-      k4 += ovw[4 * stride + k];
-    }
-  }
-  sums.f[0] = fxi;
-  sums.f[1] = fyi;
-  sums.f[2] = fzi;
-  const double ks[9] = {k0, k1, k2, k3, k4, k5, k6, k7, k8};
-  for (int c = 0; c < 9; c++) sums.kappa[c] = ks[c];
-  sums.de = dei;
-  sums.ds = dsi;
-}
-
-// The momentum-noise numbers of a chunk with the uniform distribution, into the draw columns:
-// for each pair its Philox numbers, keyed on both tags, so i-j and j-i draw the same
-void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
-                       const tagint *__restrict tag, const int *__restrict jc, int n,
-                       double *columns)
-{
-  std::uint32_t lo[ROW_CHUNK], hi[ROW_CHUNK];
-  for (int k = 0; k < n; k++) {
-    const tagint tag_j = tag[jc[k]];
-    lo[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_i : tag_j);
-    hi[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_j : tag_i);
-  }
-  SDPDVE::pair_uniform_rows(static_cast<std::uint32_t>(seed), step, lo, hi, n, ROW_CHUNK,
-                            columns + COL_DRAW * ROW_CHUNK);
-}
-
-// Adds a chunk's columns to the neighbours j < nlimit (all with newton on, owned ones without):
-// force, velocity-gradient sums and thermal rates
-template <bool KAPPA, bool THERMAL, int D>
-void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__restrict columns,
-                 double *__restrict f, double *__restrict kappa, double *__restrict energy_rate,
-                 double *__restrict entropy_rate)
-{
-  constexpr int stride = ROW_CHUNK;
-  const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
-  const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
-  const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
-  for (int k = 0; k < n; k++) {
-    const int j = jc[k];
-    if (j >= nlimit) continue;
-    double *fj = f + 3 * j;
-    fj[0] -= fx[k];
-    fj[1] -= fy[k];
-    fj[2] -= fz[k];
-    if constexpr (KAPPA) {
-      double *kj = kappa + 9 * j;
-      if constexpr (D == 3)
-        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
-      else    // the in-plane components xx, xy, yx, yy
-        for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
-    }
-    if constexpr (THERMAL) {
-      energy_rate[j] += dej[k];
-      entropy_rate[j] += dsj[k];
-    }
-  }
-}
-
-using ScatterRowFn = void (*)(const int *, int, int, const double *, double *, double *,
-                              double *, double *);
-
-template <int D> ScatterRowFn scatter_row_for(bool kappa, bool thermal)
-{
-  if (kappa) return thermal ? scatter_row<true, true, D> : scatter_row<true, false, D>;
-  return thermal ? scatter_row<false, true, D> : scatter_row<false, false, D>;
-}
-
-ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension)
-{
-  return dimension == 3 ? scatter_row_for<3>(kappa, thermal) : scatter_row_for<2>(kappa, thermal);
-}
-
-using ForceRowFn = void (*)(const ForceRowInput &, const int *, int, double *, ForceRowSums &);
-
-// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL> for the run-time flags, in that order: each flag
-// picks one of two instantiations
-template <SDPDVE::KernelType K, int D, bool... F> ForceRowFn select_force_row(const bool *flag)
-{
-  if constexpr (sizeof...(F) == 4)
-    return force_row<K, D, F...>;
-  else
-    return *flag ? select_force_row<K, D, F..., true>(flag + 1)
-                 : select_force_row<K, D, F..., false>(flag + 1);
-}
-
-ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
-                         bool kappa, bool virial)
-{
-  using SDPDVE::KernelType;
-  const bool flags[4] = {noise, thermal, kappa, virial};
-  if (kernel == KernelType::QUINTIC)
-    return dimension == 3 ? select_force_row<KernelType::QUINTIC, 3>(flags)
-                          : select_force_row<KernelType::QUINTIC, 2>(flags);
-  return dimension == 3 ? select_force_row<KernelType::WENDLAND_C2, 3>(flags)
-                        : select_force_row<KernelType::WENDLAND_C2, 2>(flags);
-}
-
-}    // namespace
 
 
 /* ----------------------------------------------------------------------
@@ -884,6 +520,7 @@ void PairSDPDVE::compute_density()
   columns_.resize((size_t) NCOL * ROW_CHUNK);
   double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows_.stride;
+  const DensityRowFn density_row = density_row_for(kernel_type);
 
   size_t next = 0;
   for (int ii = 0; ii < inum; ii++) {
@@ -899,11 +536,7 @@ void PairSDPDVE::compute_density()
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
-      di += kernel_type == SDPDVE::KernelType::QUINTIC
-          ? density_row<SDPDVE::KernelType::QUINTIC>(x + 3 * i, x, chunk, m, type, inv_h, w0, w,
-                                                     rsq)
-          : density_row<SDPDVE::KernelType::WENDLAND_C2>(x + 3 * i, x, chunk, m, type, inv_h, w0,
-                                                         w, rsq);
+      di += density_row(x + 3 * i, x, chunk, m, type, inv_h, w0, w, rsq);
       int *in_range = in_range_j.data() + next;
       int n = 0;
       for (int k = 0; k < m; k++) {
@@ -925,7 +558,7 @@ void PairSDPDVE::compute_density()
 }
 
 /* ----------------------------------------------------------------------
-   stage 2: S_i = Pi_i / d_i^2 with Pi = P 1 - Np d kT (f c - 1) (model.md section 3)
+   stage 2: S_i = Pi_i / d_i^2 with Pi = P 1 - Np d kT (f c - 1) (Howto_sdpd_ve §3)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::compute_stress_over_density()
@@ -1001,17 +634,26 @@ void PairSDPDVE::compute_stress_over_density()
 }
 
 /* ----------------------------------------------------------------------
-   stage 3: forces (Eqs. 49/91) and the velocity gradient (Eq. 26)
+   the stages of the force computation (see pair_sdpd_ve.h)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-
   if (domain->box_change) check_noise_images();
-  compute_density();
-  compute_stress_over_density();
+  compute_density();                 // 1: d_i, reverse and forward comm
+  compute_stress_over_density();     // 2: Pi_i / d_i^2 on owned and ghost atoms
+  compute_forces();                  // 3: forces, kappa and thermal sums, virial
+  finish_pair_sums();                //    reverse comm, kappa_i /= d_i, reversible work
+}
 
+/* ----------------------------------------------------------------------
+   stage 3: forces (Eqs. 49/91), the velocity-gradient sums (Eq. 26), the thermal rates and
+   the virial, row by row (pair_sdpd_ve_rows.h)
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_forces()
+{
   double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
@@ -1022,7 +664,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   double **kappa = avec->kappa;
   const tagint *tag = atom->tag;
   const int dimension = domain->dimension;
-  const int ndraws = SDPDVE::pair_noise_draws(dimension);
+  const int ndraws = SDPDVE::pair_noise_draws(dimension) + (thermal_flag ? 1 : 0);
   const std::uint64_t step = update->ntimestep;
 
   // the atoms whose sums this rank accumulates: with newton on the ghosts too (reverse comm)
@@ -1035,9 +677,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  constexpr int stride = ROW_CHUNK;
   double *columns = columns_.data();
-  double *draw = columns + COL_DRAW * stride;
   double *fp = f[0], *kp = kappa[0];
 
   ForceRowInput in;
@@ -1085,12 +725,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       // the pair's noise numbers, keyed on its two tags (i-j and j-i draw the same)
       if (noise_flag && !gaussian_noise) uniform_noise_row(seed, step, tag[i], tag, jc, n, columns);
       if (noise_flag && gaussian_noise)
-        for (int k = 0; k < n; k++) {
-          auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step,
-                                                 tag[i], tag[jc[k]]);
-          for (int c = 0; c < ndraws + (thermal_flag ? 1 : 0); c++)
-            draw[c * stride + k] = rng.gaussian();
-        }
+        gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
       row(in, jc, n, columns, sums);
@@ -1108,15 +743,27 @@ void PairSDPDVE::compute(int eflag, int vflag)
     }
   }
 
+}
+
+/* ----------------------------------------------------------------------
+   stage 3, end: the sums of ghost atoms back to their owners (newton on), kappa_i = sum / d_i,
+   and the reversible work of the thermal model
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::finish_pair_sums()
+{
+  const int nlocal = atom->nlocal;
+  const double *density = avec->density;
+  double **kappa = avec->kappa;
   comm_stage = STAGE_FORCE;
   const int nreverse = (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0);
-  if (newton_pair && nreverse) comm->reverse_comm(this, nreverse);
+  if (force->newton_pair && nreverse) comm->reverse_comm(this, nreverse);
   if (kappa_flag)
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 9; k++) kappa[i][k] /= density[i];
 
   // reversible work: dE_i = -(Pi_i / d_i^2) : sum_j omega_ij v_ij = -d_i (Pi_i/d_i^2) : kappa_i
-  // (model.md section 4), with Pi_i/d_i^2 symmetric
+  // (Howto_sdpd_ve §4), with Pi_i/d_i^2 symmetric
   if (thermal_flag)
     for (int i = 0; i < nlocal; i++) {
       const double *s = stress_d2[i];
@@ -1126,6 +773,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
       energy_rate_[i] -= density[i] * contraction;
     }
 }
+
 
 /* ----------------------------------------------------------------------
    the virial of the pairs of atom i in the chunk jc[0..n) just computed by the force row:

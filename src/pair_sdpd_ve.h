@@ -13,6 +13,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 
 #include "pair.h"
 
+#include "sdpd_ve_eos.h"
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_polymer.h"
@@ -23,24 +24,18 @@ PairStyle(sdpd/ve,PairSDPDVE);
 
 namespace LAMMPS_NS {
 
-// Viscoelastic SDPD forces (model.md sections 1-4): summation density, reversible stress
+// Viscoelastic SDPD forces (Howto_sdpd_ve §1-§4): summation density, reversible stress
 // Pi = P 1 - n kB T (f c - 1), dimension-general viscous friction, velocity gradient per particle.
 // The computation runs in explicit stages, each followed by its communication:
 //   1. number density d_i      -> reverse comm (newton on), forward comm to ghosts
 //   2. Pi_i / d_i^2 per atom   (owned and ghost: c and d are on the ghosts)
-//   3. pair forces (with the momentum noise, model.md section 5, when on), the sum for kappa_i
+//   3. pair forces (with the momentum noise, Howto_sdpd_ve §5.1, when on), the sum for kappa_i
 //      and, for the thermal model, dE_i/dt and dS_i/dt -> reverse comm (newton on);
 //      kappa_i /= d_i, then the reversible work -d_i (Pi_i/d_i^2) : kappa_i
 class PairSDPDVE : public Pair {
  public:
-  enum class EOS { IDEAL, TAIT };
-  struct Solvent {
-    EOS eos = EOS::IDEAL;
-    double sound_speed = 0.0;    // c_s
-    double rho0 = 1.0;           // Tait reference density
-    double gamma = 7.0;          // Tait exponent
-    bool set = false;
-  };
+  using EOS = SDPDVE::EOS;
+  using Solvent = SDPDVE::Solvent;
 
   PairSDPDVE(class LAMMPS *);
   ~PairSDPDVE() override;
@@ -100,9 +95,9 @@ class PairSDPDVE : public Pair {
   class AtomVecSDPDVE *avec;
 
   // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
-  // entries) of each, set by init_one. Kernel: 1/h, w0, w0/h; friction a, b (model.md 4); noise
-  // amplitudes A, B without F/(di dj) (model.md 5); conductivity kappa_T; the weight w = a/(a+b)
-  // of the dissipative virial (sdpd_ve_virial.h)
+  // entries) of each, set by init_one. Kernel: 1/h, w0, w0/h; friction a, b (Howto_sdpd_ve §4);
+  // noise amplitudes A, B without F/(di dj) (Howto_sdpd_ve §5.1); conductivity kappa_T; the
+  // weight w = a/(a+b) of the dissipative virial (Howto_sdpd_ve §12, sdpd_ve_virial.h)
   struct TypeRows {
     int stride = 0;
     std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight;
@@ -120,6 +115,8 @@ class PairSDPDVE : public Pair {
   static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void compute_stress_over_density();
+  void compute_forces();
+  void finish_pair_sums();
   void check_noise_images();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };

@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Time step of the conformation tensor in its stored eigen-representation (model.md section 4):
+// Time step of the conformation tensor in its stored eigen-representation (Howto_sdpd_ve §4):
 //   dc/dt = kappa c + c kappa^T + (1/tau)(1 - f c).
 // Written in the eigenbasis of the current state (rows u_a of U), c is diag(lambda) and kappa is
 // K = U kappa U^T, K_ab = u_a . kappa . u_b (Eq. 81). One step forms the new tensor M in that
@@ -326,7 +326,7 @@ template <int D> void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &
 }
 
 // One sweep towards M = m0 + dt rate(M), with dc/dt in a fixed basis
-//   rate(M) = K M + M K^T + (1/tau)(source 1 - f M)   (model.md section 4),
+//   rate(M) = K M + M K^T + (1/tau)(source 1 - f M)   (Howto_sdpd_ve §4),
 // from the estimate m: explicit, next = m0 + dt rate(m); implicit, the relaxation taken at
 // the new M, next = (m0 + dt (K m + m K^T + source/tau 1)) / (1 + dt f(m)/tau), a fixed point of
 // the same equation that contracts by ~ 2 dt |K| per sweep (by dt (2|K| + f/tau) if the
@@ -484,8 +484,8 @@ inline StepStatus cayley_step(double *lambda, double *evec, const double *kappa,
         if (coupling == 0.0) continue;    // no coupling: nothing rotates this pair
         return explicit_step(lambda, evec, kappa, dt, p, dimension, source);
       }
-      // Eq. (83) written for kappa^{mu nu} = dv^mu/dx^nu (model.md section 2); the paper's
-      // kappa is the transpose, hence lambda_a K_ba + lambda_b K_ab here (see doc/status.md)
+      // Eq. (83) written for kappa^{mu nu} = dv^mu/dx^nu (Howto_sdpd_ve §2); the paper's
+      // kappa is the transpose, hence lambda_a K_ba + lambda_b K_ab here (Howto_sdpd_ve §9.5)
       h(a, b) = (lambda[a] * k(b, a) + lambda[b] * k(a, b)) / diff;
     }
   // du_a/dt = sum_b H_ab u_b: with eigenvectors as rows, dU/dt = H U (Eq. C1)

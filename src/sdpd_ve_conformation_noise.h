@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Thermal noise of the conformation (model.md section 5), as one exactly sampled stochastic
+// Thermal noise of the conformation (Howto_sdpd_ve §5.5-5.8), as one exactly sampled stochastic
 // sub-step of a Strang splitting: deterministic half step, noise step of dt, deterministic half
 // step (fix sdpd/ve). Both sub-steps keep c positive definite, so the splitting does too.
 //

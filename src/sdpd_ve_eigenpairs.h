@@ -3,7 +3,7 @@
 ------------------------------------------------------------------------- */
 
 // The stored representation of a conformation tensor: eigenvalues lambda[3] and orthonormal
-// eigenvectors, so that c = sum_a lambda_a u_a u_a^T (model.md section 1). Only u_0 and u_1 are
+// eigenvectors, so that c = sum_a lambda_a u_a u_a^T (Howto_sdpd_ve §1). Only u_0 and u_1 are
 // stored, evec[3*a + k] = (u_a)_k for a = 0, 1; the third is u_2 = u_0 x u_1 (a right-handed basis;
 // the sign of an eigenvector is free). Six numbers instead of nine keep communication small and
 // make the stored state exactly what a data file holds.

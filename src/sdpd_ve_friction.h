@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Pair friction and the momentum noise that balances it (model.md sections 4 and 5), in any
+// Pair friction and the momentum noise that balances it (Howto_sdpd_ve §4 and §5.1), in any
 // dimension D. The friction force on i from j is -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij.v_ij)];
 // the noise impulse is [A dWbar0 + B (tr dW / D) 1] . e_ij with a symmetric matrix of Wiener
 // increments. Fluctuation-dissipation: the impulse covariance is
@@ -19,7 +19,7 @@ struct Friction {
   double a = 0.0, b = 0.0;
 };
 
-// model.md section 4: a = (D+2) eta / D - zeta, b = (D+2) (zeta + (D-2) eta / D).
+// Howto_sdpd_ve §4: a = (D+2) eta / D - zeta, b = (D+2) (zeta + (D-2) eta / D).
 // (3D, zeta = 0: a = b = 5 eta / 3; 2D, zeta = 0: a = 2 eta, b = 0.)
 inline Friction friction_coefficients(int dimension, double eta, double zeta)
 {
@@ -28,7 +28,7 @@ inline Friction friction_coefficients(int dimension, double eta, double zeta)
 }
 
 // Noise amplitudes without the pair factor: A_ij = amplitude.a * sqrt(kB T_ij F_ij / (d_i d_j)),
-// likewise B. model.md section 5: A^2 = 4 kB T a F/(d_i d_j),
+// likewise B. Howto_sdpd_ve §5.1: A^2 = 4 kB T a F/(d_i d_j),
 // B^2 = 4 kB T F/(d_i d_j) (D/2) [b - a (D-2)/D].
 inline Friction noise_amplitudes(int dimension, const Friction &fr)
 {

@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Smoothing kernels W(r) and F(r) = -W'(r)/r (model.md section 1), normalised in 1D, 2D and 3D.
+// Smoothing kernels W(r) and F(r) = -W'(r)/r (Howto_sdpd_ve §1), normalised in 1D, 2D and 3D.
 // Header-only: the pair style and the unit tests call these directly.
 
 #ifndef SDPD_VE_KERNEL_H
@@ -59,7 +59,7 @@ class Kernel {
   {
     constexpr double pi = 3.14159265358979323846;
     if (type == KernelType::QUINTIC) {
-      // Eq. (13) with the normalisation of model.md section 1 (checked by quadrature in tests):
+      // Eq. (13) with the normalisation of Howto_sdpd_ve §1 (checked by quadrature in tests):
       // 1D 1/(120 h), 2D 7/(478 pi h^2), 3D 1/(120 pi h^3)
       if (dimension == 1) w0_ = 1.0 / (120.0 * h);
       else if (dimension == 2) w0_ = 7.0 / (478.0 * pi * h * h);

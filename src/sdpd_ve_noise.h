@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Counter-based random numbers for the thermal noise (model.md section 5).
+// Counter-based random numbers for the thermal noise (Howto_sdpd_ve §5.4).
 //
 // Every number is a pure function of (seed, stream, timestep, id1, id2, index): Random123's
 // Philox4x64-10 is applied to the counter (timestep, id1, id2, block) under the key (seed, stream).

@@ -2,7 +2,7 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// Constitutive models of the polymer (model.md section 3): entropy S_p = kB (N_p/2)[phi(tr c) +
+// Constitutive models of the polymer (Howto_sdpd_ve §3): entropy S_p = kB (N_p/2)[phi(tr c) +
 // ln det c] gives the Peterlin factor f, the polymer stress -n kB T (f c - 1) and the relaxation
 // (1/tau)(1 - f c). Hookean (Oldroyd-B) is f = 1; FENE-P with extensibility b is
 // f = 1/(1 - (tr c - D)/b), which tends to 1 as b -> infinity.
@@ -25,7 +25,7 @@ struct PolymerParams {
 
   bool active() const { return model != PolymerModel::NONE && n_polymers > 0.0; }
 
-  // Peterlin factor f(tr c) (model.md section 3). For FENE-P the caller must ensure
+  // Peterlin factor f(tr c) (Howto_sdpd_ve §3). For FENE-P the caller must ensure
   // tr c < b + D (overextension); this returns +inf or a negative value otherwise.
   double peterlin(double trace, int dimension) const
   {

@@ -2,8 +2,8 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// The non-isothermal model (model.md sections 4-5), in units with kB = 1 (temperatures are
-// energies, as the pair style's `temperature`).
+// The non-isothermal model (Howto_sdpd_ve §4, §5.2-5.3, §10), in units with kB = 1 (temperatures
+// are energies, as the pair style's `temperature`).
 //
 // Solvent: ideal, with heat capacity C_v per particle and the entropy
 //   S_i(E_i, V_i) = C_v ln E_i + (m c_s^2 / T0) ln V_i,            V_i = 1/d_i,
@@ -11,7 +11,7 @@
 // T = T0 the isothermal P = c_s^2 rho. Its heat capacity at constant pressure is
 // C_v + m c_s^2 / T0.
 //
-// Polymer: S_p = (N_p/2) [phi(tr c) + ln det c] (model.md section 3); its relaxation
+// Polymer: S_p = (N_p/2) [phi(tr c) + ln det c] (Howto_sdpd_ve §3); its relaxation
 // (1/tau)(1 - f c) produces entropy at the rate (N_p/2)(1/tau) sum_a (1 - f lambda_a)^2/lambda_a.
 //
 // Pair terms (each pair i-j, F_ij/(d_i d_j) = w):
@@ -29,7 +29,8 @@
 
 namespace SDPDVE {
 
-// temperature of the pair in the noise amplitudes: T_ij = 2 T_i T_j / (T_i + T_j) (model.md 5)
+// temperature of the pair in the noise amplitudes, T_ij = 2 T_i T_j / (T_i + T_j) (Howto_sdpd_ve
+// §5.1)
 inline double pair_temperature(double ti, double tj)
 {
   return 2.0 * ti * tj / (ti + tj);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set up, build, and run the default example: start-up of Kolmogorov flow of an Oldroyd-B fluid
-# (reduced resolution), printing measured against analytic amplitudes (model.md section 6.4).
+# (reduced resolution), printing measured against analytic amplitudes (Howto_sdpd_ve §6.4).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SDPD_VE_BUILD:-$top/build}

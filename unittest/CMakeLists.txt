@@ -67,3 +67,5 @@ sdpd_ve_add_test(test_kolmogorov LAMMPS SOURCES test_kolmogorov.cpp LABELS valid
 sdpd_ve_add_test(test_thermal LAMMPS SOURCES test_thermal.cpp LABELS validation)
 # the stress output (virial of the non-central pair forces) against closed forms
 sdpd_ve_add_test(test_stress LAMMPS SOURCES test_stress.cpp LABELS validation)
+# one pair's physics and virial, called directly
+sdpd_ve_add_test(test_pair SOURCES test_pair.cpp LABELS unit)

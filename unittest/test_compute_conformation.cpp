@@ -1,5 +1,5 @@
 // compute sdpd/ve/conformation: group averages of c, c_xx - c_yy and the polymer stress
-// tau_p = n kB T (f c - 1), n = N_p d (model.md section 3), in 2D and 3D, on 1 and 2 ranks.
+// tau_p = n kB T (f c - 1), n = N_p d (Howto_sdpd_ve §3), in 2D and 3D, on 1 and 2 ranks.
 // Homogeneous states are checked against the set values and the closed-form stress with the
 // density of an independent lattice sum; inhomogeneous ones against compute reduce ave of
 // compute property/atom values.
@@ -52,7 +52,7 @@ std::vector<std::string> lattice(int dim)
   return c;
 }
 
-// number density of the infinite lattice, sum_j W(r_ij) with the self term (model.md section 1)
+// number density of the infinite lattice, sum_j W(r_ij) with the self term (Howto_sdpd_ve §1)
 double lattice_density(int dim)
 {
   const double dr = 1.0 / PER_SIDE;
@@ -88,7 +88,7 @@ TEST_P(ConformationCompute, HomogeneousStateGivesSetValuesAndClosedFormStress)
           "compute conf all sdpd/ve/conformation", "run 0"});
     const auto v = vector_of(lmp, "conf", NVALUES);
 
-    // model.md section 3: f = 1/(1 - (tr c - D)/b), tau_p = Np d kT (f c - 1); in 2D only the
+    // Howto_sdpd_ve §3: f = 1/(1 - (tr c - D)/b), tau_p = Np d kT (f c - 1); in 2D only the
     // in-plane block carries stress
     double trace = 0.0;
     for (int a = 0; a < dim; ++a) trace += c_set[a];
@@ -126,7 +126,7 @@ TEST_P(ConformationCompute, GroupAveragesAgreeWithReduceOfPropertyAtom)
         "compute conf left sdpd/ve/conformation",
         "compute p all property/atom density cxx cyy czz cxy cxz cyz",
         "variable n1 atom c_p[2]-c_p[3]",
-        // tau_p = Np d kT (c - 1) for the Hookean type 1, zero for type 2 (model.md section 3)
+        // tau_p = Np d kT (c - 1) for the Hookean type 1, zero for type 2 (Howto_sdpd_ve §3)
         fmt::format("variable g atom (type==1)*{}*{}*c_p[1]", NP, KT)});
   std::string reduce = "compute ref left reduce ave c_p[2] c_p[3] c_p[4] c_p[5] c_p[6] c_p[7] v_n1";
   for (int k = 0; k < NCOMP; ++k) {

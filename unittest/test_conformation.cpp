@@ -1,5 +1,5 @@
 // Conformation step (sdpd_ve_conformation.h) for a prescribed velocity gradient, against the
-// closed forms of model.md section 6 (no particles involved).
+// closed forms of Howto_sdpd_ve §6 (no particles involved).
 #include "sdpd_ve_conformation.h"
 
 #include <gtest/gtest.h>
@@ -46,7 +46,7 @@ PolymerParams hookean(double tau)
   return p;
 }
 
-// model.md 6.2: start-up of shear from c = 1
+// Howto_sdpd_ve §6.2: start-up of shear from c = 1
 void startup_exact(double wi, double t_over_tau, double &cxy, double &cxx)
 {
   const double e = std::exp(-t_over_tau);
@@ -190,7 +190,8 @@ TEST(Conformation, HalfStepsInLanesAreTheSameAsOneAtATime)
 
 TEST(Conformation, FenePSteadyShear)
 {
-  // model.md 6.3: c_yy = 1/f, c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, f = 1/(1 - (tr c - D)/b)
+  // Howto_sdpd_ve §6.3: c_yy = 1/f, c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3,
+  // f = 1/(1 - (tr c - D)/b)
   const int dim = 3;
   const double wi = 2.0, b = 10.0;
   PolymerParams p = hookean(1.0);

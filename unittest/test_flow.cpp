@@ -1,5 +1,5 @@
-// Validation of pair sdpd/ve + fix sdpd/ve against the closed forms of model.md section 6.
-// Tolerances: see each test; they follow from the kernel resolution (model.md section 8) and are
+// Validation of pair sdpd/ve + fix sdpd/ve against the closed forms of Howto_sdpd_ve §6.
+// Tolerances: see each test; they follow from the kernel resolution (Howto_sdpd_ve §8) and are
 // far above the time-discretisation error (second order, ~1e-5 here).
 #include "lammps_fixture.h"
 
@@ -22,7 +22,7 @@ std::map<LAMMPS_NS::tagint, std::array<double, N>> by_tag(LAMMPS_NS::LAMMPS *lmp
 }
 }    // namespace
 
-// ---- 1. homogeneous start-up of shear under Lees-Edwards (model.md 6.2) --------------------
+// ---- 1. homogeneous start-up of shear under Lees-Edwards (Howto_sdpd_ve §6.2) ----------------
 
 class ShearStartupFlow : public LammpsTest, public ::testing::WithParamInterface<int> {};
 
@@ -145,7 +145,7 @@ TEST_P(ShearStartupFlow, FixAdaptViscosity)
   EXPECT_GT(viscosity_effect, 0.1 * scale) << "dim " << dim;    // the viscosity matters here
 }
 
-// ---- 5. Newtonian Kolmogorov flow (model.md 6.4 with N_p = 0, section 8) ------------------
+// ---- 5. Newtonian Kolmogorov flow (Howto_sdpd_ve §6.4 with N_p = 0, §8) --------------
 
 class NewtonianKolmogorov : public LammpsTest,
                             public ::testing::WithParamInterface<std::pair<double, double>> {};
@@ -153,7 +153,7 @@ class NewtonianKolmogorov : public LammpsTest,
 TEST_P(NewtonianKolmogorov, SteadyAmplitude2D)
 {
   // 60 particles across, h = 1.5 dr, eta = 0.1, cs = 1, v0 = 0.01. The independent 2D reference
-  // of model.md section 8 measured v0 / (rho g0 / (eta k^2)) = 1.0001 (zeta = 0) and 1.016
+  // of Howto_sdpd_ve §8 measured v0 / (rho g0 / (eta k^2)) = 1.0001 (zeta = 0) and 1.016
   // (zeta = 0.1): the bounds are 1% and 2%. The run starts from the closed-form profile
   // and lasts two viscous times 1/(nu k^2), so that the start-up deviation has decayed to e^-2.
   const double zeta = GetParam().first, bound = GetParam().second;

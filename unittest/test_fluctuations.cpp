@@ -1,5 +1,5 @@
 // [validation] Thermal fluctuations of pair sdpd/ve + fix sdpd/ve against the exact laws of
-// model.md section 5 and 6.7: equipartition with the momentum noise, the stationary conformation
+// Howto_sdpd_ve §5 and §6.7: equipartition with the momentum noise, the stationary conformation
 // laws of the eigen and tensor noise models in a fluid at rest, and the 1/Np scaling of the
 // conformation fluctuations in Kolmogorov start-up (the paper's Fig. 11).
 //
@@ -72,7 +72,7 @@ template <class Cdf> double chi_squared(const std::vector<double> &samples, Cdf 
 
 }    // namespace
 
-// ---- 1. equipartition <m (v - vbar)^2> = kT per component (model.md 6.7) ------------------
+// ---- 1. equipartition <m (v - vbar)^2> = kT per component (Howto_sdpd_ve §6.7) --------------
 
 struct EquipartitionCase {
   int dim;
@@ -284,7 +284,7 @@ TEST_F(KolmogorovFluctuations, TensorModelVarianceIsWishart)
 TEST_F(KolmogorovFluctuations, EigenModelVarianceFallsAsOneOverNp)
 {
   // The eigen model has no closed form in flow (it lacks the orientational fluctuations,
-  // model.md section 5; its c_xy fluctuates only as far as the flow turns the eigenvectors), so
+  // Howto_sdpd_ve §5.7; its c_xy fluctuates only as far as the flow turns the eigenvectors), so
   // this checks the scaling exponent between Np = 10 and 100: d ln Var / d ln Np = -1 within
   // 0.15 (statistical error of the exponent ~0.02; the orientation factor depends weakly on Np:
   // measured -0.93). A noise amplitude scaling as 1/Np or Np^0 gives -2 or 0.

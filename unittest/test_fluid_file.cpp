@@ -1,5 +1,5 @@
 // pair_coeff ... file sdpd_ve.fluids NAME: the fluids of potentials/sdpd_ve.fluids give the same
-// pair parameters as the inline keywords of the paper's benchmark fluids (model.md section 7),
+// pair parameters as the inline keywords of the paper's benchmark fluids (Howto_sdpd_ve §7),
 // inline keywords after the name override the file, and the errors of a missing fluid, a units
 // mismatch and a misplaced file keyword.
 #include "lammps_fixture.h"
@@ -56,7 +56,7 @@ class FluidFile : public LammpsTest {
 
 TEST_F(FluidFile, BenchmarkFluidsMatchTheInlineForm)
 {
-  // model.md section 7; Np = 10 is the file's documented choice
+  // Howto_sdpd_ve §7; Np = 10 is the file's documented choice
   expect_same("file sdpd_ve.fluids shear", "viscosity 1.0 eos ideal 1.0 polymer hookean 10 1.0");
   const std::pair<const char *, const char *> kolmogorov[] = {
       {"kolmogorov_tau0.02", "0.02"}, {"kolmogorov_tau2", "2.0"}, {"kolmogorov_tau200", "200.0"}};

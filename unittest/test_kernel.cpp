@@ -1,5 +1,5 @@
 // Kernels (sdpd_ve_kernel.h): normalisation, derivative, and the second-moment identity
-// integral of -W'(r) r e e d^D r = 1 that makes the velocity gradient (model.md section 2) exact.
+// integral of -W'(r) r e e d^D r = 1 that makes the velocity gradient (Howto_sdpd_ve §2) exact.
 #include "sdpd_ve_kernel.h"
 
 #include <gtest/gtest.h>
@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Kernel, QuinticConstantsOfModelSheet)
 {
-  // model.md section 1: 3D w0 = 1/(120 pi h^3), not the 3/(359 pi h^3) found in the literature
+  // Howto_sdpd_ve §1, §9.3: 3D w0 = 1/(120 pi h^3), not the 3/(359 pi h^3) found in the literature
   Kernel k(KernelType::QUINTIC, 3, 1.0);
   const double w0 = k.value(0.0) / (243.0 - 6.0 * 32.0 + 15.0);
   EXPECT_NEAR(w0, 1.0 / (120.0 * PI), 1e-15);

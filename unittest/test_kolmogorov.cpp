@@ -1,6 +1,7 @@
-// [validation] Kolmogorov flow, g = g0 sin(ky) x (Howto_sdpd_ve §6.4; the paper's Figs. 4-9), in 2D and
-// in a thin periodic 3D slab, by running examples/kolmogorov/in.kolmogorov at reduced resolution:
-// steady profiles, start-up at the paper's three Weissenberg numbers, Newtonian flow in 3D.
+// [validation] Kolmogorov flow, g = g0 sin(ky) x (Howto_sdpd_ve §6.4; the paper's Figs. 4-9), in
+// 2D and in a thin periodic 3D slab, by running examples/kolmogorov/in.kolmogorov at reduced
+// resolution: steady profiles, start-up at the paper's three Weissenberg numbers, Newtonian
+// flow in 3D.
 //
 // Where the errors come from (doc/validation.md): (1) resolution. On the lattice, the SPH velocity
 // gradient of sin(ky) is q k cos(ky) and the SPH viscous term is p times the continuum one, with

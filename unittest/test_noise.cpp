@@ -1,6 +1,6 @@
 // The noise pieces without particles: the counter-based generator (sdpd_ve_noise.h), the
 // fluctuation-dissipation balance of the pair noise (sdpd_ve_friction.h), and the conformation
-// noise sub-steps and their stationary laws (sdpd_ve_conformation_noise.h, model.md section 5).
+// noise sub-steps and their stationary laws (sdpd_ve_conformation_noise.h, Howto_sdpd_ve §5).
 //
 // Statistical tolerances are 5 standard errors of the estimate for the stated sample size (the
 // seeds are fixed, so each test is deterministic; 5 sigma keeps a correct implementation from
@@ -185,7 +185,7 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
 {
   // The impulse is linear in the independent draws xi_k (unit variance each): its covariance is
   // sum_k J_k J_k^T with J_k the impulse for xi = unit vector k. FDT requires
-  // 2 (a 1 + b e e^T) for kT F/(d_i d_j) = 1 (model.md section 5).
+  // 2 (a 1 + b e e^T) for kT F/(d_i d_j) = 1 (Howto_sdpd_ve §5.1).
   const double e3[3] = {0.48, -0.6, 0.64};    // unit vector
   for (int dim : {2, 3}) {
     double e[3] = {e3[0], e3[1], dim == 3 ? e3[2] : 0.0};
@@ -212,7 +212,7 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
         }
     }
   }
-  // the special cases of model.md section 5: 3D zeta = 0 gives B = A, 2D zeta = 0 gives B = 0
+  // the special cases of Howto_sdpd_ve §5.1: 3D zeta = 0 gives B = A, 2D zeta = 0 gives B = 0
   const Friction a3 = noise_amplitudes(3, friction_coefficients(3, 0.1, 0.0));
   EXPECT_NEAR(a3.b, a3.a, 1e-15);
   EXPECT_EQ(noise_amplitudes(2, friction_coefficients(2, 0.1, 0.0)).b, 0.0);
@@ -344,7 +344,7 @@ TEST(ConformationNoise, EigenModelStationaryLaw)
 
 TEST(ConformationNoise, TensorModelStationaryLaw)
 {
-  // Wishart(Np, 1/Np): <c> = 1, Var c_xy = 1/Np, Var c_xx = 2/Np (model.md section 5)
+  // Wishart(Np, 1/Np): <c> = 1, Var c_xy = 1/Np, Var c_xx = 2/Np (Howto_sdpd_ve §5.6)
   for (int dim : {2, 3}) {
     const double np = 10.0;
     const PolymerParams p = hookean(np, 1.0);

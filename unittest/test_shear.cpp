@@ -47,7 +47,8 @@ class SteadyShear : public LammpsTest, public ::testing::WithParamInterface<int>
 
 TEST_P(SteadyShear, OldroydBSweep)
 {
-  // Howto_sdpd_ve §6.1: c_xy = Wi, c_xx - c_yy = 2 Wi^2, c_yy = c_zz = 1, over the paper's range of Wi.
+  // Howto_sdpd_ve §6.1: c_xy = Wi, c_xx - c_yy = 2 Wi^2, c_yy = c_zz = 1, over the paper's range
+  // of Wi.
   // At t = 10 tau the start-up transient (6.2) is Wi e^-10 in c_xy (relative 5e-5) and
   // 2 Wi^2 11 e^-10 in N1 (relative 5e-4). The lattice is sheared affinely; a square lattice
   // sheared by an integer strain is the square lattice again, so the velocity gradient's lattice

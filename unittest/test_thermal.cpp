@@ -1,6 +1,6 @@
 // [validation] The non-isothermal model (pair_style sdpd/ve ... thermal yes, sdpd_ve_thermal.h)
-// against model.md sections 4-5: energy conservation and the second law, heat conduction, viscous
-// heating, and temperature fluctuations with noise.
+// against Howto_sdpd_ve §4, §5 and §10: energy conservation and the second law, heat conduction,
+// viscous heating, and temperature fluctuations with noise.
 #include "lammps_fixture.h"
 
 #include "modify.h"
@@ -109,7 +109,7 @@ TEST_P(Thermal, ShearHeatingRate)
   // (V = 1), eta = 1; Oldroyd-B started at its steady conformation (c_xx = 1 + 2 Wi^2, c_xy = Wi,
   // Wi = 0.5) with eta_p = G tau = 0.5 (all polymer work is dissipated in steady state). C_v =
   // 1e4 keeps T within 1e-3 of T0 over the run, so eta_p (proportional to T) stays put.
-  // Accuracy: the lattice a-moment (viscosity) is exact to 0.1% (model.md section 8) and the
+  // Accuracy: the lattice a-moment (viscosity) is exact to 0.1% (Howto_sdpd_ve §8) and the
   // velocity gradient of the linear profile is exact; bound 2% (the issue's).
   const int dim = GetParam();
   const int n = 10;
@@ -150,12 +150,12 @@ TEST_P(Thermal, TemperatureFluctuationsAndEquipartition)
 {
   // With momentum and heat noise, every particle's energy is Gamma(C_v + 1, T) at equilibrium
   // (exp(S/kB) with S = C_v ln E): <T_i> = T (1 + 1/C_v), Var T_i / <T_i>^2 = 1/(C_v + 1), the
-  // model.md form kB T^2 / C_v to O(1/C_v). C_v = 100: relative fluctuations 0.1. Equipartition
-  // <m v_mu^2> = kB T at the mean temperature T = <E>/(C_v + 1). 2D 20 x 20, h = 1.5 dr; 3D 7^3,
-  // h = dr (the box must exceed twice the cutoff). Thermal diffusivity kappa_T/(d C_v) = nu, so
-  // energies equilibrate on the viscous time; 20 snapshots 100 steps (~ 4 viscous times h^2/nu)
-  // apart after 1000 steps. Standard errors from the snapshot spread; bounds 4 of them plus the
-  // velocity-Verlet time-step bias of 0.5% (test_fluctuations).
+  // textbook kB T^2 / C_v to O(1/C_v) (Howto_sdpd_ve §9.9). C_v = 100: relative fluctuations 0.1.
+  // Equipartition <m v_mu^2> = kB T at the mean temperature T = <E>/(C_v + 1). 2D 20 x 20,
+  // h = 1.5 dr; 3D 7^3, h = dr (the box must exceed twice the cutoff). Thermal diffusivity
+  // kappa_T/(d C_v) = nu, so energies equilibrate on the viscous time; 20 snapshots 100 steps
+  // (~ 4 viscous times h^2/nu) apart after 1000 steps. Standard errors from the snapshot spread;
+  // bounds 4 of them plus the velocity-Verlet time-step bias of 0.5% (test_fluctuations).
   const int dim = GetParam();
   const int n = dim == 2 ? 20 : 7;
   const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, t0 = 1e-5, cv = 100.0, eta = 0.1;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Histograms of the conformation at rest against the exact laws (model.md section 5; Fig. 10).
+"""Histograms of the conformation at rest against the exact laws (Howto_sdpd_ve §5.5-5.6; Fig. 10).
 
     plot.py dump.eigen_Np10 dump.eigen_Np100 ... [--plot equilibrium.png]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compare Kolmogorov runs (in.kolmogorov) with the closed forms of model.md 6.4.
+"""Compare Kolmogorov runs (in.kolmogorov) with the closed forms of Howto_sdpd_ve §6.4.
 
 Start-up (Figs. 7-9): U(t) solves
   rho tau U'' + (rho + tau eta k^2) U' + k^2 (eta + G tau) U = rho g0, U(0) = 0, U'(0) = g0
@@ -47,7 +47,7 @@ def read_profile(path):
 
 
 def analytic(t, rho, eta, G, tau, k, g0):
-    """U(t), C(t) of model.md 6.4 (complex arithmetic covers the underdamped case)."""
+    """U(t), C(t) of Howto_sdpd_ve §6.4 (complex arithmetic covers the underdamped case)."""
     v0 = rho * g0 / (k**2 * (eta + G * tau))
     gam = tau * eta * k**2 + rho
     delta = complex(gam**2 - 4 * rho * tau * k**2 * (eta + G * tau))
@@ -62,7 +62,7 @@ def analytic(t, rho, eta, G, tau, k, g0):
 
 
 def quintic(r, h, dim):
-    """Quintic spline W(r) and W'(r), support 3h (model.md 1)."""
+    """Quintic spline W(r) and W'(r), support 3h (Howto_sdpd_ve §1)."""
     s = r / h
     w0 = 7 / (478 * np.pi * h**2) if dim == 2 else 1 / (120 * np.pi * h**3)
     w = sum(c * np.where(s < a, a - s, 0.0) ** 5 for a, c in ((3, 1), (2, -6), (1, 15)))

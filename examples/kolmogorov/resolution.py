@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Error of Newtonian Kolmogorov flow against resolution (model.md 6.4 with N_p = 0, section 8).
+"""Error of Newtonian Kolmogorov flow against resolution (Howto_sdpd_ve §6.4 with N_p = 0, §8).
 
 Runs in.kolmogorov with G = 0 (Newtonian), eta = 0.1, cs = 1, v0 = 0.01 (the parameters of the
-reference in model.md 8 and of the ctest), from the closed-form profile for `--viscous` viscous
-times 1/(nu k^2), for several resolutions, h/dr and solvent equations of state, and prints the
-steady amplitude ratio v0_measured / (rho g0 / (eta k^2)) with the lattice-sum prediction 1/p
+reference of Howto_sdpd_ve §8 and of the ctest), from the closed-form profile for `--viscous`
+viscous times 1/(nu k^2), for several resolutions, h/dr and solvent equations of state, and prints
+the steady amplitude ratio v0_measured / (rho g0 / (eta k^2)) with the lattice-sum prediction 1/p
 (compare.lattice_factors) as a markdown table.
   resolution.py [--lmp build/lmp] [--quick] [--viscous 2] [--out table.md]
 """

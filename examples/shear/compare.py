@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Compare a steady-shear sweep (in.shear, run.sh) with model.md 6.1 and plot the paper's Figs. 2-3.
+"""Compare a steady-shear sweep (in.shear, run.sh) with Howto_sdpd_ve §6.1; plot Figs. 2-3.
 
 Steady simple shear of an Oldroyd-B fluid at Wi = tau gamma_dot:
   c_xy = Wi,  c_xx - c_yy = 2 Wi^2,  c_yy = 1.
@@ -42,7 +42,7 @@ def main():
                 ("cxy", cxy, w, "c_xy", 2),
                 ("n1", n1, 2 * w**2, "c_xx - c_yy", 3)]:
             fig, ax = plt.subplots(figsize=(5, 4))
-            ax.loglog(w, exact, "k:", lw=2, label="model.md 6.1 (Eq. 63)")
+            ax.loglog(w, exact, "k:", lw=2, label="Oldroyd-B closed form")
             ax.loglog(wi, sim, "o", mfc="none", ms=7, label="SDPD")
             ax.set_xlabel("Wi = tau gamma_dot")
             ax.set_ylabel(ylabel)

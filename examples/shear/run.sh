@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Steady shear sweep at the paper's parameters (Figs. 2-3): one LAMMPS run per Weissenberg number,
-# then the comparison with model.md 6.1 and the plots.
+# then the comparison with Howto_sdpd_ve §6.1 and the plots.
 #   ./run.sh [extra lmp -var options, e.g. -var hfac 1.5]      (LMP=path/to/lmp, OUT=dir)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

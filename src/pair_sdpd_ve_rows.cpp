@@ -1,0 +1,303 @@
+/* ----------------------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The row functions of pair sdpd/ve and their dispatch (pair_sdpd_ve_rows.h). The physics of a
+// pair is SDPDVE::pair_interaction (sdpd_ve_pair.h); here it is laid out over a row.
+
+#include "pair_sdpd_ve_rows.h"
+
+#include "neigh_list.h"
+
+#include "sdpd_ve_noise.h"
+#include "sdpd_ve_pair.h"
+#include "sdpd_ve_simd.h"
+
+#include <cmath>
+#include <type_traits>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::SDPDVERows;
+
+namespace {
+
+template <SDPDVE::KernelType K>
+SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
+                                  const int *__restrict jlist, int jnum,
+                                  const int *__restrict type, const double *__restrict inv_h,
+                                  const double *__restrict w0, double *__restrict w_out,
+                                  double *__restrict rsq_out)
+{
+  const double xt = xi[0], yt = xi[1], zt = xi[2];
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const int jt = type[j];
+    const double w = w0[jt] * SDPDVE::kernel_shape<K>(std::sqrt(rsq) * inv_h[jt]);
+    w_out[jj] = w;
+    rsq_out[jj] = rsq;
+    sum += w;
+  }
+  return sum;
+}
+
+// The force row (ForceRowFn). D: the dimension (in 2D the noise has 3 numbers and the velocity
+// gradient 4 nonzero components). VIRIAL: the reversible part of each force is kept too.
+template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL>
+SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
+                              double *__restrict columns, ForceRowSums &sums)
+{
+  const double *__restrict x = in.x_all;
+  const double *__restrict v = in.v_all;
+  const double *__restrict s = in.s_all;
+  const double *__restrict d = in.d_all;
+  const double *__restrict temp = in.t_all;
+  const double *__restrict cv = in.cv_type;
+  const int *__restrict type = in.type;
+  const tagint *__restrict tag = in.tag_all;
+  const double *__restrict inv_h = in.inv_h;
+  const double *__restrict w0_over_h = in.w0_over_h;
+  const double *__restrict fa = in.a;
+  const double *__restrict fb = in.b;
+  const double *__restrict amp_a = in.amp_a;
+  const double *__restrict amp_b = in.amp_b;
+  const double *__restrict conductivity = in.conductivity;
+  constexpr int stride = ROW_CHUNK;
+  double *__restrict ofx = columns + COL_FX * stride;
+  double *__restrict ofy = columns + COL_FY * stride;
+  double *__restrict ofz = columns + COL_FZ * stride;
+  double *__restrict ovw = columns + COL_VW * stride;
+  double *__restrict odej = columns + COL_DEJ * stride;
+  double *__restrict odsj = columns + COL_DSJ * stride;
+  double *__restrict orev = columns + COL_REV * stride;
+  const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
+  constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;           // with the heat noise
+  const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
+  const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
+  const double si0 = in.s[0], si1 = in.s[1], si2 = in.s[2], si3 = in.s[3], si4 = in.s[4],
+               si5 = in.s[5];
+  const tagint tagi = in.tag;
+
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
+#pragma omp simd reduction(+ : dei, dsi)
+  for (int k = 0; k < n; k++) {
+    const int j = jc[k];
+    const int jt = type[j];
+    SDPDVE::PairInput p;
+    p.dx = xt - x[3 * j];
+    p.dy = yt - x[3 * j + 1];
+    p.dz = zt - x[3 * j + 2];
+    p.r = std::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
+    p.minus_dw = w0_over_h[jt] * SDPDVE::kernel_minus_slope<K>(p.r * inv_h[jt]);
+    p.didj = in.d * d[j];
+    // without the velocity gradient there is no polymer (a polymer always asks for kappa,
+    // PairSDPDVE::init_style), so the stress is isotropic: one number of j is read
+    p.s[0] = si0 + s[6 * j];
+    if constexpr (KAPPA) {
+      p.s[1] = si1 + s[6 * j + 1];
+      p.s[2] = si2 + s[6 * j + 2];
+      p.s[3] = si3 + s[6 * j + 3];
+      p.s[4] = si4 + s[6 * j + 4];
+      p.s[5] = si5 + s[6 * j + 5];
+    }
+    p.a = fa[jt];
+    p.b = fb[jt];
+    p.kT = in.kT;
+    if constexpr (NOISE) {
+      p.amp_a = amp_a[jt];
+      p.amp_b = amp_b[jt];
+      p.inv_dt = in.inv_dt;
+      p.xi[0] = draw[k];
+      p.xi[1] = draw[stride + k];
+      p.xi[2] = draw[2 * stride + k];
+      if constexpr (D == 3) {
+        p.xi[3] = draw[3 * stride + k];
+        p.xi[4] = draw[4 * stride + k];
+        p.xi[5] = draw[5 * stride + k];
+      }
+      if constexpr (THERMAL) p.xi[ndraws - 1] = draw[(ndraws - 1) * stride + k];
+    }
+    if constexpr (THERMAL) {
+      p.ti = in.t;
+      p.tj = temp[j];
+      p.cvi = in.cv;
+      p.cvj = cv[jt];
+      p.conductivity = conductivity[jt];
+      p.sign = tagi < tag[j] ? 1.0 : -1.0;
+    }
+    const SDPDVE::PairOutput o = SDPDVE::pair_interaction<D, !KAPPA, NOISE, THERMAL>(
+        p, vxi - v[3 * j], vyi - v[3 * j + 1], vzi - v[3 * j + 2]);
+
+    ofx[k] = o.f[0];
+    ofy[k] = o.f[1];
+    ofz[k] = o.f[2];
+    if constexpr (VIRIAL) {
+      orev[k] = o.f_rev[0];
+      orev[stride + k] = o.f_rev[1];
+      orev[2 * stride + k] = o.f_rev[2];
+    }
+    if constexpr (THERMAL) {
+      dei += o.de_i;
+      dsi += o.ds_i;
+      odej[k] = o.de_j;
+      odsj[k] = o.ds_j;
+    }
+    // velocity gradient sums: in 2D only the in-plane components xx, xy, yx, yy are nonzero
+    if constexpr (KAPPA) {
+      ovw[k] = o.vw[0];
+      ovw[stride + k] = o.vw[1];
+      ovw[3 * stride + k] = o.vw[3];
+      ovw[4 * stride + k] = o.vw[4];
+      if constexpr (D == 3) {
+        ovw[2 * stride + k] = o.vw[2];
+        ovw[5 * stride + k] = o.vw[5];
+        ovw[6 * stride + k] = o.vw[6];
+        ovw[7 * stride + k] = o.vw[7];
+        ovw[8 * stride + k] = o.vw[8];
+      }
+    }
+  }
+  // the force on i and kappa_i: sums of the columns, in loops of their own (in the loop above,
+  // twelve more accumulators would not fit the vector registers)
+#pragma omp simd reduction(+ : fxi, fyi, fzi)
+  for (int k = 0; k < n; k++) {
+    fxi += ofx[k];
+    fyi += ofy[k];
+    fzi += ofz[k];
+  }
+  double k0 = 0.0, k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0, k5 = 0.0, k6 = 0.0, k7 = 0.0, k8 = 0.0;
+  if constexpr (KAPPA && D == 3) {
+#pragma omp simd reduction(+ : k0, k1, k2, k3, k4, k5, k6, k7, k8)
+    for (int k = 0; k < n; k++) {
+      k0 += ovw[k];
+      k1 += ovw[stride + k];
+      k2 += ovw[2 * stride + k];
+      k3 += ovw[3 * stride + k];
+      k4 += ovw[4 * stride + k];
+      k5 += ovw[5 * stride + k];
+      k6 += ovw[6 * stride + k];
+      k7 += ovw[7 * stride + k];
+      k8 += ovw[8 * stride + k];
+    }
+  }
+  if constexpr (KAPPA && D == 2) {
+#pragma omp simd reduction(+ : k0, k1, k3, k4)
+    for (int k = 0; k < n; k++) {
+      k0 += ovw[k];
+      k1 += ovw[stride + k];
+      k3 += ovw[3 * stride + k];
+      k4 += ovw[4 * stride + k];
+    }
+  }
+  sums.f[0] = fxi;
+  sums.f[1] = fyi;
+  sums.f[2] = fzi;
+  const double ks[9] = {k0, k1, k2, k3, k4, k5, k6, k7, k8};
+  for (int c = 0; c < 9; c++) sums.kappa[c] = ks[c];
+  sums.de = dei;
+  sums.ds = dsi;
+}
+
+// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL> for the run-time flags, in that order: each flag
+// picks one of two instantiations
+template <SDPDVE::KernelType K, int D, bool... F> ForceRowFn select_force_row(const bool *flag)
+{
+  if constexpr (sizeof...(F) == 4)
+    return force_row<K, D, F...>;
+  else
+    return *flag ? select_force_row<K, D, F..., true>(flag + 1)
+                 : select_force_row<K, D, F..., false>(flag + 1);
+}
+
+template <bool KAPPA, bool THERMAL, int D>
+void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__restrict columns,
+                 double *__restrict f, double *__restrict kappa, double *__restrict energy_rate,
+                 double *__restrict entropy_rate)
+{
+  constexpr int stride = ROW_CHUNK;
+  const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
+  const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
+  const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
+  for (int k = 0; k < n; k++) {
+    const int j = jc[k];
+    if (j >= nlimit) continue;
+    double *fj = f + 3 * j;
+    fj[0] -= fx[k];
+    fj[1] -= fy[k];
+    fj[2] -= fz[k];
+    if constexpr (KAPPA) {
+      double *kj = kappa + 9 * j;
+      if constexpr (D == 3)
+        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
+      else    // the in-plane components xx, xy, yx, yy
+        for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
+    }
+    if constexpr (THERMAL) {
+      energy_rate[j] += dej[k];
+      entropy_rate[j] += dsj[k];
+    }
+  }
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel)
+{
+  return kernel == SDPDVE::KernelType::QUINTIC ? density_row<SDPDVE::KernelType::QUINTIC>
+                                                : density_row<SDPDVE::KernelType::WENDLAND_C2>;
+}
+
+ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise,
+                                     bool thermal, bool kappa, bool virial)
+{
+  using SDPDVE::KernelType;
+  const bool flags[4] = {noise, thermal, kappa, virial};
+  if (kernel == KernelType::QUINTIC)
+    return dimension == 3 ? select_force_row<KernelType::QUINTIC, 3>(flags)
+                          : select_force_row<KernelType::QUINTIC, 2>(flags);
+  return dimension == 3 ? select_force_row<KernelType::WENDLAND_C2, 3>(flags)
+                        : select_force_row<KernelType::WENDLAND_C2, 2>(flags);
+}
+
+ScatterRowFn SDPDVERows::scatter_row_for(bool kappa, bool thermal, int dimension)
+{
+  auto pick = [&](auto dim) -> ScatterRowFn {
+    constexpr int D = decltype(dim)::value;
+    if (kappa) return thermal ? scatter_row<true, true, D> : scatter_row<true, false, D>;
+    return thermal ? scatter_row<false, true, D> : scatter_row<false, false, D>;
+  };
+  return dimension == 3 ? pick(std::integral_constant<int, 3>())
+                        : pick(std::integral_constant<int, 2>());
+}
+
+void SDPDVERows::uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
+                       const tagint *__restrict tag, const int *__restrict jc, int n,
+                       double *columns)
+{
+  std::uint32_t lo[ROW_CHUNK], hi[ROW_CHUNK];
+  for (int k = 0; k < n; k++) {
+    const tagint tag_j = tag[jc[k]];
+    lo[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_i : tag_j);
+    hi[k] = static_cast<std::uint32_t>(tag_i < tag_j ? tag_j : tag_i);
+  }
+  SDPDVE::pair_uniform_rows(static_cast<std::uint32_t>(seed), step, lo, hi, n, ROW_CHUNK,
+                            columns + COL_DRAW * ROW_CHUNK);
+}
+
+
+void SDPDVERows::gaussian_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
+                                    const tagint *tag, const int *jc, int n, int count,
+                                    double *columns)
+{
+  double *draw = columns + COL_DRAW * ROW_CHUNK;
+  for (int k = 0; k < n; k++) {
+    auto rng = SDPDVE::CounterRandom::pair(seed, SDPDVE::NoiseStream::PAIR_MOMENTUM, step, tag_i,
+                                           tag[jc[k]]);
+    for (int c = 0; c < count; c++) draw[c * ROW_CHUNK + k] = rng.gaussian();
+  }
+}

@@ -1,0 +1,94 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The row functions of pair sdpd/ve: each sweeps the neighbours of one atom, in chunks of
+// ROW_CHUNK, over contiguous scratch columns: gather-and-compute (vectorised: no branch and no
+// store to another atom, so the compiler turns it into SIMD code, cloned for AVX2/FMA where the
+// CPU has it, sdpd_ve_simd.h), then a scalar sweep that scatters to the neighbours. The physics
+// of one pair is sdpd_ve_pair.h; these functions only lay it out over a row and pick the
+// instantiation for the run-time flags (the way LAMMPS' OPENMP styles keep their eval<>).
+
+#ifndef LMP_PAIR_SDPD_VE_ROWS_H
+#define LMP_PAIR_SDPD_VE_ROWS_H
+
+#include "lmptype.h"
+
+#include "sdpd_ve_kernel.h"
+
+#include <cstdint>
+
+namespace LAMMPS_NS {
+namespace SDPDVERows {
+
+  // a chunk's scratch columns have a fixed stride (addresses are immediate offsets) and stay in
+  // the L1 cache
+  constexpr int ROW_CHUNK = 128;
+
+  // columns of the per-neighbour scratch of one chunk, each ROW_CHUNK long
+  enum Column {
+    COL_FX, COL_FY, COL_FZ,    // force on i from j
+    COL_VW,                    // 9: v_ij (x) omega_ij, added to kappa of i and j
+    COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
+    COL_DSJ,
+    COL_DRAW,                  // 8: the pair's noise numbers: D(D+1)/2 for dW, then one for dV
+    COL_REV = COL_DRAW + 8,    // 3: the reversible part of the force on i from j (virial)
+    NCOL = COL_REV + 3,
+    COL_W = COL_FX,    // density pass: W(r_ij) and r_ij^2
+    COL_RSQ = COL_FY
+  };
+
+  // Stage 1 for one atom: W(r_ij) and r_ij^2 of the neighbours jlist[0..jnum) into w_out and
+  // rsq_out (zero weight beyond the support); returns sum_j W(r_ij). Per type pair arrays
+  // (inv_h, w0) are indexed by the type of j.
+  using DensityRowFn = double (*)(const double *xi, const double *x, const int *jlist, int jnum,
+                                  const int *type, const double *inv_h, const double *w0,
+                                  double *w_out, double *rsq_out);
+  DensityRowFn density_row_for(SDPDVE::KernelType kernel);
+
+  // Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per
+  // atom, stress: 6) or, for the per type pair rows, by the type of j.
+  struct ForceRowInput {
+    double x[3], v[3], s[6], d, t, cv;
+    tagint tag;
+    const double *x_all, *v_all, *s_all, *d_all, *t_all, *cv_type;
+    const int *type;
+    const tagint *tag_all;
+    const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
+    double kT, inv_dt;
+  };
+
+  struct ForceRowSums {
+    double f[3], kappa[9], de, ds;
+  };
+
+  // Forces, velocity-gradient sums and thermal rates of one atom with its in-range neighbours
+  // jc[0..n): per neighbour into the columns, summed for i. The momentum-noise numbers must be
+  // in the COL_DRAW columns already.
+  using ForceRowFn = void (*)(const ForceRowInput &in, const int *jc, int n, double *columns,
+                              ForceRowSums &sums);
+  // kappa: the velocity gradient is wanted (without it the stress is isotropic, one number per
+  // neighbour); virial: the reversible part of each force is kept (COL_REV)
+  ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
+                           bool kappa, bool virial);
+
+  // Adds a chunk's columns to the neighbours j < nlimit: force, velocity-gradient sums and
+  // thermal rates
+  using ScatterRowFn = void (*)(const int *jc, int n, int nlimit, const double *columns,
+                                double *f, double *kappa, double *energy_rate,
+                                double *entropy_rate);
+  ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension);
+
+  // The momentum-noise numbers of a chunk into the COL_DRAW columns: for each pair its
+  // counter-based numbers keyed on both tags, so that i-j and j-i draw the same (uniform:
+  // variance-matched 32-bit uniforms in SIMD lanes; gaussian: normals, with `extra` numbers
+  // after the D(D+1)/2 of the momentum noise)
+  void uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i, const tagint *tag,
+                         const int *jc, int n, double *columns);
+  void gaussian_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i, const tagint *tag,
+                          const int *jc, int n, int count, double *columns);
+
+}    // namespace SDPDVERows
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,141 @@
+// [unit] The physics of one pair (sdpd_ve_pair.h) and its virial (sdpd_ve_virial.h), called
+// directly: the friction and reversible force against their formulas (Howto_sdpd_ve §4), the
+// antisymmetry that conserves momentum, the viscous heating that balances the friction's work,
+// and the virial map's split into its a- and b-parts (Howto_sdpd_ve §12).
+#include "sdpd_ve_pair.h"
+#include "sdpd_ve_virial.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace SDPDVE;
+
+namespace {
+
+// a pair at r = (0.3, -0.2, 0.1), with a kernel slope, densities and a full stress
+PairInput sample_pair()
+{
+  PairInput p{};
+  p.dx = 0.3;
+  p.dy = -0.2;
+  p.dz = 0.1;
+  p.r = std::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
+  p.minus_dw = 1.7;
+  p.didj = 0.9 * 1.1;
+  const double s[6] = {0.8, 1.1, 0.9, 0.2, -0.1, 0.05};
+  for (int c = 0; c < 6; c++) p.s[c] = s[c];
+  const Friction fr = friction_coefficients(3, 0.7, 0.2);
+  p.a = fr.a;
+  p.b = fr.b;
+  const Friction amp = noise_amplitudes(3, fr);
+  p.amp_a = amp.a;
+  p.amp_b = amp.b;
+  p.inv_dt = 100.0;
+  const double xi[7] = {0.3, -1.2, 0.5, 0.9, -0.4, 1.1, 0.7};
+  for (int c = 0; c < 7; c++) p.xi[c] = xi[c];
+  p.kT = 0.01;
+  p.ti = 0.011;
+  p.tj = 0.009;
+  p.cvi = 50.0;
+  p.cvj = 60.0;
+  p.conductivity = 0.05;
+  p.sign = 1.0;
+  return p;
+}
+constexpr double V[3] = {0.05, 0.02, -0.03};    // v_i - v_j
+
+}    // namespace
+
+TEST(PairInteraction, ForceIsTheFormula)
+{
+  const PairInput p = sample_pair();
+  const PairOutput o = pair_interaction<3, false, false, false>(p, V[0], V[1], V[2]);
+  const double r[3] = {p.dx, p.dy, p.dz}, e[3] = {p.dx / p.r, p.dy / p.r, p.dz / p.r};
+  const double fij = p.minus_dw / p.r;    // F_ij
+  const double omega[3] = {fij * r[0], fij * r[1], fij * r[2]};
+  const double s[3][3] = {{p.s[0], p.s[3], p.s[4]}, {p.s[3], p.s[1], p.s[5]},
+                          {p.s[4], p.s[5], p.s[2]}};
+  const double ev = e[0] * V[0] + e[1] * V[1] + e[2] * V[2];
+  for (int m = 0; m < 3; m++) {
+    const double rev = s[m][0] * omega[0] + s[m][1] * omega[1] + s[m][2] * omega[2];
+    const double fric = -(fij / p.didj) * (p.a * V[m] + p.b * e[m] * ev);
+    EXPECT_NEAR(o.f_rev[m], rev, 1e-14);
+    EXPECT_NEAR(o.f[m], rev + fric, 1e-14);
+    for (int n = 0; n < 3; n++) EXPECT_NEAR(o.vw[3 * m + n], V[m] * omega[n], 1e-15);
+  }
+  // the isotropic path reads s[0] alone
+  PairInput iso = p;
+  iso.s[1] = iso.s[2] = iso.s[0];
+  iso.s[3] = iso.s[4] = iso.s[5] = 0.0;
+  const PairOutput full = pair_interaction<3, false, false, false>(iso, V[0], V[1], V[2]);
+  const PairOutput one = pair_interaction<3, true, false, false>(iso, V[0], V[1], V[2]);
+  for (int m = 0; m < 3; m++) EXPECT_NEAR(one.f[m], full.f[m], 1e-15);
+}
+
+TEST(PairInteraction, AntisymmetricWithNoiseAndHeat)
+{
+  // j-i: r and v reversed, T_i and T_j (and C_v) swapped, the heat-noise sign reversed, the
+  // same numbers: the force reverses exactly (momentum), dE_i and dE_j swap (energy)
+  const PairInput p = sample_pair();
+  PairInput q = p;
+  q.dx = -p.dx;
+  q.dy = -p.dy;
+  q.dz = -p.dz;
+  std::swap(q.ti, q.tj);
+  std::swap(q.cvi, q.cvj);
+  q.sign = -p.sign;
+  const PairOutput ij = pair_interaction<3, false, true, true>(p, V[0], V[1], V[2]);
+  const PairOutput ji = pair_interaction<3, false, true, true>(q, -V[0], -V[1], -V[2]);
+  for (int m = 0; m < 3; m++) {
+    EXPECT_DOUBLE_EQ(ij.f[m], -ji.f[m]);
+    EXPECT_DOUBLE_EQ(ij.f_rev[m], -ji.f_rev[m]);
+  }
+  EXPECT_NEAR(ij.de_i, ji.de_j, 1e-15);
+  EXPECT_NEAR(ij.de_j, ji.de_i, 1e-15);
+  for (int c = 0; c < 9; c++) EXPECT_DOUBLE_EQ(ij.vw[c], ji.vw[c]);
+}
+
+TEST(PairInteraction, ViscousHeatingIsTheFrictionWork)
+{
+  // without noise and at equal temperatures (no conduction): dE_i + dE_j = -f_d . v_ij, the
+  // kinetic energy the friction removes (Howto_sdpd_ve §4); each gets half
+  PairInput p = sample_pair();
+  p.tj = p.ti;
+  const PairOutput o = pair_interaction<3, false, false, true>(p, V[0], V[1], V[2]);
+  double work = 0.0;
+  for (int m = 0; m < 3; m++) work -= (o.f[m] - o.f_rev[m]) * V[m];
+  EXPECT_GT(work, 0.0);
+  EXPECT_NEAR(o.de_i + o.de_j, work, 1e-15);
+  EXPECT_NEAR(o.de_i, o.de_j, 1e-15);
+  EXPECT_NEAR(o.ds_i, o.de_i / p.ti, 1e-15);
+}
+
+TEST(PairVirial, FrictionTallyIsItsTwoParts)
+{
+  // for the friction, the dissipative map equals [r f_a + f_a r - (r.f_a) 1] + r f_b, pair by
+  // pair (Howto_sdpd_ve §12); the reversible part is sym(r f_rev)
+  const PairInput p = sample_pair();
+  const double r[3] = {p.dx, p.dy, p.dz}, e[3] = {p.dx / p.r, p.dy / p.r, p.dz / p.r};
+  const double c = p.minus_dw / p.r / p.didj, ev = e[0] * V[0] + e[1] * V[1] + e[2] * V[2];
+  double fa[3], fb[3], fd[3];
+  const double frev[3] = {0.4, -0.3, 0.2};
+  for (int m = 0; m < 3; m++) {
+    fa[m] = -c * p.a * V[m];
+    fb[m] = -c * p.b * e[m] * ev;
+    fd[m] = fa[m] + fb[m];
+  }
+  const double w = dissipative_virial_weight({p.a, p.b});
+  const SymmetricMatrix v = pair_virial(3, r, frev, fd, w);
+  const double got[6] = {v.xx, v.yy, v.zz, v.xy, v.xz, v.yz};
+  const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+  const double rfa = r[0] * fa[0] + r[1] * fa[1] + r[2] * fa[2];
+  for (int k = 0; k < 6; k++) {
+    const int m = row[k], n = col[k];
+    const double expected = 0.5 * (r[m] * frev[n] + r[n] * frev[m]) + r[m] * fa[n] +
+        fa[m] * r[n] - (m == n ? rfa : 0.0) + r[m] * fb[n];
+    EXPECT_NEAR(got[k], expected, 1e-15) << "component " << k;
+  }
+  // a central b-force is symmetric: r fb = fb r
+  EXPECT_NEAR(r[0] * fb[1], r[1] * fb[0], 1e-16);
+}
