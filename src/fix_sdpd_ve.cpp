@@ -10,6 +10,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
@@ -100,6 +101,17 @@ void FixSDPDVE::init()
   if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
+  // solid particles (pair_coeff I I h solid) have no conformation and are moved by LAMMPS only
+  int solid_type = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && pair->solid(atom->type[i])) solid_type = atom->type[i];
+  int any = 0;
+  MPI_Allreduce(&solid_type, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "Fix sdpd/ve: group {} contains atoms of solid type {}; solid particles are "
+               "moved by LAMMPS (left frozen, by fix move, or as rigid bodies by fix "
+               "rigid/small), not by fix sdpd/ve: give fix sdpd/ve the fluid's group",
+               group->names[igroup], any);
   if (noise_model == SDPDVE::ConformationNoise::TENSOR)
     for (int t = 1; t <= atom->ntypes; t++) {
       const SDPDVE::PolymerParams &p = pair->polymer(t);

@@ -30,7 +30,11 @@ using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
-enum { STAGE_DENSITY, STAGE_FORCE };
+// what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
+// sums (reverse) and its results (forward: Pi/d^2 and v - v_extrapolated of solid atoms)
+enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL };
+constexpr int WALL_SUMS = 10;      // Shepard weight, Pi (6), relative velocity (3)
+constexpr int WALL_FORWARD = 9;    // Pi/d^2 (6), v - v_extrapolated (3)
 }
 
 /* ---------------------------------------------------------------------- */
@@ -41,7 +45,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
     thermal_flag(false), kappa_flag(true), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
-    avec(nullptr)
+    wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), any_solid(false), avec(nullptr)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -50,8 +54,8 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
   // the virial is tallied per pair, by the parts of the force (sdpd_ve_virial.h): sum_i x_i f_i
   // would store r_x f_y as xy, the stress only of central forces
   no_virial_fdotr_compute = 1;
-  comm_forward = 1;
-  comm_reverse = 11;    // kappa (9), and dE/dt, dS/dt of the thermal model
+  comm_forward = WALL_FORWARD;    // the density, or the wall extrapolation's results
+  comm_reverse = 11;    // kappa (9), and dE/dt, dS/dt of the thermal model; the wall sums (10)
 }
 
 PairSDPDVE::~PairSDPDVE()
@@ -60,6 +64,9 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(temperature_);
   memory->destroy(energy_rate_);
   memory->destroy(entropy_rate_);
+  memory->destroy(wall_sums);
+  memory->destroy(wall_slip);
+  memory->destroy(v_eff);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -92,6 +99,7 @@ void PairSDPDVE::allocate()
   solvent.assign(n, Solvent());
   polymer_.assign(n, SDPDVE::PolymerParams());
   heat_capacity_.assign(n, 0.0);
+  solid_.assign(n, 0);
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
   rows_.stride = n;
   for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
@@ -177,7 +185,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
   double eta_one = -1.0, zeta_one = 0.0, conductivity_one = 0.0, heat_capacity_one = 0.0;
   Solvent solvent_one;
   SDPDVE::PolymerParams polymer_one;
-  bool have_polymer = false;
+  bool have_polymer = false, solid_one = false;
 
   for (int iarg = 3; iarg < narg;) {
     const std::string key = arg[iarg];
@@ -190,7 +198,10 @@ void PairSDPDVE::coeff(int narg, char **arg)
       if (!(v > 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
       return v;
     };
-    if (key == "viscosity") {
+    if (key == "solid") {
+      solid_one = true;
+      iarg += 1;
+    } else if (key == "viscosity") {
       need(1);
       eta_one = positive("viscosity", arg[iarg + 1]);
       iarg += 2;
@@ -252,7 +263,25 @@ void PairSDPDVE::coeff(int narg, char **arg)
                  "appear in a fluid entry)");
     else
       error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer, heat_capacity, conductivity, file)", key);
+                 "polymer, heat_capacity, conductivity, solid, file)", key);
+  }
+  if (solid_one) {
+    // pair_coeff I I h solid: a solid type (Howto_sdpd_ve §15); its pairs with a fluid take the
+    // fluid's viscosity unless pair_coeff I J sets them
+    if (ilo != jlo || ihi != jhi)
+      error->all(FLERR, "Pair_coeff sdpd/ve: keyword solid is a per-type property: give it with "
+                 "pair_coeff I I h solid");
+    if (solvent_one.set || have_polymer || heat_capacity_one > 0.0 || eta_one >= 0.0)
+      error->all(FLERR, "Pair_coeff sdpd/ve: a solid type takes no other keyword (its pressure, "
+                 "stress and velocity seen by the fluid are extrapolated from the fluid)");
+    for (int i = ilo; i <= ihi; i++) {
+      solid_[i] = 1;
+      polymer_[i] = SDPDVE::PolymerParams();
+      h[i][i] = h_one;
+      eta[i][i] = zeta[i][i] = conductivity[i][i] = 0.0;
+      setflag[i][i] = 1;
+    }
+    return;
   }
   if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
 
@@ -267,6 +296,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
       count++;
       if (i == j) {
         ndiagonal++;
+        solid_[i] = 0;
         if (solvent_one.set) solvent[i] = solvent_one;
         if (have_polymer) polymer_[i] = polymer_one;
         if (heat_capacity_one > 0.0) heat_capacity_[i] = heat_capacity_one;
@@ -369,12 +399,29 @@ void PairSDPDVE::init_style()
     error->all(FLERR, "Pair style sdpd/ve requires units lj, si, cgs, micro or nano (mass, "
                "velocity, force and energy consistent without conversion factors), not units {}",
                update->unit_style);
-  for (int i = 1; i <= atom->ntypes; i++)
+  any_solid = false;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (solid_[i]) {
+      any_solid = true;
+      continue;
+    }
     if (!solvent[i].set)
       error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
-                 "{} {} ... eos ideal|tait ...)", i, i, i);
+                 "{} {} ... eos ideal|tait ..., or pair_coeff {} {} h solid for a solid type)",
+                 i, i, i, i, i);
+  }
+  if (any_solid && thermal_flag)
+    error->all(FLERR, "Pair style sdpd/ve: thermal yes is not available with solid types");
+  // every pair counts in the density sums (solid-solid pairs too, for the density of solid
+  // particles); the pair style itself skips solid-solid pairs in the forces
+  // (Neighbor::exclude is set only later, by Neighbor::init: read the lists themselves)
+  if (neighbor->nex_type || neighbor->nex_group || neighbor->nex_mol)
+    error->all(FLERR, "Pair style sdpd/ve: neigh_modify exclude would remove pairs from the "
+               "density sums and change the fluid's density; pairs of solid particles are "
+               "skipped by the pair style itself, so no exclusion is needed");
   if (thermal_flag)
     for (int i = 1; i <= atom->ntypes; i++) {
+      if (solid_[i]) continue;
       if (!(heat_capacity_[i] > 0.0))
         error->all(FLERR, "Pair style sdpd/ve: thermal yes needs heat_capacity > 0 for atom type "
                    "{} (pair_coeff {} {} ... heat_capacity Cv)", i, i, i);
@@ -449,9 +496,17 @@ double PairSDPDVE::init_one(int i, int j)
     if (!setflag[i][i] || !setflag[j][j])
       error->all(FLERR, "Pair sdpd/ve: coefficients for types {} {} are not set", i, j);
     h[i][j] = 0.5 * (h[i][i] + h[j][j]);
-    eta[i][j] = 0.5 * (eta[i][i] + eta[j][j]);
-    zeta[i][j] = 0.5 * (zeta[i][i] + zeta[j][j]);
-    conductivity[i][j] = 0.5 * (conductivity[i][i] + conductivity[j][j]);
+    if (solid_[i] != solid_[j]) {
+      // fluid-solid: the fluid's friction
+      const int fluid = solid_[i] ? j : i;
+      eta[i][j] = eta[fluid][fluid];
+      zeta[i][j] = zeta[fluid][fluid];
+      conductivity[i][j] = conductivity[fluid][fluid];
+    } else {
+      eta[i][j] = 0.5 * (eta[i][i] + eta[j][j]);
+      zeta[i][j] = 0.5 * (zeta[i][i] + zeta[j][j]);
+      conductivity[i][j] = 0.5 * (conductivity[i][i] + conductivity[j][j]);
+    }
   }
   conductivity[j][i] = conductivity[i][j];
   h[j][i] = h[i][j];
@@ -479,7 +534,7 @@ double PairSDPDVE::init_one(int i, int j)
     rows_.conductivity[k] = conductivity[i][j];
     rows_.virial_weight[k] = SDPDVE::dissipative_virial_weight(fr);
   }
-  for (const int t : {i, j}) rows_.cv[t] = thermal_flag ? heat_capacity_[t] : 1.0;
+  for (const int t : {i, j}) rows_.cv[t] = thermal_flag && !solid_[t] ? heat_capacity_[t] : 1.0;
   return cut[i][j];
 }
 
@@ -531,6 +586,8 @@ void PairSDPDVE::compute_density()
     const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
     const double *w0 = rows_.w0.data() + (size_t) itype * stride;
     const double *cutsq_i = cutsq[itype];
+    const int solid_i = solid_[itype];
+    const int *solid = solid_.data();
     in_range_first[ii] = next;
     double di = kernel[itype][itype].value(0.0);
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
@@ -542,9 +599,10 @@ void PairSDPDVE::compute_density()
       for (int k = 0; k < m; k++) {
         const int j = chunk[k] & NEIGHMASK;
         if (newton_pair || j < nlocal) density[j] += w[k];
-        // the force pass skips coincident atoms (no direction) and those beyond the support
+        // the force pass skips coincident atoms (no direction), those beyond the support and
+        // pairs of two solid particles
         in_range[n] = j;
-        n += (rsq[k] < cutsq_i[type[j]]) & (rsq[k] > 0.0);
+        n += (rsq[k] < cutsq_i[type[j]]) & (rsq[k] > 0.0) & !(solid_i & solid[type[j]]);
       }
       next += n;
     }
@@ -571,6 +629,12 @@ void PairSDPDVE::compute_stress_over_density()
     memory->destroy(temperature_);
     memory->destroy(energy_rate_);
     memory->destroy(entropy_rate_);
+    memory->destroy(wall_sums);
+    memory->destroy(wall_slip);
+    memory->destroy(v_eff);
+    memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
+    memory->create(wall_slip, nmax, 3, "pair:wall_slip");
+    memory->create(v_eff, nmax, 3, "pair:v_eff");
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     memory->create(temperature_, nmax, "pair:temperature");
     memory->create(energy_rate_, nmax, "pair:energy_rate");
@@ -586,6 +650,11 @@ void PairSDPDVE::compute_stress_over_density()
   for (int i = 0; i < nall; i++) {
     const int itype = type[i];
     const double d = density[i];
+    if (solid_[itype]) {    // extrapolated from the fluid by compute_wall_extrapolation()
+      temperature_[i] = kT;
+      for (int k = 0; k < 6; k++) stress_d2[i][k] = 0.0;
+      continue;
+    }
     // thermal model: T_i = E_i / C_v and the ideal solvent P = cs^2 rho T_i / T0
     // (sdpd_ve_thermal.h); isothermal: T_i = T0
     double t = kT;
@@ -643,8 +712,75 @@ void PairSDPDVE::compute(int eflag, int vflag)
   if (domain->box_change) check_noise_images();
   compute_density();                 // 1: d_i, reverse and forward comm
   compute_stress_over_density();     // 2: Pi_i / d_i^2 on owned and ghost atoms
+  compute_wall_extrapolation();      //    solid atoms: Pi and velocity seen by the fluid
   compute_forces();                  // 3: forces, kappa and thermal sums, virial
   finish_pair_sums();                //    reverse comm, kappa_i /= d_i, reversible work
+}
+
+/* ----------------------------------------------------------------------
+   stage 2, solid atoms (Howto_sdpd_ve §15): the generalized wall boundary condition of Adami,
+   Hu & Adams (2012). For each solid atom w, Shepard averages over its fluid neighbours f with
+   weights W(r_wf) of the fluid's reversible stress Pi_f (pressure and polymer stress) and of the
+   velocity relative to the wall: Pi_w = sum Pi_f W / sum W, and the viscous terms see the solid
+   at v_w + (v_w - v~_w), v~_w = sum v_f W / sum W, which makes the velocity vanish on the
+   surface. The relative velocity is what is summed and communicated, so that Lees-Edwards'
+   velocity shifts of ghost atoms cancel. A solid atom without fluid neighbours keeps Pi = 0 and
+   its own velocity (it interacts with no fluid).
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_wall_extrapolation()
+{
+  if (!any_solid) return;
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int nclear = force->newton_pair ? nall : nlocal;
+  const double *density = avec->density;
+  for (int i = 0; i < nclear; i++)
+    for (int k = 0; k < WALL_SUMS; k++) wall_sums[i][k] = 0.0;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const size_t first = in_range_first[ii], last = in_range_first[ii + 1];
+    for (size_t k = first; k < last; k++) {
+      const int j = in_range_j[k];
+      const int jtype = type[j];
+      if (solid_[itype] == solid_[jtype]) continue;    // fluid-fluid (solid-solid is not listed)
+      const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
+      if (wall >= nclear) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double w = kernel[itype][jtype].value(std::sqrt(dx * dx + dy * dy + dz * dz));
+      const double d2 = density[fluid] * density[fluid];
+      double *sum = wall_sums[wall];
+      sum[0] += w;
+      for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
+      for (int c = 0; c < 3; c++) sum[7 + c] += w * (v[fluid][c] - v[wall][c]);
+    }
+  }
+  comm_stage = STAGE_WALL_SUMS;
+  if (force->newton_pair) comm->reverse_comm(this, WALL_SUMS);
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!solid_[type[i]]) {
+      for (int c = 0; c < 3; c++) wall_slip[i][c] = 0.0;
+      continue;
+    }
+    const double *sum = wall_sums[i];
+    const double inv = sum[0] > 0.0 ? 1.0 / sum[0] : 0.0;
+    const double inv_d2 = 1.0 / (density[i] * density[i]);
+    for (int c = 0; c < 6; c++) stress_d2[i][c] = sum[1 + c] * inv * inv_d2;
+    // v_w - v~_w = -(sum (v_f - v_w) W) / sum W
+    for (int c = 0; c < 3; c++) wall_slip[i][c] = -sum[7 + c] * inv;
+  }
+  comm_stage = STAGE_WALL;
+  comm->forward_comm(this, WALL_FORWARD);
+  for (int i = 0; i < nall; i++)
+    for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (solid_[type[i]] ? wall_slip[i][c] : 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -682,7 +818,9 @@ void PairSDPDVE::compute_forces()
 
   ForceRowInput in;
   in.x_all = x[0];
-  in.v_all = atom->v[0];
+  // the velocities the pair forces see: v_eff = v + (v - v_extrapolated) for solid atoms
+  double **v = any_solid ? v_eff : atom->v;
+  in.v_all = v[0];
   in.s_all = stress_d2[0];
   in.d_all = density;
   in.t_all = temperature_;
@@ -701,7 +839,7 @@ void PairSDPDVE::compute_forces()
     const size_t row_offset = (size_t) itype * rows_.stride;
     for (int c = 0; c < 3; c++) {
       in.x[c] = x[i][c];
-      in.v[c] = atom->v[i][c];
+      in.v[c] = v[i][c];
     }
     for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
     in.d = density[i];
@@ -805,6 +943,15 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
 
 int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
+  if (comm_stage == STAGE_WALL) {
+    int m = 0;
+    for (int k = 0; k < n; k++) {
+      const int i = list[k];
+      for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
+      for (int c = 0; c < 3; c++) buf[m++] = wall_slip[i][c];
+    }
+    return m;
+  }
   const double *density = avec->density;
   for (int k = 0; k < n; k++) buf[k] = density[list[k]];
   return n;
@@ -812,6 +959,14 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 
 void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
 {
+  if (comm_stage == STAGE_WALL) {
+    int m = 0;
+    for (int i = first; i < first + n; i++) {
+      for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
+      for (int c = 0; c < 3; c++) wall_slip[i][c] = buf[m++];
+    }
+    return;
+  }
   double *density = avec->density;
   for (int k = 0; k < n; k++) density[first + k] = buf[k];
 }
@@ -821,6 +976,9 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
+  } else if (comm_stage == STAGE_WALL_SUMS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < WALL_SUMS; c++) buf[m++] = wall_sums[i][c];
   } else {
     for (int i = first; i < first + n; i++) {
       if (kappa_flag)
@@ -839,6 +997,9 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
+  } else if (comm_stage == STAGE_WALL_SUMS) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < WALL_SUMS; c++) wall_sums[list[k]][c] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
       if (kappa_flag)
@@ -883,10 +1044,10 @@ void PairSDPDVE::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     const Solvent &s = solvent[i];
     const SDPDVE::PolymerParams &p = polymer_[i];
-    const double per_type[10] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
+    const double per_type[11] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
                                  s.set ? 1.0 : 0.0, static_cast<double>(p.model), p.n_polymers,
-                                 p.tau, p.b, heat_capacity_[i]};
-    fwrite(per_type, sizeof(double), 10, fp);
+                                 p.tau, p.b, heat_capacity_[i], solid_[i] ? 1.0 : 0.0};
+    fwrite(per_type, sizeof(double), 11, fp);
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
@@ -903,9 +1064,9 @@ void PairSDPDVE::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   for (int i = 1; i <= atom->ntypes; i++) {
-    double per_type[10];
-    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 10, fp, nullptr, error);
-    MPI_Bcast(per_type, 10, MPI_DOUBLE, 0, world);
+    double per_type[11];
+    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 11, fp, nullptr, error);
+    MPI_Bcast(per_type, 11, MPI_DOUBLE, 0, world);
     solvent[i].eos = static_cast<EOS>(static_cast<int>(per_type[0]));
     solvent[i].sound_speed = per_type[1];
     solvent[i].rho0 = per_type[2];
@@ -916,6 +1077,7 @@ void PairSDPDVE::read_restart(FILE *fp)
     polymer_[i].tau = per_type[7];
     polymer_[i].b = per_type[8];
     heat_capacity_[i] = per_type[9];
+    solid_[i] = per_type[10] != 0.0 ? 1 : 0;
     for (int j = i; j <= atom->ntypes; j++) {
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
@@ -959,8 +1121,9 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt; the in-range neighbour lists; the row scratch
-  return Pair::memory_usage() + 9.0 * nmax * sizeof(double) +
+  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt, the wall sums, slip and velocities (16); the
+  // in-range neighbour lists; the row scratch
+  return Pair::memory_usage() + 25.0 * nmax * sizeof(double) +
       (double) in_range_j.capacity() * sizeof(int) +
       (double) in_range_first.capacity() * sizeof(size_t) +
       (double) columns_.capacity() * sizeof(double);

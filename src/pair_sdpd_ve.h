@@ -70,6 +70,8 @@ class PairSDPDVE : public Pair {
   const double *entropy_rate() const { return entropy_rate_; }
   // solvent pressure P(rho) of the equation of state of a type
   double pressure(int type, double rho) const;
+  // a solid type (pair_coeff I I h solid): no conformation, moved only by LAMMPS
+  bool solid(int type) const { return solid_[type] != 0; }
 
  protected:
   double kT;                          // kB T, energy units (isothermal)
@@ -77,6 +79,7 @@ class PairSDPDVE : public Pair {
   std::vector<Solvent> solvent;           // per type
   std::vector<SDPDVE::PolymerParams> polymer_;    // per type
   std::vector<double> heat_capacity_;     // per type, C_v per particle (kB = 1), thermal model
+  std::vector<int> solid_;                // per type: 1 for a solid type
   double **cut;                       // per type pair cutoff = kernel support
   double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
   double **conductivity;              // per type pair: thermal conductivity kappa_T
@@ -92,6 +95,10 @@ class PairSDPDVE : public Pair {
   double **stress_d2;                 // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
   double *temperature_;               // T_i, owned and ghost
   double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
+  // solid atoms (compute_wall_extrapolation): the Shepard sums, v - v_extrapolated, and the
+  // velocities the pair forces see (v, plus v - v_extrapolated for solid atoms)
+  double **wall_sums, **wall_slip, **v_eff;
+  bool any_solid;
   class AtomVecSDPDVE *avec;
 
   // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
@@ -115,6 +122,7 @@ class PairSDPDVE : public Pair {
   static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void compute_stress_over_density();
+  void compute_wall_extrapolation();
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

@@ -310,5 +310,68 @@ TEST_P(Determinism, RestartContinuesTheSameRun)
   delete resumed;
 }
 
+// Walls of solid particles (pair_coeff 2 2 h solid) with the momentum and tensor noise under a
+// body force: newton on/off and 1 vs 2 ranks give the same trajectory (the wall extrapolation's
+// sums are reverse- and forward-communicated like the density)
+std::vector<std::string> wall_commands(const std::string &newton)
+{
+  const int n = 12;
+  const double dr = 1.0 / n;
+  std::vector<std::string> c = {"units lj", "dimension 2", "atom_style sdpd/ve",
+                                "atom_modify map array", "comm_modify vel yes", "newton " + newton,
+                                // ranks side by side in x: each wall spans both, so fluid-solid
+                                // pairs cross the rank boundary
+                                "processors * 1 1",
+                                fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
+                                fmt::format("region box block 0 1 {} {} {} {} units box",
+                                            -5 * dr, 1 + 5 * dr, -0.5 * dr, 0.5 * dr),
+                                "create_box 2 box",
+                                "region fluid block INF INF 0 1 INF INF units box",
+                                "region wall block INF INF 0 1 INF INF side out units box"};
+  // IDs by site (create_atoms numbers atoms rank by rank): one atom per lattice site, typed by y
+  for (int i = 0; i < n; i++)
+    for (int j = -5; j < n + 5; j++)
+      c.push_back(fmt::format("create_atoms {} single {} {} 0 units box", (j < 0 || j >= n) ? 2 : 1,
+                              (i + 0.5) * dr, (j + 0.5) * dr));
+  c.insert(c.end(), {"group fluid type 1", fmt::format("mass * {}", dr * dr),
+                     "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024",
+                     fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos ideal 1.0 polymer hookean 10 0.5",
+                                 1.5 * dr),
+                     fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+                     fmt::format("neighbor {} bin", 0.3 * dr), "velocity fluid create 0.002 87287 loop geom",
+                     "fix integrate fluid sdpd/ve noise tensor seed 77", "variable gx atom mass*0.05",
+                     "fix body fluid addforce v_gx 0 0", "fix plane all enforce2d", "timestep 0.001"});
+  return c;
+}
+
+TEST(WallDeterminism, NewtonOnOffAndRankCountAgree)
+{
+  auto reference = make_lammps(MPI_COMM_WORLD);
+  run_commands(reference, wall_commands("on"));
+  run_commands(reference, {"run 40"});
+  const auto s_ref = gather_state(reference, MPI_COMM_WORLD);
+  delete reference;
+  auto off = make_lammps(MPI_COMM_WORLD);
+  run_commands(off, wall_commands("off"));
+  run_commands(off, {"run 40"});
+  EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
+  delete off;
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (np > 1) {
+    MPI_Comm single;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
+    if (me == 0) {
+      auto one = make_lammps(single);
+      run_commands(one, wall_commands("on"));
+      run_commands(one, {"run 40"});
+      EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+      delete one;
+      MPI_Comm_free(&single);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Noise, Determinism,
                          ::testing::Values("none", "eigen", "tensor", "thermal"));

@@ -1,0 +1,235 @@
+// [validation] Solid walls (pair_coeff I I h solid) with the generalized wall boundary condition
+// (Howto_sdpd_ve §15): plane Poiseuille flow of a Newtonian fluid (steady parabola, no slip,
+// exact momentum exchange with the wall), the start-up of plane Poiseuille flow of an
+// Oldroyd-B fluid (Waters & King, Howto_sdpd_ve §6.8), and the start-up of plane Couette flow
+// with a wall moved by fix move (§6.9), in 2D at reduced resolution (the examples/walls runs
+// are the finer ones). Frozen wall particles without the boundary condition gave a slip of
+// 0.5-0.7 dr and a first-row velocity 2.3 times the exact one.
+#include "lammps_fixture.h"
+
+#include "variable.h"
+
+#include <complex>
+
+using namespace SDPDVETest;
+
+namespace {
+
+// e^{-alpha T/2} [cosh(b T/2) + (gamma/b) sinh(b T/2)] without overflow for large alpha and b
+double startup_mode(double alpha, double gamma, std::complex<double> b, double T)
+{
+  using cd = std::complex<double>;
+  const cd plus = std::exp((b - alpha) * T / 2.0), minus = std::exp((-b - alpha) * T / 2.0);
+  return (0.5 * ((1.0 + gamma / b) * plus + (1.0 - gamma / b) * minus)).real();
+}
+
+// Waters & King (Howto_sdpd_ve §6.8): U/Ubar at Y = y/h, T = t/tau, written out independently of
+// src/; complex b covers the oscillating modes
+double waters_king(double Y, double T, double E, double beta)
+{
+  using cd = std::complex<double>;
+  double sum = 0.0;
+  for (int k = 1; k <= 400; k++) {
+    const double n = (2 * k - 1) * M_PI;
+    const double alpha = 1.0 + beta * E * n * n / 4.0;
+    const double gamma = 1.0 - (2.0 - beta) * E * n * n / 4.0;
+    const cd b = std::sqrt(cd(alpha * alpha - E * n * n));
+    sum += (k % 2 ? 1.0 : -1.0) / (n * n * n) * std::cos(n * Y / 2.0) *
+        startup_mode(alpha, gamma, b, T);
+  }
+  return 1.5 * (1.0 - Y * Y) - 48.0 * sum;
+}
+
+// Couette start-up (Howto_sdpd_ve §6.9): u/U at eta = y/H
+double couette(double eta, double T, double E, double beta)
+{
+  using cd = std::complex<double>;
+  double sum = 0.0;
+  for (int m = 1; m <= 400; m++) {
+    const double k = m * M_PI;
+    const double alpha = 1.0 + beta * E * k * k, gamma = 1.0 - beta * E * k * k;
+    const cd b = std::sqrt(cd(alpha * alpha - 4.0 * E * k * k));
+    sum += 2.0 * (m % 2 ? 1.0 : -1.0) / (m * M_PI) * std::sin(m * M_PI * eta) *
+        startup_mode(alpha, gamma, b, T);
+  }
+  return eta - sum;
+}
+
+}    // namespace
+
+// A 2D channel periodic in x, fluid rows at y = (j + 1/2) dr for j < n (the no-slip planes at
+// y = 0 and y = 1, half a spacing beyond the last fluid rows), walls of 5 rows of solid particles
+// (the support 3h = 4.5 dr) on the same lattice above and below; periodic in y through the walls.
+class WallTest : public LammpsTest {
+ protected:
+  void channel(int n, const std::string &pair_style, const std::string &fluid, double lx = 0.5)
+  {
+    const double dr = 1.0 / n;
+    const int layers = 5;
+    cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+          "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+          fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
+                      1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
+          "create_box 2 box", "region fluid block INF INF 0 1 INF INF units box",
+          "create_atoms 1 region fluid",
+          fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+          fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+          "create_atoms 2 region top", "create_atoms 2 region bottom", "group fluid type 1",
+          "group wall type 2", "group top region top", fmt::format("mass * {}", dr * dr),
+          pair_style, fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
+          fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
+          "fix integrate fluid sdpd/ve", "fix plane all enforce2d"});
+  }
+  // mean vx of the fluid atoms with |y - y0| < half a spacing (one lattice row)
+  void row_velocity(const std::string &name, double y0, double dr)
+  {
+    cmds({fmt::format("region r_{0} block INF INF {1} {2} INF INF units box", name, y0 - 0.5 * dr,
+                      y0 + 0.5 * dr),
+          fmt::format("group g_{0} dynamic fluid region r_{0}", name),
+          fmt::format("compute {0} g_{0} reduce ave vx", name)});
+  }
+  double value(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
+  // the Waters-King centreline history at n particles across (OldroydBPoiseuilleStartupWatersKing):
+  // max |U - U_exact| over T <= 4 and the measured peak, both over the exact peak
+  std::pair<double, double> run_waters_king(int n)
+  {
+    const double dr = 1.0 / n, rho = 1.0, hw = 0.5, tau = 1.0, E = 1.0, beta = 1.0 / 9.0;
+    const double eta0 = E * rho * hw * hw / tau, eta_s = beta * eta0, G = (1 - beta) * eta0 / tau;
+    const double ubar = 0.01, g = 3.0 * (eta0 / rho) * ubar / (hw * hw);
+    const double kT = G / (10.0 * n * n);    // G = Np d kT, Np = 10, d = 1/dr^2
+    channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT), fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
+    row_velocity("uc", 0.5 - 0.5 * dr, dr);
+    const double dt = 0.2 / n;
+    cmds({fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
+          fmt::format("timestep {}", dt), "thermo_style custom step c_uc", "thermo 10"});
+    double worst = 0.0, peak = 0.0;
+    const double yc = 0.5 * dr;    // distance of the central rows from the centreline, over h
+    const int every = n / 2, steps = 20 * n;    // T <= 4 in 40 samples
+    for (int step = every; step <= steps; step += every) {
+      cmd(fmt::format("run {}", every));
+      const double T = step * dt / tau;
+      const double exact = waters_king(yc / hw, T, E, beta) * ubar;
+      const double measured = value("c_uc");
+      worst = std::max(worst, std::fabs(measured - exact));
+      peak = std::max(peak, measured);
+    }
+    const double exact_peak = waters_king(yc / hw, 1.22, E, beta) * ubar;
+    return {worst / exact_peak, peak / exact_peak};
+  }
+};
+
+TEST_F(WallTest, NewtonianPoiseuilleNoSlipAndDrag)
+{
+  // eta = 0.1, g = 0.008: u = g y (1 - y) / (2 nu), centreline 0.01 (Re 0.1, Mach 0.01), run 8
+  // viscous times h^2/nu (slowest mode e^-8). 20 across, h = 1.5 dr: the interior carries the
+  // lattice error of the viscous term (0.3%, Howto_sdpd_ve §8); the first row (y = dr/2) sees
+  // the boundary condition: measured 1.10 of the exact value there, i.e. a slip length of
+  // 0.05 dr (frozen walls: 2.3 and 0.5-0.7 dr). Checked: centreline 1%, first row 15%, and the
+  // drag on the walls equal to the body force on the fluid (steady state, 1%); the pair forces
+  // sum to zero over fluid and wall (exact momentum exchange, round-off).
+  const int n = 20;
+  const double dr = 1.0 / n, eta = 0.1, g = 0.008;
+  channel(n, "pair_style sdpd/ve temperature 1.0", fmt::format("viscosity {} eos ideal 1.0", eta));
+  row_velocity("uc", 0.5 - 0.5 * dr, dr);    // the two central rows straddle y = 0.5
+  row_velocity("u1", 0.5 * dr, dr);
+  cmds({fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
+        "compute fw wall reduce sum fx", "compute ff fluid reduce sum fx",
+        "variable fbody equal mass[1]*count(fluid)*" + fmt::format("{}", g),
+        "timestep 0.005", "thermo_style custom step c_uc c_u1 c_fw c_ff", "thermo 100", "run 0"});
+  // after 4 viscous times, averages over the next 4: the lattice rows sliding over the wall's
+  // lattice modulate the drag by a few 1e-3
+  // at rest the pair forces vanish: the fluid's force is the body force alone
+  EXPECT_NEAR(value("c_ff"), value("v_fbody"), 1e-12 * value("v_fbody"));
+  cmds({"run 800", "fix avg all ave/time 10 80 800 c_uc c_u1 c_fw", "run 800"});
+  const double y1 = 0.5 * dr, yc = 0.5 - 0.5 * dr;
+  const double uc_exact = g * yc * (1 - yc) / (2 * eta), u1_exact = g * y1 * (1 - y1) / (2 * eta);
+  EXPECT_NEAR(value("f_avg[1]") / uc_exact, 1.0, 0.01);
+  EXPECT_NEAR(value("f_avg[2]") / u1_exact, 1.0, 0.15);
+  EXPECT_NEAR(value("f_avg[3]") / value("v_fbody"), 1.0, 1e-2);
+  // total pair force on fluid and walls: the body force is the only external force
+  EXPECT_NEAR(value("c_fw") + value("c_ff"), value("v_fbody"), 1e-10 * value("v_fbody"));
+  RecordProperty("centreline_ratio", fmt::format("{:.5f}", value("f_avg[1]") / uc_exact));
+  RecordProperty("first_row_ratio", fmt::format("{:.5f}", value("f_avg[2]") / u1_exact));
+  RecordProperty("wall_drag_over_body_force", fmt::format("{:.6f}", value("f_avg[3]") / value("v_fbody")));
+}
+
+TEST_F(WallTest, OldroydBPoiseuilleStartupWatersKing)
+{
+  // E = tau eta0 / (rho h^2) = 1, beta = 1/9, h = 0.5, tau = 1 (eta0 = 0.25, G = 2/9), Ubar =
+  // 0.01 (g = 3 nu0 Ubar / h^2), cs = 1: peak 2.551 Ubar at T = 1.22, 2.466 at T = 1, 1.5 at
+  // steady state. Measured max error over T <= 4: 3.8% at 20 across, 1.34% at 40 across (the
+  // measured peak 2.8% and 1.1% high). Checked: within 2% at 40 across, and the error at 40 below
+  // 0.6 of that at 20 (it falls faster than 1/N; examples/walls goes further).
+  const auto [coarse, coarse_peak] = run_waters_king(20);
+  restart_instance();
+  const auto [fine, fine_peak] = run_waters_king(40);
+  EXPECT_LT(fine, 0.02);
+  EXPECT_NEAR(fine_peak, 1.0, 0.02);
+  EXPECT_LT(fine, 0.6 * coarse);
+  RecordProperty("max_error_over_peak_20", fmt::format("{:.4f}", coarse));
+  RecordProperty("max_error_over_peak_40", fmt::format("{:.4f}", fine));
+  RecordProperty("peak_ratio_20", fmt::format("{:.4f}", coarse_peak));
+  RecordProperty("peak_ratio_40", fmt::format("{:.4f}", fine_peak));
+}
+
+TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
+{
+  // the top wall moves at U = 0.01 by fix move from t = 0; E = tau eta0/(rho H^2) = 0.25 with
+  // H = 1, beta = 1/9, tau = 1 (eta0 = 0.25), 40 across. The velocity at mid-height against
+  // §6.9 over T <= 10: measured max error 2.25% of U/2 (6.7% at 20 across: the error is at the
+  // shear-wave front, T < 1), checked to 3%. At T = 10 the shear is steady (transients e^-5):
+  // c_xy = tau U / H and c_xx - c_yy = 2 (tau U/H)^2 in the central half (measured 0.4% and
+  // 0.7% low) and in the two fluid rows next to the moving wall, where the extrapolated polymer
+  // stress of the wall acts (measured 0.2% and 0.7% low; at T = 6, 1.5% high), checked to 3%.
+  const int n = 40;
+  const double dr = 1.0 / n, rho = 1.0, tau = 1.0, E = 0.25, beta = 1.0 / 9.0, U = 0.01;
+  const double eta0 = E * rho / tau, eta_s = beta * eta0, G = (1 - beta) * eta0 / tau;
+  const double kT = G / (10.0 * n * n);
+  channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT), fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
+  row_velocity("umid", 0.5 - 0.5 * dr, dr);
+  const double dt = 0.2 / n;
+  cmds({fmt::format("fix lid top move linear {} 0 0 units box", U), fmt::format("timestep {}", dt),
+        "region core block INF INF 0.25 0.75 INF INF units box",
+        "group core dynamic fluid region core", "compute c core property/atom cxy cxx cyy",
+        "compute cxy core reduce ave c_c[1]", "compute cxx core reduce ave c_c[2]",
+        "compute cyy core reduce ave c_c[3]",
+        fmt::format("region near block INF INF {} {} INF INF units box", 1.0 - 2.0 * dr, 1.0),
+        "group near dynamic fluid region near", "compute cn near property/atom cxy cxx cyy",
+        "compute nxy near reduce ave c_cn[1]", "compute nxx near reduce ave c_cn[2]",
+        "compute nyy near reduce ave c_cn[3]",
+        "thermo_style custom step c_umid c_cxy c_cxx c_cyy", "thermo 10"});
+  double worst = 0.0;
+  const int every = n / 2, steps = 50 * n;    // T <= 10 in 100 samples
+  for (int step = every; step <= steps; step += every) {
+    cmd(fmt::format("run {}", every));
+    const double T = step * dt / tau;
+    const double exact = couette(0.5 - 0.5 * dr, T, E, beta) * U;
+    worst = std::max(worst, std::fabs(value("c_umid") - exact));
+  }
+  EXPECT_LT(worst / (0.5 * U), 0.03);
+  const double wi = tau * U;    // H = 1
+  EXPECT_NEAR(value("c_cxy") / wi, 1.0, 0.03);
+  EXPECT_NEAR((value("c_cxx") - value("c_cyy")) / (2 * wi * wi), 1.0, 0.03);
+  EXPECT_NEAR(value("c_nxy") / wi, 1.0, 0.03);
+  EXPECT_NEAR((value("c_nxx") - value("c_nyy")) / (2 * wi * wi), 1.0, 0.03);
+  RecordProperty("near_wall_cxy_ratio", fmt::format("{:.4f}", value("c_nxy") / wi));
+  RecordProperty("near_wall_N1_ratio", fmt::format("{:.4f}", (value("c_nxx") - value("c_nyy")) / (2 * wi * wi)));
+  RecordProperty("max_error_over_half_U", fmt::format("{:.4f}", worst / (0.5 * U)));
+  RecordProperty("cxy_ratio", fmt::format("{:.4f}", value("c_cxy") / wi));
+  RecordProperty("N1_ratio", fmt::format("{:.4f}", (value("c_cxx") - value("c_cyy")) / (2 * wi * wi)));
+}
+
+TEST_F(WallTest, InputErrors)
+{
+  channel(10, "pair_style sdpd/ve temperature 1.0", "viscosity 0.1 eos ideal 1.0");
+  const std::vector<std::string> fix_on_wall = {"fix bad wall sdpd/ve", "run 0"};
+  EXPECT_LAMMPS_ERROR(fix_on_wall, "Fix sdpd/ve: group wall contains atoms of solid type 2");
+  cmd("unfix bad");
+  const std::vector<std::string> exclude = {"neigh_modify exclude type 2 2", "run 0"};
+  EXPECT_LAMMPS_ERROR(exclude, "neigh_modify exclude");
+  cmd("neigh_modify exclude none");
+  const std::vector<std::string> extra = {"pair_coeff 2 2 0.15 solid viscosity 0.1"};
+  EXPECT_LAMMPS_ERROR(extra, "a solid type takes no other keyword");
+  const std::vector<std::string> cross = {"pair_coeff 1 2 0.15 solid"};
+  EXPECT_LAMMPS_ERROR(cross, "keyword solid is a per-type property");
+}
