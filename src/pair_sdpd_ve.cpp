@@ -266,7 +266,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
                  "polymer, heat_capacity, conductivity, solid, file)", key);
   }
   if (solid_one) {
-    // pair_coeff I I h solid: a solid type (Howto_sdpd_ve §15); its pairs with a fluid take the
+    // pair_coeff I I h solid: a solid type (Howto_sdpd_ve §14); its pairs with a fluid take the
     // fluid's viscosity unless pair_coeff I J sets them
     if (ilo != jlo || ihi != jhi)
       error->all(FLERR, "Pair_coeff sdpd/ve: keyword solid is a per-type property: give it with "
@@ -718,7 +718,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   stage 2, solid atoms (Howto_sdpd_ve §15): the generalized wall boundary condition of Adami,
+   stage 2, solid atoms (Howto_sdpd_ve §14): the generalized wall boundary condition of Adami,
    Hu & Adams (2012). For each solid atom w, Shepard averages over its fluid neighbours f with
    weights W(r_wf) of the fluid's reversible stress Pi_f (pressure and polymer stress) and of the
    velocity relative to the wall: Pi_w = sum Pi_f W / sum W, and the viscous terms see the solid

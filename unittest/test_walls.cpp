@@ -1,5 +1,5 @@
 // [validation] Solid walls (pair_coeff I I h solid) with the generalized wall boundary condition
-// (Howto_sdpd_ve §15): plane Poiseuille flow of a Newtonian fluid (steady parabola, no slip,
+// (Howto_sdpd_ve §14): plane Poiseuille flow of a Newtonian fluid (steady parabola, no slip,
 // exact momentum exchange with the wall), the start-up of plane Poiseuille flow of an
 // Oldroyd-B fluid (Waters & King, Howto_sdpd_ve §6.8), and the start-up of plane Couette flow
 // with a wall moved by fix move (§6.9), in 2D at reduced resolution (the examples/walls runs
