@@ -219,6 +219,53 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
   RecordProperty("N1_ratio", fmt::format("{:.4f}", (value("c_cxx") - value("c_cyy")) / (2 * wi * wi)));
 }
 
+TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
+{
+  // A periodic square array of fixed cylinders (Howto_sdpd_ve §6.10), one per unit cell, area
+  // fraction phi = 0.1: the solid particles are the lattice sites within r < sqrt(phi/pi), the
+  // radius is area-equivalent, a = sqrt(N_s dr^2 / pi) (Howto_sdpd_ve §14), not fitted. Newtonian,
+  // eta = 0.1, Tait solvent (the ideal gas's background pressure makes the lattice drift past the
+  // cylinder, Howto_sdpd_ve §8), body force g on the fluid. The drag per cylinder in Sangani &
+  // Acrivos' definition is the mean pressure gradient times the cell area, i.e. the measured
+  // force on the cylinder over 1 - phi (here the body force acts on the fluid only and no mean
+  // pressure gradient exists); U is the cell average of the velocity (zero on the cylinder).
+  // Measured F/(eta U) against the series at the area-equivalent phi: -1.7% at 40 across
+  // (a = 7.2 dr), +0.04% at 80 across (a = 14.3 dr, examples/colloid). Checked to 2.5% at 40.
+  const int n = 40;
+  const double dr = 1.0 / n, eta = 0.1, g = 0.01, phi_nominal = 0.1;
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+        "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+        fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
+        "create_box 2 box",
+        fmt::format("region cyl cylinder z 0.5 0.5 {} INF INF units box", std::sqrt(phi_nominal / M_PI)),
+        "create_atoms 2 region cyl",
+        fmt::format("region out cylinder z 0.5 0.5 {} INF INF side out units box",
+                    std::sqrt(phi_nominal / M_PI)),
+        "create_atoms 1 region out", "group fluid type 1", "group solid type 2",
+        fmt::format("mass * {}", dr * dr), "pair_style sdpd/ve temperature 1.0",
+        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
+        fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
+        fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
+        "fix integrate fluid sdpd/ve", "fix plane all enforce2d",
+        fmt::format("timestep {}", 0.1 * std::pow(1.5 * dr, 2) / eta),
+        "compute fs solid reduce sum fx", "compute us all reduce ave vx",
+        "thermo_style custom step c_fs c_us", "thermo_modify norm no", "thermo 100"});
+  // 2.5 time units to the steady state (the flow's relaxation time rho L^2/(K eta) = 0.4), then
+  // 1 time unit averaged
+  const double dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
+  const int average = 700, settle = (static_cast<int>(2.5 / dt) / average + 1) * average;
+  cmd(fmt::format("run {}", settle));
+  cmds({"fix avg all ave/time 10 70 700 c_fs c_us", fmt::format("run {}", average)});
+  const double ns = value("count(solid)");
+  const double a = std::sqrt(ns * dr * dr / M_PI), phi = M_PI * a * a;
+  const double K = value("f_avg[1]") / (1.0 - phi) / (eta * value("f_avg[2]"));
+  const double series =
+      4.0 * M_PI / (-0.5 * std::log(phi) - 0.738 + phi - 0.887 * phi * phi + 2.038 * std::pow(phi, 3));
+  EXPECT_NEAR(K / series, 1.0, 0.025) << "a " << a << " phi " << phi;
+  RecordProperty("phi_area_equivalent", fmt::format("{:.5f}", phi));
+  RecordProperty("drag_over_series", fmt::format("{:.5f}", K / series));
+}
+
 TEST_F(WallTest, InputErrors)
 {
   channel(10, "pair_style sdpd/ve temperature 1.0", "viscosity 0.1 eos ideal 1.0");
