@@ -75,27 +75,25 @@ set_property(GLOBAL APPEND PROPERTY COMPUTE ${SDPD_VE_COMPUTE_HEADERS})
 set_property(GLOBAL APPEND PROPERTY COMMAND ${SDPD_VE_COMMAND_HEADERS})
 
 add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps-build)
+# "Installed packages" of lmp -h and of the info command: LAMMPS writes that list from its own
+# package names at configure time; add SDPD-VE (lammps.cpp recompiles after each reconfigure)
+set(_pkgs_h ${CMAKE_CURRENT_BINARY_DIR}/lammps-build/styles/lmpinstalledpkgs.h)
+file(STRINGS ${_pkgs_h}.tmp _pkgs REGEX "^  \"")
+list(APPEND _pkgs "  \"SDPD-VE\",")
+list(SORT _pkgs)
+string(REPLACE ";" "\n" _pkgs "${_pkgs}")
+file(WRITE ${_pkgs_h}.sdpd-ve "#ifndef LMP_INSTALLED_PKGS_H\n#define LMP_INSTALLED_PKGS_H\n"
+  "const char * LAMMPS_NS::LAMMPS::installed_packages[] =  {\n${_pkgs}\n  NULL\n};\n#endif\n\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_pkgs_h}.sdpd-ve ${_pkgs_h})
 
 target_sources(lammps PRIVATE ${SDPD_VE_SOURCES})
 target_include_directories(lammps PRIVATE ${SDPD_VE_SRC})
-target_include_directories(lammps SYSTEM PRIVATE ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(lammps PRIVATE Eigen3::Eigen)
-# pair_coeff ... file NAME looks in potentials/ last (after the name as given and the folders in
-# $LAMMPS_POTENTIALS); a property of this one source, so that the LAMMPS sources keep their
-# compile commands (TARGET_DIRECTORY needs CMake 3.18; older ones rely on $LAMMPS_POTENTIALS)
+# Eigen3, Random123, and the package's own compile settings: the file that LAMMPS' CMake reads for
+# -D PKG_SDPD-VE=on (see tools/install-into-lammps.sh); pair_coeff ... file NAME looks in
+# potentials/ last
+set(SDPD_VE_SOURCE_DIR ${SDPD_VE_SRC})
 set(SDPD_VE_POTENTIALS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/potentials)
-if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.18)
-  set_source_files_properties(${SDPD_VE_SRC}/pair_sdpd_ve.cpp TARGET_DIRECTORY lammps PROPERTIES
-    COMPILE_DEFINITIONS SDPD_VE_POTENTIALS_DIR="${SDPD_VE_POTENTIALS_DIR}")
-  # the pair loops (over neighbours) and the conformation step (over particles) are written to
-  # vectorise (`#pragma omp simd`, no OpenMP runtime): square roots without errno, and divisions
-  # and square roots computed on both sides of a select (no floating-point traps); values are
-  # unchanged (IEEE operations). Only this package's sources get the flags
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(${SDPD_VE_SOURCES} TARGET_DIRECTORY lammps PROPERTIES
-      COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
-  endif()
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/Modules/Packages/SDPD-VE.cmake)
 
 # Header-only physics, shared by the styles and the unit tests.
 add_library(sdpd_ve_physics INTERFACE)

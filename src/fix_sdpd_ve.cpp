@@ -101,6 +101,8 @@ void FixSDPDVE::init()
   if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
+  max_step.assign(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; t++) max_step[t] = 0.5 * pair->smoothing_length(t);
   // solid particles (pair_coeff I I h solid) have no conformation and are moved by LAMMPS only
   int solid_type = 0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -245,6 +247,50 @@ void FixSDPDVE::count_status(SDPDVE::StepStatus s, int i)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   after the setup force computation (densities known): warn where the timestep exceeds the
+   stability limits of a fluid type (Howto_sdpd_ve §11): sound and elastic waves 0.25 h / c with
+   c^2 = c_s^2 + G/rho, viscosity 0.125 rho h^2 / eta, relaxation tau / 10 (accuracy of the
+   conformation step); and set the runaway limit of initial_integrate: half of h per step
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::setup(int)
+{
+  check_timestep_limits();
+}
+
+void FixSDPDVE::check_timestep_limits()
+{
+  const int ntypes = atom->ntypes;
+  // mean number density of each type in the group
+  std::vector<double> local(2 * (ntypes + 1), 0.0), sums(2 * (ntypes + 1), 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    local[2 * atom->type[i]] += avec->density[i];
+    local[2 * atom->type[i] + 1] += 1.0;
+  }
+  MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  const double dt = update->dt;
+  for (int t = 1; t <= ntypes; t++) {
+    if (pair->solid(t)) continue;
+    const double h = pair->smoothing_length(t);
+    if (sums[2 * t + 1] == 0.0) continue;
+    const double d = sums[2 * t] / sums[2 * t + 1], rho = atom->mass[t] * d;
+    const SDPDVE::PolymerParams &p = pair->polymer(t);
+    const double modulus = p.active() ? p.n_polymers * d * pair->temperature() : 0.0;
+    const double cs = pair->sound_speed(t);
+    const double sound = 0.25 * h / std::sqrt(cs * cs + modulus / rho);
+    const double viscous = 0.125 * rho * h * h / pair->viscosity(t);
+    const double relaxation = p.active() ? 0.1 * p.tau : 0.0;
+    const bool too_large = dt > sound || dt > viscous || (p.active() && dt > relaxation);
+    if (too_large && comm->me == 0)
+      error->warning(FLERR, "Fix sdpd/ve: timestep {} exceeds a limit of atom type {}: sound "
+                     "0.25 h/c = {:.4g}, viscous 0.125 rho h^2/eta = {:.4g}{}", dt, t, sound,
+                     viscous, p.active() ? fmt::format(", relaxation tau/10 = {:.4g}", relaxation)
+                                         : std::string());
+  }
+}
+
 void FixSDPDVE::initial_integrate(int)
 {
   double **x = atom->x;
@@ -257,10 +303,27 @@ void FixSDPDVE::initial_integrate(int)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / mass[type[i]];
-    for (int k = 0; k < 3; k++) {
-      v[i][k] += dtfm * f[i][k];
-      x[i][k] += dtv * v[i][k];
+    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+    // a blow-up is stopped here, naming the atom, before LAMMPS loses atoms: no stable SDPD
+    // step moves a particle by half a smoothing length relative to the flow of the box (the CFL
+    // number of the sound speed is 0.25); a non-finite velocity fails the same test. Under fix
+    // deform remap v the streaming velocity of the box is taken off (as compute temp/deform)
+    double u[3] = {v[i][0], v[i][1], v[i][2]};
+    if (domain->deform_vremap) {
+      double lamda[3];
+      domain->x2lamda(x[i], lamda);
+      const double *rate = domain->h_rate, *ratelo = domain->h_ratelo;
+      u[0] -= rate[0] * lamda[0] + rate[5] * lamda[1] + rate[4] * lamda[2] + ratelo[0];
+      u[1] -= rate[1] * lamda[1] + rate[3] * lamda[2] + ratelo[1];
+      u[2] -= rate[2] * lamda[2] + ratelo[2];
     }
+    const double step = dtv * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (!(step <= max_step[type[i]]))
+      error->one(FLERR, "Fix sdpd/ve: atom {} would move {} in one step at step {} (velocity {} "
+                 "{} {}), more than half its smoothing length: the run is unstable (timestep "
+                 "too large for the sound speed, viscosity or relaxation time?)", atom->tag[i],
+                 step, update->ntimestep + 1, v[i][0], v[i][1], v[i][2]);
+    for (int k = 0; k < 3; k++) x[i][k] += dtv * v[i][k];
   }
   energy_half_step(0.375);
   conformation_half_step(false);

@@ -13,6 +13,8 @@ FixStyle(sdpd/ve,FixSDPDVE);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace SDPDVE {
 enum class ConformationNoise;    // sdpd_ve_conformation_noise.h
 enum class StepStatus;           // sdpd_ve_conformation.h
@@ -28,6 +30,7 @@ class FixSDPDVE : public Fix {
   FixSDPDVE(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
+  void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
   void post_run() override;
@@ -51,6 +54,8 @@ class FixSDPDVE : public Fix {
   template <class Step> void for_polymer_atoms(Step step);
   void energy_half_step(double kick_share);
   void count_status(SDPDVE::StepStatus, int i);
+  void check_timestep_limits();
+  std::vector<double> max_step;    // per type: the largest displacement per step allowed
 };
 
 }    // namespace LAMMPS_NS

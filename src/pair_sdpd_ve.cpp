@@ -448,6 +448,7 @@ void PairSDPDVE::init_style()
 void PairSDPDVE::setup()
 {
   check_noise_images();
+  check_unique_ids();
   // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
   if (noise_flag && sizeof(tagint) > 4) {
     tagint local = 0, largest = 0;
@@ -465,6 +466,34 @@ void PairSDPDVE::setup()
   if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
     error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
                "shifts ghost velocities correctly only then)");
+}
+
+/* ----------------------------------------------------------------------
+   The noise is keyed on atom IDs (and a duplicated ID is a broken data file anyway): refuse
+   duplicates, naming one. Counts per ID in chunks of the ID range, summed over the ranks.
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::check_unique_ids()
+{
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  tagint local_max = 0, max_tag = 0;
+  for (int i = 0; i < nlocal; i++) local_max = std::max(local_max, tag[i]);
+  MPI_Allreduce(&local_max, &max_tag, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  constexpr tagint CHUNK = 1 << 22;
+  std::vector<unsigned char> mine, all;
+  for (tagint lo = 1; lo <= max_tag; lo += CHUNK) {
+    const int n = (int) std::min(CHUNK, max_tag - lo + 1);
+    mine.assign(n, 0);
+    all.assign(n, 0);
+    for (int i = 0; i < nlocal; i++)
+      if (tag[i] >= lo && tag[i] < lo + n && mine[tag[i] - lo] < 2) mine[tag[i] - lo]++;
+    MPI_Allreduce(mine.data(), all.data(), n, MPI_UNSIGNED_CHAR, MPI_SUM, world);
+    for (int k = 0; k < n; k++)
+      if (all[k] > 1)
+        error->all(FLERR, "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
+                   "noise and the reproducibility are keyed on unique IDs)", lo + k);
+  }
 }
 
 void PairSDPDVE::check_noise_images()

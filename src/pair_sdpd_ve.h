@@ -65,6 +65,8 @@ class PairSDPDVE : public Pair {
   bool thermal() const { return thermal_flag; }
   double heat_capacity(int type) const { return heat_capacity_[type]; }
   double sound_speed(int type) const { return solvent[type].sound_speed; }
+  double smoothing_length(int type) const { return h[type][type]; }
+  double viscosity(int type) const { return eta[type][type]; }
   // dE_i/dt of the last force computation, and its irreversible part over T_i (owned atoms)
   const double *energy_rate() const { return energy_rate_; }
   const double *entropy_rate() const { return entropy_rate_; }
@@ -126,6 +128,7 @@ class PairSDPDVE : public Pair {
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();
+  void check_unique_ids();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };
 

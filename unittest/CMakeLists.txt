@@ -54,7 +54,7 @@ sdpd_ve_add_test(test_comm LAMMPS SOURCES test_comm.cpp LABELS mpi NPROCS 1 2)
 # the executable lists the new styles
 add_test(NAME lmp_lists_styles COMMAND $<TARGET_FILE:lmp> -h)
 set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
-                     PASS_REGULAR_EXPRESSION "Atom styles:[^:]* sdpd/ve ")
+                     PASS_REGULAR_EXPRESSION "Installed packages:[^:]*SDPD-VE.*Atom styles:[^:]* sdpd/ve ")
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
 sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)

@@ -2,6 +2,8 @@
 // command, the keyword and the allowed range (never a crash or a silent wrong answer).
 #include "lammps_fixture.h"
 
+#include "error.h"
+
 using namespace SDPDVETest;
 
 namespace {
@@ -158,4 +160,49 @@ TEST_F(InputErrors, ThermalModel)
                                  "compute th all sdpd/ve/thermo", "fix f all sdpd/ve",
                                  "thermo_style custom step c_th[3]", "run 0"}),
                       "Compute sdpd/ve/thermo requires pair style sdpd/ve with thermal yes");
+}
+
+TEST_F(InputErrors, DuplicateAtomIdsRefused)
+{
+  // a data file where atom 6 is renamed 5: the largest ID stays below the atom count, so LAMMPS
+  // itself does not notice; the noise would give both the same numbers. (Ran silently before.)
+  if (rank() == 0) {
+    FILE *fp = fopen("duplicate_ids.data", "w");
+    fmt::print(fp, "duplicate IDs\n\n16 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
+               "-0.125 0.125 zlo zhi\n\nMasses\n\n1 0.0625\n\nAtoms # sdpd/ve\n\n");
+    for (int i = 0; i < 16; i++)
+      fmt::print(fp, "{} 1 0.0 1 1 1 {} {} 0\n", i == 5 ? 5 : i + 1, 0.25 * (i % 4) + 0.125,
+                 0.25 * (i / 4) + 0.125);
+    fclose(fp);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map yes",
+        "comm_modify vel yes", "read_data duplicate_ids.data", "fix plane all enforce2d",
+        "pair_style sdpd/ve temperature 1", "pair_coeff * * 0.3 viscosity 0.1 eos ideal 1.0",
+        "fix integrate all sdpd/ve"});
+  EXPECT_LAMMPS_ERROR({"run 0"}, "atom ID 5 is used by more than one atom");
+}
+
+TEST_F(InputErrors, BlowUpNamesAtomAndStep)
+{
+  // a timestep 20 times the viscous limit 0.125 rho h^2 / eta: the velocities run away within a
+  // few steps; the run stops with the atom and the step instead of LAMMPS' "Lost atoms", and a
+  // warning at setup prints the limits (before: "Lost atoms: original 100 current 0")
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
+                  "pair_coeff * * 0.15 viscosity 1.0 eos ideal 0.01", "fix integrate all sdpd/ve",
+                  "velocity all create 1e-4 4928 loop geom",
+                  fmt::format("timestep {}", 20.0 * 0.125 * 1.0 * 0.15 * 0.15 / 1.0)}));
+  const int warnings = lmp->error->get_numwarn();
+  EXPECT_LAMMPS_ERROR({"run 200"}, "Fix sdpd/ve: atom [0-9]+ would move .* at step [0-9]+");
+  EXPECT_GT(lmp->error->get_numwarn(), warnings) << "the setup must warn about the timestep";
+}
+
+TEST_F(InputErrors, TimestepWithinLimitsNoWarning)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
+                  "pair_coeff * * 0.15 viscosity 0.1 eos ideal 1.0", "fix integrate all sdpd/ve",
+                  "timestep 0.005"}));
+  const int warnings = lmp->error->get_numwarn();
+  cmd("run 10");
+  EXPECT_EQ(lmp->error->get_numwarn(), warnings);
 }

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# Check the second way of building sdpd-ve: as the package SDPD-VE inside a LAMMPS tree, built by
+# LAMMPS' own CMake. Copies the pinned LAMMPS source (tools/fetch-lammps.sh's cache) into a
+# scratch folder, installs the package with tools/install-into-lammps.sh (twice: the second run
+# must change nothing), configures LAMMPS' cmake/ with -D PKG_SDPD-VE=on -D BUILD_MPI=on (no other
+# package: the styles need none), builds lmp, checks that lmp -h lists SDPD-VE among the installed
+# packages and sdpd/ve among the atom styles, and runs a 10-step input.
+#   tools/test-lammps-package.sh [extra cmake -D options]
+#   $SDPD_VE_PKG_BUILD  scratch folder (default ${TMPDIR:-/tmp}/sdpd-ve-pkg): lammps/ (the copy),
+#                       build/, run/; emptied first
+#   $SDPD_VE_PKG_JOBS   parallel build jobs (default: nproc)
+#   $SDPD_VE_PKG_MAKE=1 then also the traditional make build in the same copy: make yes-sdpd-ve,
+#                       make mpi, the same checks of lmp_mpi, then make no-sdpd-ve must leave
+#                       src/ and src/Makefile.package* as before
+# Uses ccache where present (paths hashed relative to the scratch folder).
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+scratch=${SDPD_VE_PKG_BUILD:-${TMPDIR:-/tmp}/sdpd-ve-pkg}
+jobs=${SDPD_VE_PKG_JOBS:-$(nproc)}
+say() { echo "test-lammps-package: $*"; }
+fail() { echo "test-lammps-package: FAILED: $*" >&2; exit 1; }
+
+"$top/tools/setup.sh"
+pinned=$("$top/tools/fetch-lammps.sh" "${SDPD_VE_CACHE_DIR:-$HOME/.cache/sdpd-ve}")
+mkdir -p "$scratch"
+scratch=$(cd "$scratch" && pwd -P)
+[[ $scratch != "$(cd "$pinned" && pwd -P)"* ]] || fail "the scratch folder may not be inside $pinned"
+lmp=$scratch/lammps build=$scratch/build run=$scratch/run
+rm -rf "$lmp" "$build" "$run"
+
+say "copying $pinned to $lmp"
+cp -a "$pinned" "$lmp"
+rm -f "$lmp/.sdpd-ve-verified"   # the copy is not the pinned source
+"$top/tools/install-into-lammps.sh" "$lmp"
+second=$("$top/tools/install-into-lammps.sh" "$lmp")
+echo "$second"
+[[ $second == *"nothing to change"* ]] || fail "a second install-into-lammps.sh changed the tree"
+
+cmake_args=(-D CMAKE_BUILD_TYPE=Release -D BUILD_MPI=on -D PKG_SDPD-VE=on
+            -D WITH_JPEG=off -D WITH_PNG=off -D WITH_FFMPEG=off)
+command -v ninja > /dev/null && cmake_args+=(-G Ninja)
+if command -v ccache > /dev/null; then
+  cmake_args+=(-D CMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  export CCACHE_BASEDIR=$scratch
+fi
+say "configuring: cmake -S $lmp/cmake -B $build ${cmake_args[*]} $*"
+cmake -S "$lmp/cmake" -B "$build" "${cmake_args[@]}" "$@" > "$scratch/configure.log" 2>&1 \
+  || { tail -40 "$scratch/configure.log"; fail "cmake configure (log: $scratch/configure.log)"; }
+grep -E "SDPD-VE|Enabled packages" "$scratch/configure.log" || true
+start=$(date +%s)
+cmake --build "$build" -j"$jobs" --target lmp > "$scratch/build.log" 2>&1 \
+  || { tail -40 "$scratch/build.log"; fail "build (log: $scratch/build.log)"; }
+say "built $build/lmp in $(( $(date +%s) - start )) s"
+
+# check_lmp LMP: lmp -h lists SDPD-VE among the installed packages and sdpd/ve among the atom
+# styles; and 10 steps of a 2D 10x10 lattice of the shear fluid finish, its coefficients read by
+# name from sdpd_ve.fluids (found in LAMMPS' potentials/, the folder the package looks in last)
+check_lmp() {
+  local exe=$1 help pkgs atoms launch
+  help=$("$exe" -h)
+  pkgs=$(awk '/^Installed packages:/ { on = 1; next } on && /^List of individual style/ { exit } on' <<< "$help")
+  atoms=$(awk '/^\* Atom styles:/ { on = 1; next } on && /^\* / { exit } on' <<< "$help")
+  echo "$(basename "$exe") -h, Installed packages:$(tr -s ' \n' ' ' <<< "$pkgs")"
+  echo "$(basename "$exe") -h, Atom styles:$(tr -s ' \n' ' ' <<< "$atoms")"
+  grep -qw -- SDPD-VE <<< "$pkgs" || fail "$exe -h does not list SDPD-VE among the installed packages"
+  grep -qw -- sdpd/ve <<< "$atoms" || fail "$exe -h does not list sdpd/ve among the atom styles"
+  rm -rf "$run"; mkdir -p "$run"
+  cat > "$run/in.package" <<'IN'
+units       lj
+dimension   2
+atom_style  sdpd/ve
+atom_modify map array
+comm_modify vel yes
+lattice     sq 100.0
+region      box block 0 1 0 1 -0.05 0.05 units box
+create_box  1 box
+create_atoms 1 box
+mass        1 0.01
+pair_style  sdpd/ve temperature 1.0e-5
+pair_coeff  * * 0.1 file sdpd_ve.fluids shear
+neighbor    0.03 bin
+velocity    all ramp vx 0.0 0.1 y 0.0 1.0 units box
+fix         integrate all sdpd/ve
+fix         plane all enforce2d
+timestep    0.001
+thermo      5
+run         10
+IN
+  launch=(mpirun -np 2)
+  if mpirun --version 2>/dev/null | grep -q "Open MPI"; then
+    launch+=(--oversubscribe)
+    (( $(id -u) != 0 )) || launch+=(--allow-run-as-root)
+  fi
+  (cd "$run" && env -u LAMMPS_POTENTIALS "${launch[@]}" "$exe" -in in.package -log log.package \
+     -screen none) || { tail -20 "$run/log.package" 2>/dev/null; fail "the 10-step run of $exe"; }
+  grep -q "^Loop time of .* for 10 steps with 100 atoms" "$run/log.package" \
+    || { tail -20 "$run/log.package"; fail "the 10-step run of $exe did not finish"; }
+  grep -A3 "^ *Step" "$run/log.package"
+}
+
+check_lmp "$build/lmp"
+say "OK: SDPD-VE built as a LAMMPS package by LAMMPS' CMake ($build/lmp); the 10-step run finished (2 MPI ranks)"
+
+[[ ${SDPD_VE_PKG_MAKE:-0} == 1 ]] || exit 0
+src=$lmp/src
+for f in Makefile.package Makefile.package.settings; do   # as make yes-... creates them
+  [[ -e $src/$f ]] || cp "$src/$f.empty" "$src/$f"
+done
+snapshot() { (cd "$src" && ls -1 *.cpp *.h && cat Makefile.package Makefile.package.settings) | md5sum; }
+before=$(snapshot)
+make -C "$src" yes-sdpd-ve
+start=$(date +%s)
+make -C "$src" -j"$jobs" mpi > "$scratch/make.log" 2>&1 \
+  || { tail -40 "$scratch/make.log"; fail "make mpi (log: $scratch/make.log)"; }
+say "built $src/lmp_mpi with make in $(( $(date +%s) - start )) s"
+grep -m1 -E "^mpicxx .*pair_sdpd_ve.cpp" "$scratch/make.log" || true
+grep -qE "^mpicxx .*-fopenmp-simd.*-DSDPD_VE_POTENTIALS_DIR.*-I[^ ]*eigen3.*pair_sdpd_ve.cpp" "$scratch/make.log" \
+  || fail "make mpi did not compile pair_sdpd_ve.cpp with the package's settings"
+check_lmp "$src/lmp_mpi"
+make -C "$src" no-sdpd-ve
+make -C "$src" clean-all > /dev/null
+rm -f "$src/lmp_mpi" "$src"/liblammps*
+[[ $(snapshot) == "$before" ]] || fail "make no-sdpd-ve did not restore src/ and src/Makefile.package*"
+say "OK: SDPD-VE built with make yes-sdpd-ve / make mpi ($src/lmp_mpi); make no-sdpd-ve restored src/"
