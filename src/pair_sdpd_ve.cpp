@@ -22,6 +22,8 @@
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -32,9 +34,11 @@ using namespace LAMMPS_NS::SDPDVERows;
 namespace {
 // what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
 // sums (reverse) and its results (forward: Pi/d^2 and v - v_extrapolated of solid atoms)
-enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL };
+enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
 constexpr int WALL_SUMS = 10;      // Shepard weight, Pi (6), relative velocity (3)
 constexpr int WALL_FORWARD = 9;    // Pi/d^2 (6), v - v_extrapolated (3)
+constexpr int RIGID_SUMS = 18;     // A and B of the rigid velocity gradient (9 each)
+constexpr int RIGID_FORWARD = 9;   // the rigid velocity gradient L
 }
 
 /* ---------------------------------------------------------------------- */
@@ -43,9 +47,10 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr),
     zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), kappa_flag(true), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
+    thermal_flag(false), kappa_flag(true), central_friction(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
-    wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), any_solid(false), avec(nullptr)
+    wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), rigid_sums(nullptr),
+    rigid_gradient(nullptr), any_solid(false), avec(nullptr)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -55,7 +60,8 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
   // would store r_x f_y as xy, the stress only of central forces
   no_virial_fdotr_compute = 1;
   comm_forward = WALL_FORWARD;    // the density, or the wall extrapolation's results
-  comm_reverse = 11;    // kappa (9), and dE/dt, dS/dt of the thermal model; the wall sums (10)
+  // kappa (9) and dE/dt, dS/dt of the thermal model (11); the wall sums (10); the rigid sums (18)
+  comm_reverse = RIGID_SUMS;
 }
 
 PairSDPDVE::~PairSDPDVE()
@@ -67,6 +73,8 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(wall_sums);
   memory->destroy(wall_slip);
   memory->destroy(v_eff);
+  memory->destroy(rigid_sums);
+  memory->destroy(rigid_gradient);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -119,6 +127,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   noise_flag = false;
   gaussian_noise = false;
   thermal_flag = false;
+  central_friction = false;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -134,6 +143,11 @@ void PairSDPDVE::settings(int narg, char **arg)
       else error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
     } else if (key == "noise") {
       noise_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+    } else if (key == "friction") {
+      const std::string fr = arg[iarg + 1];
+      if (fr == "full") central_friction = false;
+      else if (fr == "central") central_friction = true;
+      else error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
     } else if (key == "thermal") {
       thermal_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "distribution") {
@@ -147,7 +161,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       have_seed = true;
     } else
       error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution, thermal)", key);
+                 "noise, seed, distribution, thermal, friction)", key);
     iarg += 2;
   }
   if (!have_temperature)
@@ -542,7 +556,14 @@ double PairSDPDVE::init_one(int i, int j)
   eta[j][i] = eta[i][j];
   zeta[j][i] = zeta[i][j];
   const int dimension = domain->dimension;
-  const SDPDVE::Friction fr = SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
+  // friction central: the angular-momentum-conserving central form of the same shear viscosity
+  // (Howto_sdpd_ve §4, §14); its bulk viscosity is fixed at (D+2) eta / D
+  if (central_friction && zeta[i][j] != 0.0)
+    error->all(FLERR, "Pair sdpd/ve: friction central fixes the bulk viscosity at (D+2) eta/D; "
+               "remove keyword bulk (types {} {} have bulk {})", i, j, zeta[i][j]);
+  const SDPDVE::Friction fr = central_friction
+      ? SDPDVE::central_friction_coefficients(dimension, eta[i][j])
+      : SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
   if (fr.a < 0.0)
     error->all(FLERR, "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
                "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
@@ -661,6 +682,10 @@ void PairSDPDVE::compute_stress_over_density()
     memory->destroy(wall_sums);
     memory->destroy(wall_slip);
     memory->destroy(v_eff);
+    memory->destroy(rigid_sums);
+    memory->destroy(rigid_gradient);
+    memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
+    memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
     memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
     memory->create(wall_slip, nmax, 3, "pair:wall_slip");
     memory->create(v_eff, nmax, 3, "pair:v_eff");
@@ -741,9 +766,87 @@ void PairSDPDVE::compute(int eflag, int vflag)
   if (domain->box_change) check_noise_images();
   compute_density();                 // 1: d_i, reverse and forward comm
   compute_stress_over_density();     // 2: Pi_i / d_i^2 on owned and ghost atoms
+  compute_rigid_gradient();          //    solid atoms: the rigid motion of their body
   compute_wall_extrapolation();      //    solid atoms: Pi and velocity seen by the fluid
   compute_forces();                  // 3: forces, kappa and thermal sums, virial
   finish_pair_sums();                //    reverse comm, kappa_i /= d_i, reversible work
+}
+
+/* ----------------------------------------------------------------------
+   stage 2, solid atoms: the velocity gradient of the rigid motion of each solid atom's body (or
+   wall), L = A B^-1 with A = sum_s (v_s - v_w) (x) (x_s - x_w) W and B = sum_s (x_s - x_w) (x)
+   (x_s - x_w) W over its solid neighbours s: exact for any rigid motion (v_s - v_w =
+   Omega x (x_s - x_w)) whatever the neighbours, as long as they span the D dimensions. The wall
+   extrapolation then mirrors the fluid velocity relative to the body's motion at the fluid
+   particle, so that a fluid co-rotating with a body is left alone (Howto_sdpd_ve §14). Zero for
+   walls that translate. Relative velocities and positions: unchanged by Lees-Edwards shifts.
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_rigid_gradient()
+{
+  if (!any_solid) return;
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int nclear = newton_pair ? nall : nlocal;
+  const int dimension = domain->dimension;
+  for (int i = 0; i < nclear; i++)
+    for (int k = 0; k < RIGID_SUMS; k++) rigid_sums[i][k] = 0.0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (!solid_[itype]) continue;
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (!solid_[jtype]) continue;
+      const double r[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
+      const double w = kernel[itype][jtype].value(std::sqrt(rsq));
+      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+      // the same products for i and j: (v_j - v_i)(x_j - x_i) = (v_i - v_j)(x_i - x_j)
+      for (const int a : {i, j}) {
+        if (a >= nclear) continue;
+        double *sum = rigid_sums[a];
+        for (int m = 0; m < 3; m++)
+          for (int n = 0; n < 3; n++) {
+            sum[3 * m + n] += w * dv[m] * r[n];
+            sum[9 + 3 * m + n] += w * r[m] * r[n];
+          }
+      }
+    }
+  }
+  comm_stage = STAGE_RIGID_SUMS;
+  if (newton_pair) comm->reverse_comm(this, RIGID_SUMS);
+  for (int i = 0; i < nlocal; i++) {
+    for (int k = 0; k < 9; k++) rigid_gradient[i][k] = 0.0;
+    if (!solid_[type[i]]) continue;
+    const double *sum = rigid_sums[i];
+    // L = A B^-1 over the D x D block (B symmetric positive definite unless the solid
+    // neighbours lie on a line or plane: then no rotation is extrapolated)
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Identity();
+    for (int m = 0; m < dimension; m++)
+      for (int n = 0; n < dimension; n++) {
+        A(m, n) = sum[3 * m + n];
+        B(m, n) = sum[9 + 3 * m + n];
+      }
+    Eigen::LDLT<Eigen::Matrix3d> ldlt(B);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * B.trace()))
+      continue;
+    const Eigen::Matrix3d L = ldlt.solve(A.transpose()).transpose();    // A B^-1, B symmetric
+    for (int m = 0; m < 3; m++)
+      for (int n = 0; n < 3; n++) rigid_gradient[i][3 * m + n] = L(m, n);
+  }
+  comm_stage = STAGE_RIGID;
+  comm->forward_comm(this, RIGID_FORWARD);
 }
 
 /* ----------------------------------------------------------------------
@@ -788,7 +891,14 @@ void PairSDPDVE::compute_wall_extrapolation()
       double *sum = wall_sums[wall];
       sum[0] += w;
       for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
-      for (int c = 0; c < 3; c++) sum[7 + c] += w * (v[fluid][c] - v[wall][c]);
+      // the fluid's velocity relative to the body's rigid motion at x_f:
+      // v_f - v_w - L_w (x_f - x_w)
+      const double sign = wall == j ? 1.0 : -1.0;    // x_f - x_w = sign (x_i - x_j)
+      const double r[3] = {sign * dx, sign * dy, sign * dz};
+      const double *L = rigid_gradient[wall];
+      for (int c = 0; c < 3; c++)
+        sum[7 + c] += w * (v[fluid][c] - v[wall][c] -
+                           (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]));
     }
   }
   comm_stage = STAGE_WALL_SUMS;
@@ -972,6 +1082,12 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
 
 int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
+  if (comm_stage == STAGE_RIGID) {
+    int m = 0;
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < RIGID_FORWARD; c++) buf[m++] = rigid_gradient[list[k]][c];
+    return m;
+  }
   if (comm_stage == STAGE_WALL) {
     int m = 0;
     for (int k = 0; k < n; k++) {
@@ -988,6 +1104,12 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 
 void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
 {
+  if (comm_stage == STAGE_RIGID) {
+    int m = 0;
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < RIGID_FORWARD; c++) rigid_gradient[i][c] = buf[m++];
+    return;
+  }
   if (comm_stage == STAGE_WALL) {
     int m = 0;
     for (int i = first; i < first + n; i++) {
@@ -1008,6 +1130,9 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
   } else if (comm_stage == STAGE_WALL_SUMS) {
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < WALL_SUMS; c++) buf[m++] = wall_sums[i][c];
+  } else if (comm_stage == STAGE_RIGID_SUMS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < RIGID_SUMS; c++) buf[m++] = rigid_sums[i][c];
   } else {
     for (int i = first; i < first + n; i++) {
       if (kappa_flag)
@@ -1029,6 +1154,9 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
   } else if (comm_stage == STAGE_WALL_SUMS) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < WALL_SUMS; c++) wall_sums[list[k]][c] += buf[m++];
+  } else if (comm_stage == STAGE_RIGID_SUMS) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < RIGID_SUMS; c++) rigid_sums[list[k]][c] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
       if (kappa_flag)
@@ -1045,26 +1173,27 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[5] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
-                       gaussian_noise ? 1 : 0, thermal_flag ? 1 : 0};
+  const int ints[6] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
+                       gaussian_noise ? 1 : 0, thermal_flag ? 1 : 0, central_friction ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(ints, sizeof(int), 5, fp);
+  fwrite(ints, sizeof(int), 6, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ints[5] = {0, 0, 0, 0, 0};
+  int ints[6] = {0, 0, 0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, ints, sizeof(int), 5, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 6, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(ints, 5, MPI_INT, 0, world);
+  MPI_Bcast(ints, 6, MPI_INT, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
   seed = ints[2];
   gaussian_noise = ints[3] != 0;
   thermal_flag = ints[4] != 0;
+  central_friction = ints[5] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)
@@ -1150,9 +1279,9 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt, the wall sums, slip and velocities (16); the
-  // in-range neighbour lists; the row scratch
-  return Pair::memory_usage() + 25.0 * nmax * sizeof(double) +
+  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt, the wall sums, slip and velocities (16), the rigid
+  // sums and gradient (27); the in-range neighbour lists; the row scratch
+  return Pair::memory_usage() + 52.0 * nmax * sizeof(double) +
       (double) in_range_j.capacity() * sizeof(int) +
       (double) in_range_first.capacity() * sizeof(size_t) +
       (double) columns_.capacity() * sizeof(double);

@@ -89,6 +89,7 @@ class PairSDPDVE : public Pair {
   bool gaussian_noise;                // normal rather than variance-matched uniform numbers
   bool thermal_flag;                  // energies evolve (non-isothermal model)
   bool kappa_flag;                    // compute the velocity gradient (init_style decides)
+  bool central_friction;              // friction central: b e (e . v_ij) only
   int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 
@@ -100,6 +101,9 @@ class PairSDPDVE : public Pair {
   // solid atoms (compute_wall_extrapolation): the Shepard sums, v - v_extrapolated, and the
   // velocities the pair forces see (v, plus v - v_extrapolated for solid atoms)
   double **wall_sums, **wall_slip, **v_eff;
+  // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid
+  // neighbours, and the rigid velocity gradient L = A B^-1 of the body at each solid atom
+  double **rigid_sums, **rigid_gradient;
   bool any_solid;
   class AtomVecSDPDVE *avec;
 
@@ -124,6 +128,7 @@ class PairSDPDVE : public Pair {
   static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void compute_stress_over_density();
+  void compute_rigid_gradient();
   void compute_wall_extrapolation();
   void compute_forces();
   void finish_pair_sums();

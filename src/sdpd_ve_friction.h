@@ -27,6 +27,16 @@ inline Friction friction_coefficients(int dimension, double eta, double zeta)
   return {(d + 2.0) * eta / d - zeta, (d + 2.0) * (zeta + (d - 2.0) * eta / d)};
 }
 
+// The central friction of the same shear viscosity (pair_style ... friction central,
+// Howto_sdpd_ve §4, §14): a = 0, b = 2 (D+2) eta. Its mean stress is
+// (b / (2 (D+2))) (G + G^T + 1 tr G) (Howto_sdpd_ve §12): shear viscosity eta and bulk viscosity
+// (D+2) eta / D. Its pair forces lie along e_ij, so they conserve angular momentum, and rigid
+// rotation (v_ij = Omega x r_ij, perpendicular to e_ij) is free of friction.
+inline Friction central_friction_coefficients(int dimension, double eta)
+{
+  return {0.0, 2.0 * (dimension + 2.0) * eta};
+}
+
 // Noise amplitudes without the pair factor: A_ij = amplitude.a * sqrt(kB T_ij F_ij / (d_i d_j)),
 // likewise B. Howto_sdpd_ve §5.1: A^2 = 4 kB T a F/(d_i d_j),
 // B^2 = 4 kB T F/(d_i d_j) (D/2) [b - a (D-2)/D].

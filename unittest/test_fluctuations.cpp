@@ -77,6 +77,7 @@ template <class Cdf> double chi_squared(const std::vector<double> &samples, Cdf 
 struct EquipartitionCase {
   int dim;
   double eta, zeta;
+  bool central = false;    // pair_style ... friction central (the noise is then B only)
 };
 
 class Equipartition : public LammpsTest, public ::testing::WithParamInterface<EquipartitionCase> {
@@ -95,7 +96,8 @@ TEST_P(Equipartition, EachComponentCarriesKT)
   const double dr = 1.0 / n, h = (p.dim == 2 ? 1.5 : 1.0) * dr, kT = 1e-5;
   const double dt = std::fmin(0.1 * h * h / p.eta, 0.1 * h);
   cmds(lattice_box(p.dim, n, false));
-  cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 8123", kT),
+  cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 8123{}", kT,
+                    p.central ? " friction central" : ""),
         fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0", h, p.eta, p.zeta),
         "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
         fmt::format("variable tx atom mass*vx*vx/{}", kT),
@@ -123,7 +125,8 @@ INSTANTIATE_TEST_SUITE_P(
     Fluids, Equipartition,
     ::testing::Values(EquipartitionCase{2, 0.1, 0.0}, EquipartitionCase{2, 0.02, 0.0},
                       EquipartitionCase{2, 0.1, 0.1}, EquipartitionCase{3, 0.1, 0.0},
-                      EquipartitionCase{3, 0.02, 0.0}, EquipartitionCase{3, 0.1, 0.1}));
+                      EquipartitionCase{3, 0.02, 0.0}, EquipartitionCase{3, 0.1, 0.1},
+                      EquipartitionCase{2, 0.1, 0.0, true}, EquipartitionCase{3, 0.1, 0.0, true}));
 
 // ---- 4, 5, 7. conformation noise at rest --------------------------------------------------
 

@@ -111,6 +111,34 @@ TEST(PairInteraction, ViscousHeatingIsTheFrictionWork)
   EXPECT_NEAR(o.ds_i, o.de_i / p.ti, 1e-15);
 }
 
+TEST(PairInteraction, CentralFrictionLeavesRigidRotationAlone)
+{
+  // friction central: b e (e . v_ij) only; a rigid rotation v_ij = Omega x r_ij is perpendicular
+  // to e_ij, so the pair exerts no friction (angular momentum, Howto_sdpd_ve §14), while the
+  // paper's a v_ij does
+  PairInput p = sample_pair();
+  for (double &c : p.s) c = 0.0;
+  const Friction central = central_friction_coefficients(3, 0.7);
+  EXPECT_EQ(central.a, 0.0);
+  EXPECT_NEAR(central.b, 10.0 * 0.7, 1e-15);
+  const double omega[3] = {0.3, -0.5, 0.8};
+  const double v[3] = {omega[1] * p.dz - omega[2] * p.dy, omega[2] * p.dx - omega[0] * p.dz,
+                       omega[0] * p.dy - omega[1] * p.dx};
+  p.a = central.a;
+  p.b = central.b;
+  const PairOutput o = pair_interaction<3, false, false, false>(p, v[0], v[1], v[2]);
+  for (int m = 0; m < 3; m++) EXPECT_NEAR(o.f[m], 0.0, 1e-15);
+  const Friction full = friction_coefficients(3, 0.7, 0.0);
+  p.a = full.a;
+  p.b = full.b;
+  const PairOutput f = pair_interaction<3, false, false, false>(p, v[0], v[1], v[2]);
+  EXPECT_GT(std::fabs(f.f[0]) + std::fabs(f.f[1]) + std::fabs(f.f[2]), 1e-3);
+  // its noise is the trace part alone, of the FDT amplitude for b
+  const Friction amp = noise_amplitudes(3, central);
+  EXPECT_EQ(amp.a, 0.0);
+  EXPECT_NEAR(amp.b * amp.b, 4.0 * 1.5 * central.b, 1e-12);
+}
+
 TEST(PairVirial, FrictionTallyIsItsTwoParts)
 {
   // for the friction, the dissipative map equals [r f_a + f_a r - (r.f_a) 1] + r f_b, pair by

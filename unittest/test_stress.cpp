@@ -54,7 +54,8 @@ class LinearFlowStress : public LammpsTest, public ::testing::WithParamInterface
   static constexpr double kEta = 1.0, kRate = 0.01;
 
   // returns the interior stress per unit volume (particle volume 1) for each G
-  std::vector<Tensor> interior_stress(double zeta, const std::vector<Tensor> &gradients)
+  std::vector<Tensor> interior_stress(double zeta, const std::vector<Tensor> &gradients,
+                                      bool central = false)
   {
     const int dim = GetParam();
     // h = 1.5 dr = 1.5, support 4.5: interior at least 2 supports (+ skin) from the faces
@@ -71,7 +72,8 @@ class LinearFlowStress : public LammpsTest, public ::testing::WithParamInterface
           fmt::format("region inner block {0} {1} {0} {1} {2} units box", margin - 0.5,
                       n - 0.5 - margin,
                       dim == 2 ? "INF INF" : fmt::format("{} {}", margin - 0.5, n - 0.5 - margin)),
-          "group inner region inner", "pair_style sdpd/ve temperature 1.0",
+          "group inner region inner",
+          std::string("pair_style sdpd/ve temperature 1.0") + (central ? " friction central" : ""),
           fmt::format("pair_coeff * * 1.5 viscosity {} bulk {} eos ideal 1.0", kEta, zeta),
           "compute s inner stress/atom NULL virial",
           "compute ss inner reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]",
@@ -156,6 +158,32 @@ TEST_P(LinearFlowStress, EveryOrientationAndDilatation)
                          fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
         }
     }
+  }
+}
+
+TEST_P(LinearFlowStress, CentralFrictionShearAndBulk)
+{
+  // friction central (a = 0, b = 2 (D+2) eta): the same shear viscosity, bulk viscosity
+  // (D+2) eta / D (Howto_sdpd_ve §4, §12). Everything rests on the fourth-rank b-moment of the
+  // lattice: measured shear stress 3.3% low on the square lattice (2D) and 1.55% low on the
+  // simple-cubic one (3D, the 0.983 of Howto_sdpd_ve §8) at h = 1.5 dr; normal components of the
+  // dilatation within 0.13%. Checked to 4% (2D) and 2.5% (3D) of eta * rate.
+  const int dim = GetParam();
+  Tensor shear{}, dilatation{};
+  shear[1][0] = kRate;
+  for (int m = 0; m < dim; m++) dilatation[m][m] = kRate;
+  const std::vector<Tensor> measured = interior_stress(0.0, {shear, dilatation}, true);
+  const double zeta = (dim + 2.0) * kEta / dim;
+  const Tensor cases[2] = {shear, dilatation};
+  for (int c = 0; c < 2; c++) {
+    const Tensor expected = newtonian_stress(cases[c], kEta, zeta, dim);
+    for (int m = 0; m < dim; m++)
+      for (int n = m; n < dim; n++) {
+        EXPECT_NEAR(measured[c][m][n], expected[m][n], (dim == 3 ? 0.025 : 0.04) * kEta * kRate)
+            << "dim " << dim << " case " << c << " component " << m << n;
+        RecordProperty(fmt::format("central_case{}_s{}{}_err", c, m, n),
+                       fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
+      }
   }
 }
 

@@ -266,6 +266,58 @@ TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
   RecordProperty("drag_over_series", fmt::format("{:.5f}", K / series));
 }
 
+TEST_F(WallTest, TorqueFreeDiskRotatesAtHalfTheShearRate)
+{
+  // A neutrally buoyant disk of solid particles (radius 0.1 = 4 dr, fix rigid/small) at the
+  // centre of a Couette channel (top wall moved by fix move, H = 1, U = 0.01, eta = 0.1, Tait
+  // solvent), with the angular-momentum-conserving friction (pair_style ... friction central) and
+  // the extrapolation in the body's frame (Howto_sdpd_ve §14): it drifts with the flow at U/2 and
+  // spins at -gamma_dot/2. The fluid starts in the linear profile, the disk at rest; measured at
+  // t = 2.8 (the disk settles within t = 1.4): spin 0.981 of gamma_dot/2, drift 0.996 of U/2
+  // (a = 4 dr; a/H = 0.1). With the paper's non-central friction the same disk spins at 1.64 (1.84 without the
+  // body frame): checked here is the central case, to 3%, and the translation to 1%.
+  const int n = 40;
+  const double dr = 1.0 / n, eta = 0.1, U = 0.01, radius = 0.1;
+  const int layers = 5;
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+        fmt::format("comm_modify vel yes cutoff {}", 2.5 * radius),
+        fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+        fmt::format("region box block 0 1 {} {} {} {} units box", -layers * dr, 1.0 + layers * dr,
+                    -0.5 * dr, 0.5 * dr),
+        "create_box 3 box",
+        fmt::format("region disk cylinder z 0.5 0.5 {} INF INF units box", radius),
+        "create_atoms 3 region disk",
+        fmt::format("region outside cylinder z 0.5 0.5 {} INF INF side out units box", radius),
+        "region channel block INF INF 0 1 INF INF units box",
+        "region fluid intersect 2 channel outside", "create_atoms 1 region fluid",
+        fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+        fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+        "create_atoms 2 region top", "create_atoms 2 region bottom", "group fluid type 1",
+        "group disk type 3", "group top region top", fmt::format("mass * {}", dr * dr),
+        "pair_style sdpd/ve temperature 1.0 friction central",
+        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
+        fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+        fmt::format("pair_coeff 3 3 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
+        // fix rigid/small custom with an atom-style variable mislabels local atom 0 in LAMMPS
+        // 4Feb2025 (bodyID[0] = 0): an integer property instead
+        "fix bprop all property/atom i_body", "set group disk i_body 1",
+        // the fluid starts in the steady Couette profile (its development takes H^2/nu = 10)
+        fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", U),
+        "fix integrate fluid sdpd/ve", "fix rig disk rigid/small custom i_body",
+        fmt::format("fix lid top move linear {} 0 0 units box", U), "fix plane all enforce2d",
+        fmt::format("timestep {}", 0.1 * std::pow(1.5 * dr, 2) / eta),
+        "compute cm disk com", "compute vc disk reduce ave vx vy",
+        // spin from one atom of the disk relative to its centre of mass
+        "variable dx equal x[1]-c_cm[1]", "variable dy equal y[1]-c_cm[2]",
+        "variable wz equal (v_dx*(vy[1]-c_vc[2])-v_dy*(vx[1]-c_vc[1]))/(v_dx^2+v_dy^2)",
+        "thermo_style custom step c_vc[1] v_wz", "thermo 100", "run 2000"});
+  const double spin = -value("v_wz") / (0.5 * U), drift = value("c_vc[1]") / (0.5 * U);
+  EXPECT_NEAR(spin, 1.0, 0.03);
+  EXPECT_NEAR(drift, 1.0, 0.01);
+  RecordProperty("spin_over_half_shear_rate", fmt::format("{:.4f}", spin));
+  RecordProperty("drift_over_half_U", fmt::format("{:.4f}", drift));
+}
+
 TEST_F(WallTest, InputErrors)
 {
   channel(10, "pair_style sdpd/ve temperature 1.0", "viscosity 0.1 eos ideal 1.0");
