@@ -12,6 +12,8 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
+#include "fix.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sdpd_ve_rows.h"
@@ -477,6 +479,14 @@ void PairSDPDVE::setup()
   // mask[j] of the atom j being packed when they add the box-rate shift, so with any other group
   // a ghost gets the shift or not according to an unrelated atom; the velocity gradient and
   // friction across the sheared boundary would be wrong otherwise
+  // fix rigid and rigid/small of LAMMPS 4Feb2025 give bodies that cross or straddle the sheared
+  // boundary the wrong velocity (fix_rigid_small_le.h); fix rigid/small/le corrects it
+  if (domain->deform_vremap && any_solid)
+    for (const auto &fix : modify->get_fix_list())
+      if (utils::strmatch(fix->style, "^rigid") && strcmp(fix->style, "rigid/small/le") != 0)
+        error->all(FLERR, "Pair style sdpd/ve: fix {} ({}) is not correct under fix deform remap "
+                   "v (bodies crossing the sheared boundary keep the wrong velocity): use fix "
+                   "rigid/small/le, which takes the same arguments", fix->id, fix->style);
   if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
     error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
                "shifts ghost velocities correctly only then)");

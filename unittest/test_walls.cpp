@@ -318,6 +318,79 @@ TEST_F(WallTest, TorqueFreeDiskRotatesAtHalfTheShearRate)
   RecordProperty("drift_over_half_U", fmt::format("{:.4f}", drift));
 }
 
+TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
+{
+  // Lees-Edwards shear (fix deform xy erate, remap v), gamma_dot = 0.01, of a Tait fluid with
+  // friction central; a disk (radius 0.1 = 4 dr, fix rigid/small/le) straddling the sheared
+  // boundary y = 0, pushed down across it by a force on the disk balanced on the fluid. Its spin
+  // must stay at -gamma_dot/2 and its velocity continuous as atoms and then the centre cross the
+  // boundary (fix rigid/small gave straddling atoms the velocity of the wrong image, and the pair
+  // style refuses it under remap v). Spin (fix rigid/small's own, compute rigid/local) sampled
+  // every 20 steps after the disk has settled (t > 1.4), while the centre crosses y = 0:
+  // measured mean 0.993 of gamma_dot/2, every sample within 0.9%; checked: mean within 3%,
+  // every sample within 5%.
+  const int n = 40;
+  const double dr = 1.0 / n, eta = 0.1, rate = 0.01, radius = 0.1, dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+        fmt::format("comm_modify vel yes cutoff {}", 2.5 * radius),
+        fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+        fmt::format("region box prism 0 1 0 1 {} {} 0 0 0 units box", -0.5 * dr, 0.5 * dr),
+        "create_box 2 box",
+        fmt::format("region disk cylinder z 0.5 0.03 {} INF INF units box", radius),
+        fmt::format("region disk2 cylinder z 0.5 1.03 {} INF INF units box", radius),
+        "region body union 2 disk disk2", "create_atoms 2 region body",
+        fmt::format("region out1 cylinder z 0.5 0.03 {} INF INF side out units box", radius),
+        fmt::format("region out2 cylinder z 0.5 1.03 {} INF INF side out units box", radius),
+        "region fluid intersect 2 out1 out2", "create_atoms 1 region fluid",
+        "group fluid type 1", "group disk type 2", fmt::format("mass * {}", dr * dr),
+        "pair_style sdpd/ve temperature 1.0 friction central",
+        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
+        fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
+        fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", rate),
+        "fix bprop all property/atom i_body", "set group disk i_body 1",
+        // the disk's atoms above the middle are its periodic image: unwrapped below y = 0
+        "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
+        "group disktop intersect disk upper", "set group disktop image NULL -1 NULL",
+        "fix integrate fluid sdpd/ve"});
+  // the plain fix rigid/small is refused under remap v (rigid fixes come before fix deform)
+  const std::string deform = fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate);
+  const std::vector<std::string> plain = {"fix rig disk rigid/small custom i_body", deform,
+                                          "fix plane all enforce2d", "run 0"};
+  EXPECT_LAMMPS_ERROR(plain, "fix rig \\(rigid/small\\) is not correct under fix deform remap v");
+  cmds({"unfix plane", "unfix shear", "unfix rig", "fix rig disk rigid/small/le custom i_body", deform,
+        "fix plane all enforce2d",
+        // push the disk down at about 0.02: a force on it, minus the same on the fluid
+        "variable fd equal 0.02", "variable nd equal count(disk)", "variable nf equal count(fluid)",
+        "variable fdisk atom -v_fd/v_nd", "variable ffluid atom v_fd/v_nf",
+        "fix push disk addforce 0 v_fdisk 0", "fix back fluid addforce 0 v_ffluid 0",
+        // the body's own spin and centre (atom velocities of a straddling body are in the frames
+        // of their images)
+        fmt::format("timestep {}", dt), "compute rl all rigid/local rig omegaz y",
+        "compute body all reduce sum c_rl[1] c_rl[2] inputs local", "variable wz equal c_body[1]",
+        "variable yc equal c_body[2]", "thermo_style custom step v_yc v_wz", "thermo 20",
+        fmt::format("run {}", static_cast<int>(1.4 / dt))});
+  std::vector<double> spin;
+  double ymin = 1.0, ymax = 0.0;
+  for (int k = 0; k < 60; k++) {
+    cmd("run 20");
+    spin.push_back(-value("v_wz") / (0.5 * rate));
+    const double yc = value("v_yc");
+    ymin = std::min(ymin, yc);
+    ymax = std::max(ymax, yc);
+  }
+  double mean = 0.0, worst = 0.0;
+  for (double w : spin) mean += w / spin.size();
+  for (double w : spin) worst = std::max(worst, std::fabs(w - 1.0));
+  // compute rigid/local reports the wrapped centre: it jumps from about 0 to about 1 when the
+  // centre crosses the boundary
+  EXPECT_GT(ymax - ymin, 0.5) << "the centre must cross y = 0";
+  EXPECT_NEAR(mean, 1.0, 0.03);
+  EXPECT_LT(worst, 0.05);
+  RecordProperty("spin_mean", fmt::format("{:.4f}", mean));
+  RecordProperty("spin_worst_deviation", fmt::format("{:.4f}", worst));
+  RecordProperty("centre_y_range", fmt::format("{:.3f} {:.3f}", ymin, ymax));
+}
+
 TEST_F(WallTest, InputErrors)
 {
   channel(10, "pair_style sdpd/ve temperature 1.0", "viscosity 0.1 eos ideal 1.0");

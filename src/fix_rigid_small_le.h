@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// only where LAMMPS' RIGID package is installed
+#if __has_include("fix_rigid_small.h")
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(rigid/small/le,FixRigidSmallLE);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_RIGID_SMALL_LE_H
+#define LMP_FIX_RIGID_SMALL_LE_H
+
+#include "fix_rigid_small.h"
+
+namespace LAMMPS_NS {
+
+// fix rigid/small made correct under Lees-Edwards (fix deform ... remap v). LAMMPS 4Feb2025's
+// fix rigid/small remaps a body's centre of mass across the sheared boundary without shifting
+// its velocity, and gives the atoms of a body that straddles that boundary vcm + omega x d
+// without the velocity offset of their periodic image. Here: the velocity of an atom stored at
+// the image n (relative to its body's centre, xcmimage) is v_body - n . h_rate, as Domain::pbc
+// shifts atoms that cross; vcm is shifted when the centre of mass is remapped; and the bodies'
+// velocities are formed, at setup, from the atoms' velocities taken back to the body's frame.
+// Same syntax and options as fix rigid/small; without remap v it is fix rigid/small.
+class FixRigidSmallLE : public FixRigidSmall {
+ public:
+  FixRigidSmallLE(class LAMMPS *, int, char **);
+  void setup_pre_neighbor() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void pre_neighbor() override;
+
+ protected:
+  void shift_image_velocities(double sign);
+  void image_velocity(imageint image, double *dv) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
+#endif
