@@ -5,9 +5,12 @@
 #include "atom_vec_sdpd_ve.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "domain.h"
 #include "error.h"
 #include "sdpd_ve_eigenpairs.h"
+
+#include "sdpd_ve_citation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +34,7 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
     AtomVec(lmp), density(nullptr), energy(nullptr), lambda(nullptr), evec(nullptr),
     kappa(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   molecular = Atom::ATOMIC;
   mass_type = PER_TYPE;
 

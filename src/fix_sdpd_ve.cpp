@@ -5,6 +5,7 @@
 #include "fix_sdpd_ve.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "atom_vec_sdpd_ve.h"
 #include "comm.h"
 #include "domain.h"
@@ -16,6 +17,8 @@
 
 #include "sdpd_ve_conformation_noise.h"
 #include "sdpd_ve_simd.h"
+
+#include "sdpd_ve_citation.h"
 
 #include <cmath>
 
@@ -51,6 +54,7 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
     noise_model(SDPDVE::ConformationNoise::NONE), seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0),
     nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   time_integrate = 1;
   vector_flag = 1;
   size_vector = 2;

@@ -5,6 +5,7 @@
 #include "pair_sdpd_ve.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "atom_vec_sdpd_ve.h"
 #include "comm.h"
 #include "domain.h"
@@ -23,6 +24,8 @@
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
+
+#include "sdpd_ve_citation.h"
 
 #include <Eigen/Dense>
 
@@ -54,6 +57,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), rigid_sums(nullptr),
     rigid_gradient(nullptr), any_solid(false), avec(nullptr)
 {
+  if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -421,10 +425,21 @@ void PairSDPDVE::init_style()
       any_solid = true;
       continue;
     }
-    if (!solvent[i].set)
+    if (!solvent[i].set) {
+      bool any_coeff = false;
+      for (int j = 1; j <= atom->ntypes; j++)
+        any_coeff = any_coeff || setflag[std::min(i, j)][std::max(i, j)];
+      if (!any_coeff && force->pair != this)
+        error->all(FLERR, "Pair style sdpd/ve: atom type {} has no sdpd/ve coefficients. Under "
+                   "pair_style hybrid, sdpd/ve must see every type its particles touch (the "
+                   "densities count all neighbours): make type {} a fluid (pair_coeff {} {} "
+                   "sdpd/ve h viscosity ... eos ...) or a solid (pair_coeff {} {} sdpd/ve h solid), "
+                   "and add other potentials between solid types with pair_style hybrid/overlay",
+                   i, i, i, i, i, i);
       error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
                  "{} {} ... eos ideal|tait ..., or pair_coeff {} {} h solid for a solid type)",
                  i, i, i, i, i);
+    }
   }
   if (any_solid && thermal_flag)
     error->all(FLERR, "Pair style sdpd/ve: thermal yes is not available with solid types");

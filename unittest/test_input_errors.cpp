@@ -206,3 +206,20 @@ TEST_F(InputErrors, TimestepWithinLimitsNoWarning)
   cmd("run 10");
   EXPECT_EQ(lmp->error->get_numwarn(), warnings);
 }
+
+TEST_F(InputErrors, HybridTypeWithoutSdpdCoefficients)
+{
+  // pair_style hybrid with a colloid type handled by lj/cut alone: sdpd/ve would not see those
+  // atoms in its densities; the error says what to do (before: "no equation of state for atom
+  // type 2"). With the type declared solid and lj/cut overlaid, the run goes.
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+        "comm_modify vel yes", "lattice sq 100", "region box block 0 1 0 1 -0.05 0.05 units box",
+        "create_box 2 box", "create_atoms 1 box", "set type 1 type/fraction 2 0.1 4928",
+        "mass * 0.01", "fix plane all enforce2d", "pair_style hybrid sdpd/ve temperature 1 lj/cut 0.1",
+        "pair_coeff 1 1 sdpd/ve 0.15 viscosity 0.1 eos ideal 1.0", "pair_coeff 1 2 none",
+        "pair_coeff 2 2 lj/cut 0.001 0.05", "group fluid type 1", "fix integrate fluid sdpd/ve"});
+  EXPECT_LAMMPS_ERROR({"run 0"}, "atom type 2 has no sdpd/ve coefficients.*solid.*hybrid/overlay");
+  cmds({"pair_style hybrid/overlay sdpd/ve temperature 1 lj/cut 0.1",
+        "pair_coeff * * sdpd/ve 0.15 viscosity 0.1 eos ideal 1.0",
+        "pair_coeff 2 2 sdpd/ve 0.15 solid", "pair_coeff 2 2 lj/cut 0.001 0.05", "run 0"});
+}
