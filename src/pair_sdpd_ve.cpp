@@ -480,6 +480,7 @@ void PairSDPDVE::setup()
 {
   check_noise_images();
   check_unique_ids();
+  check_conformation_integrated();
   // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
   if (noise_flag && sizeof(tagint) > 4) {
     tagint local = 0, largest = 0;
@@ -505,6 +506,27 @@ void PairSDPDVE::setup()
   if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
     error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
                "shifts ghost velocities correctly only then)");
+}
+
+/* ----------------------------------------------------------------------
+   Atoms of a polymer type that no fix sdpd/ve integrates keep their conformation: fix nve
+   instead of fix sdpd/ve makes a Newtonian fluid with a frozen polymer stress, silently. Warn.
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::check_conformation_integrated()
+{
+  int groupbits = 0;
+  for (const auto &fix : modify->get_fix_list())
+    if (strcmp(fix->style, "sdpd/ve") == 0) groupbits |= fix->groupbit;
+  bigint local = 0, count = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (polymer_[atom->type[i]].active() && !(atom->mask[i] & groupbits)) local++;
+  MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (count && comm->me == 0)
+    error->warning(FLERR, "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
+                   "group: their conformation does not evolve (fix nve moves them as a "
+                   "Newtonian fluid with a frozen polymer stress); integrate them with fix "
+                   "sdpd/ve", count);
 }
 
 /* ----------------------------------------------------------------------

@@ -134,6 +134,7 @@ class PairSDPDVE : public Pair {
   void finish_pair_sums();
   void check_noise_images();
   void check_unique_ids();
+  void check_conformation_integrated();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };
 

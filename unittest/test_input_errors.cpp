@@ -223,3 +223,18 @@ TEST_F(InputErrors, HybridTypeWithoutSdpdCoefficients)
         "pair_coeff * * sdpd/ve 0.15 viscosity 0.1 eos ideal 1.0",
         "pair_coeff 2 2 sdpd/ve 0.15 solid", "pair_coeff 2 2 lj/cut 0.001 0.05", "run 0"});
 }
+
+TEST_F(InputErrors, FixNveOnPolymerAtomsWarns)
+{
+  // fix nve instead of fix sdpd/ve: the conformation would stay at its initial value silently
+  // (before: no message); with fix sdpd/ve there is no such warning
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF, "fix move all nve",
+                  "timestep 0.0005"}));
+  int warnings = lmp->error->get_numwarn();
+  cmd("run 1");
+  EXPECT_GT(lmp->error->get_numwarn(), warnings);
+  cmds({"unfix move", "fix integrate all sdpd/ve"});
+  warnings = lmp->error->get_numwarn();
+  cmd("run 1");
+  EXPECT_EQ(lmp->error->get_numwarn(), warnings);
+}
