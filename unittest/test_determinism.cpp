@@ -129,6 +129,23 @@ void run_commands(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::string> &c)
   for (const auto &l : c) lmp->input->one(l);
 }
 
+// With several ranks: body(lmp, comm) on a LAMMPS instance of rank 0 alone, for comparisons of
+// 1 rank with all (one-rank instances of the tests skip it; their np2 instance runs it)
+template <class Body> void on_rank0_alone(Body body)
+{
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (np == 1) return;
+  MPI_Comm single;
+  MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
+  if (me != 0) return;
+  auto one = make_lammps(single);
+  body(one, single);
+  delete one;
+  MPI_Comm_free(&single);
+}
+
 // Trajectory differences are round-off (summation order) grown over 40 steps: below 1e-12 in
 // absolute terms for velocities ~0.05 and positions ~1.
 constexpr double ROUNDOFF = 1e-12;
@@ -180,9 +197,6 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
 TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
 {
   const std::string noise = GetParam();
-  int me, np;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
   auto reference = make_lammps(MPI_COMM_WORLD);
   run_commands(reference, system_commands("on", noise));
   run_commands(reference, {"run 40"});
@@ -216,19 +230,12 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   EXPECT_GT(longest, 128) << "the rows must span more than one chunk";
   delete long_lists;
 
-  if (np > 1) {
-    // the same run on rank 0 alone
-    MPI_Comm single;
-    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
-    if (me == 0) {
-      auto one = make_lammps(single);
-      run_commands(one, system_commands("on", noise));
-      run_commands(one, {"run 40"});
-      EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
-      delete one;
-      MPI_Comm_free(&single);
-    }
-  }
+  // the same run on rank 0 alone
+  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm single) {
+    run_commands(one, system_commands("on", noise));
+    run_commands(one, {"run 40"});
+    EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+  });
 }
 
 TEST_P(Determinism, VirialPerAtomSumsToGlobal)
@@ -268,28 +275,18 @@ TEST_P(Determinism, VirialPerAtomSumsToGlobal)
     delete lmp;
   }
   // the same on rank 0 alone
-  int me, np;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  if (np > 1) {
-    MPI_Comm single;
-    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
-    if (me == 0) {
-      auto one = make_lammps(single);
-      run_commands(one, system_commands("on", noise));
-      run_commands(one, {"compute pv all pressure NULL virial", "thermo_style custom step c_pv[1]",
-                         "thermo 10", "run 10"});
-      auto *pv = one->modify->get_compute_by_id("pv");
-      pv->compute_vector();
-      const double volume = one->domain->xprd * one->domain->yprd;
-      const double scale = std::fabs(reference[0]);
-      const int comps[3] = {0, 1, 3};
-      for (int k = 0; k < 3; k++)
-        EXPECT_NEAR(pv->vector[comps[k]] * volume, reference[k], 1e-11 * scale) << "1 rank vs 2";
-      delete one;
-      MPI_Comm_free(&single);
-    }
-  }
+  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm) {
+    run_commands(one, system_commands("on", noise));
+    run_commands(one, {"compute pv all pressure NULL virial", "thermo_style custom step c_pv[1]",
+                       "thermo 10", "run 10"});
+    auto *pv = one->modify->get_compute_by_id("pv");
+    pv->compute_vector();
+    const double volume = one->domain->xprd * one->domain->yprd;
+    const double scale = std::fabs(reference[0]);
+    const int comps[3] = {0, 1, 3};
+    for (int k = 0; k < 3; k++)
+      EXPECT_NEAR(pv->vector[comps[k]] * volume, reference[k], 1e-11 * scale) << "1 rank vs 2";
+  });
 }
 
 TEST_P(Determinism, RestartContinuesTheSameRun)
@@ -356,21 +353,11 @@ TEST(WallDeterminism, NewtonOnOffAndRankCountAgree)
   run_commands(off, {"run 40"});
   EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
   delete off;
-  int me, np;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
-  if (np > 1) {
-    MPI_Comm single;
-    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &single);
-    if (me == 0) {
-      auto one = make_lammps(single);
-      run_commands(one, wall_commands("on"));
-      run_commands(one, {"run 40"});
-      EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
-      delete one;
-      MPI_Comm_free(&single);
-    }
-  }
+  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm single) {
+    run_commands(one, wall_commands("on"));
+    run_commands(one, {"run 40"});
+    EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+  });
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, Determinism,
