@@ -8,11 +8,11 @@
 #include "atom_vec_sdpd_ve.h"
 #include "domain.h"
 #include "error.h"
-#include "force.h"
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_find_pair.h"
 
 using namespace LAMMPS_NS;
 
@@ -51,9 +51,10 @@ void ComputeSDPDVEConformation::init()
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Compute sdpd/ve/conformation requires atom style sdpd/ve");
   // N_p, the Peterlin factor and kB T of the polymer stress belong to the pair style
-  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("^sdpd/ve", 0));
+  pair = find_pair_sdpd_ve(lmp);
   if (!pair)
-    error->all(FLERR, "Compute sdpd/ve/conformation requires pair style sdpd/ve (it holds N_p, "
+    error->all(FLERR,
+               "Compute sdpd/ve/conformation requires pair style sdpd/ve (it holds N_p, "
                "the polymer model and kB T of the polymer stress)");
 }
 

@@ -8,17 +8,25 @@
 #include "atom_vec_sdpd_ve.h"
 #include "domain.h"
 #include "error.h"
-#include "force.h"
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
+#include "sdpd_ve_find_pair.h"
 #include "sdpd_ve_thermal.h"
 
 using namespace LAMMPS_NS;
 
 namespace {
-enum { KINETIC, INTERNAL, TOTAL_ENERGY, SOLVENT_ENTROPY, POLYMER_ENTROPY, TOTAL_ENTROPY,
-       ENTROPY_PRODUCTION, NVALUES };
+enum {
+  KINETIC,
+  INTERNAL,
+  TOTAL_ENERGY,
+  SOLVENT_ENTROPY,
+  POLYMER_ENTROPY,
+  TOTAL_ENTROPY,
+  ENTROPY_PRODUCTION,
+  NVALUES
+};
 }
 
 /* ----------------------------------------------------------------------
@@ -44,7 +52,7 @@ void ComputeSDPDVEThermo::init()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Compute sdpd/ve/thermo requires atom style sdpd/ve");
-  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("^sdpd/ve", 0));
+  pair = find_pair_sdpd_ve(lmp);
   if (!pair || !pair->thermal())
     error->all(FLERR, "Compute sdpd/ve/thermo requires pair style sdpd/ve with thermal yes");
 }
@@ -67,9 +75,9 @@ void ComputeSDPDVEThermo::compute_vector()
     const double m = mass[t];
     local[KINETIC] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     local[INTERNAL] += avec->energy[i];
-    local[SOLVENT_ENTROPY] += SDPDVE::solvent_entropy(avec->energy[i], pair->heat_capacity(t),
-                                                      1.0 / avec->density[i], m,
-                                                      pair->sound_speed(t), t0);
+    local[SOLVENT_ENTROPY] +=
+        SDPDVE::solvent_entropy(avec->energy[i], pair->heat_capacity(t), 1.0 / avec->density[i], m,
+                                pair->sound_speed(t), t0);
     const SDPDVE::PolymerParams &p = pair->polymer(t);
     local[POLYMER_ENTROPY] += SDPDVE::polymer_entropy(avec->lambda[i], p, dimension);
     local[ENTROPY_PRODUCTION] += (entropy_rate ? entropy_rate[i] : 0.0) +

@@ -5,8 +5,8 @@
 #include "fix_sdpd_ve.h"
 
 #include "atom.h"
-#include "citeme.h"
 #include "atom_vec_sdpd_ve.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -16,6 +16,7 @@
 #include "update.h"
 
 #include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_find_pair.h"
 #include "sdpd_ve_simd.h"
 
 #include "sdpd_ve_citation.h"
@@ -50,9 +51,8 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
 ------------------------------------------------------------------------- */
 
 FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), rotation(Rotation::JACOBI),
-    noise_model(SDPDVE::ConformationNoise::NONE), seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0),
-    nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
+    Fix(lmp, narg, arg), rotation(Rotation::JACOBI), noise_model(SDPDVE::ConformationNoise::NONE),
+    seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0), nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   time_integrate = 1;
@@ -67,26 +67,36 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 2 > narg) error->all(FLERR, "Fix sdpd/ve: missing value after {}", key);
     if (key == "rotation") {
       const std::string r = arg[iarg + 1];
-      if (r == "jacobi") rotation = Rotation::JACOBI;
-      else if (r == "cayley") rotation = Rotation::CAYLEY;
-      else error->all(FLERR, "Fix sdpd/ve: rotation must be jacobi or cayley (got {})", r);
+      if (r == "jacobi")
+        rotation = Rotation::JACOBI;
+      else if (r == "cayley")
+        rotation = Rotation::CAYLEY;
+      else
+        error->all(FLERR, "Fix sdpd/ve: rotation must be jacobi or cayley (got {})", r);
     } else if (key == "noise") {
       const std::string m = arg[iarg + 1];
-      if (m == "none") noise_model = SDPDVE::ConformationNoise::NONE;
-      else if (m == "eigen") noise_model = SDPDVE::ConformationNoise::EIGEN;
-      else if (m == "tensor") noise_model = SDPDVE::ConformationNoise::TENSOR;
-      else error->all(FLERR, "Fix sdpd/ve: noise must be none, eigen or tensor (got {})", m);
+      if (m == "none")
+        noise_model = SDPDVE::ConformationNoise::NONE;
+      else if (m == "eigen")
+        noise_model = SDPDVE::ConformationNoise::EIGEN;
+      else if (m == "tensor")
+        noise_model = SDPDVE::ConformationNoise::TENSOR;
+      else
+        error->all(FLERR, "Fix sdpd/ve: noise must be none, eigen or tensor (got {})", m);
     } else if (key == "seed") {
       seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (seed <= 0) error->all(FLERR, "Fix sdpd/ve: seed must be a positive integer (got {})", seed);
+      if (seed <= 0)
+        error->all(FLERR, "Fix sdpd/ve: seed must be a positive integer (got {})", seed);
     } else
       error->all(FLERR, "Fix sdpd/ve: unknown keyword {} (allowed: rotation, noise, seed)", key);
   }
   if (noise_model != SDPDVE::ConformationNoise::NONE && seed == 0)
-    error->all(FLERR, "Fix sdpd/ve: noise eigen or tensor requires keyword seed (a positive "
+    error->all(FLERR,
+               "Fix sdpd/ve: noise eigen or tensor requires keyword seed (a positive "
                "integer)");
   if (noise_model == SDPDVE::ConformationNoise::TENSOR && rotation == Rotation::CAYLEY)
-    error->all(FLERR, "Fix sdpd/ve: noise tensor moves the eigenvectors by rediagonalisation; "
+    error->all(FLERR,
+               "Fix sdpd/ve: noise tensor moves the eigenvectors by rediagonalisation; "
                "use rotation jacobi");
 }
 
@@ -101,7 +111,7 @@ void FixSDPDVE::init()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Fix sdpd/ve requires atom style sdpd/ve");
-  pair = dynamic_cast<PairSDPDVE *>(force->pair_match("^sdpd/ve", 0));
+  pair = find_pair_sdpd_ve(lmp);
   if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
@@ -114,7 +124,8 @@ void FixSDPDVE::init()
   int any = 0;
   MPI_Allreduce(&solid_type, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
-    error->all(FLERR, "Fix sdpd/ve: group {} contains atoms of solid type {}; solid particles are "
+    error->all(FLERR,
+               "Fix sdpd/ve: group {} contains atoms of solid type {}; solid particles are "
                "moved by LAMMPS (left frozen, by fix move, or as rigid bodies by fix "
                "rigid/small), not by fix sdpd/ve: give fix sdpd/ve the fluid's group",
                group->names[igroup], any);
@@ -123,8 +134,10 @@ void FixSDPDVE::init()
       const SDPDVE::PolymerParams &p = pair->polymer(t);
       const char *why = SDPDVE::tensor_noise_unsupported(p.n_polymers, domain->dimension);
       if (p.active() && why)
-        error->all(FLERR, "Fix sdpd/ve: noise tensor {} (atom type {} has Np = {} in {}D); use "
-                   "noise eigen", why, t, p.n_polymers, domain->dimension);
+        error->all(FLERR,
+                   "Fix sdpd/ve: noise tensor {} (atom type {} has Np = {} in {}D); use "
+                   "noise eigen",
+                   why, t, p.n_polymers, domain->dimension);
     }
 }
 
@@ -168,8 +181,9 @@ void FixSDPDVE::conformation_half_step(bool implicit)
     for_polymer_atoms([&](const int *atoms, int n) {
       for (int a = 0; a < n; a++) {
         const int i = atoms[a];
-        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half,
-                                         pair->polymer(type[i]), dimension, source), i);
+        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, pair->polymer(type[i]),
+                                         dimension, source),
+                     i);
       }
     });
     return;
@@ -212,8 +226,8 @@ void FixSDPDVE::conformation_noise_step()
       for (int a = 0; a < n; a++) {
         const int i = atoms[a];
         SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-        count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension,
-                                              rng), i);
+        count_status(
+            SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension, rng), i);
       }
       return;
     }
@@ -231,22 +245,26 @@ void FixSDPDVE::conformation_noise_step()
     simd_rediagonalise(m, n, dimension, lane_lambda, lane_evec, status);
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];
-      count_status(SDPDVE::check_extension(lambda[i], pair->polymer(type[i]), dimension,
-                                           status[a]), i);
+      count_status(SDPDVE::check_extension(lambda[i], pair->polymer(type[i]), dimension, status[a]),
+                   i);
     }
   });
 }
 
 void FixSDPDVE::count_status(SDPDVE::StepStatus s, int i)
 {
-  if (s == SDPDVE::StepStatus::REPAIRED) nrepairs += 1.0;
+  if (s == SDPDVE::StepStatus::REPAIRED)
+    nrepairs += 1.0;
   else if (s == SDPDVE::StepStatus::NOT_FINITE)
-    error->one(FLERR, "Fix sdpd/ve: conformation of atom {} is not finite at step {} (velocity "
-               "gradient or timestep too large?)", atom->tag[i], update->ntimestep);
+    error->one(FLERR,
+               "Fix sdpd/ve: conformation of atom {} is not finite at step {} (velocity "
+               "gradient or timestep too large?)",
+               atom->tag[i], update->ntimestep);
   else if (s == SDPDVE::StepStatus::OVEREXTENDED)
-    error->one(FLERR, "Fix sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
-               "(tr c >= b + D; reduce the timestep or the flow rate)", atom->tag[i],
-               update->ntimestep);
+    error->one(FLERR,
+               "Fix sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
+               "(tr c >= b + D; reduce the timestep or the flow rate)",
+               atom->tag[i], update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -288,10 +306,12 @@ void FixSDPDVE::check_timestep_limits()
     const double relaxation = p.active() ? 0.1 * p.tau : 0.0;
     const bool too_large = dt > sound || dt > viscous || (p.active() && dt > relaxation);
     if (too_large && comm->me == 0)
-      error->warning(FLERR, "Fix sdpd/ve: timestep {} exceeds a limit of atom type {}: sound "
-                     "0.25 h/c = {:.4g}, viscous 0.125 rho h^2/eta = {:.4g}{}", dt, t, sound,
-                     viscous, p.active() ? fmt::format(", relaxation tau/10 = {:.4g}", relaxation)
-                                         : std::string());
+      error->warning(FLERR,
+                     "Fix sdpd/ve: timestep {} exceeds a limit of atom type {}: sound "
+                     "0.25 h/c = {:.4g}, viscous 0.125 rho h^2/eta = {:.4g}{}",
+                     dt, t, sound, viscous,
+                     p.active() ? fmt::format(", relaxation tau/10 = {:.4g}", relaxation)
+                                : std::string());
   }
 }
 
@@ -323,10 +343,11 @@ void FixSDPDVE::initial_integrate(int)
     }
     const double step = dtv * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (!(step <= max_step[type[i]]))
-      error->one(FLERR, "Fix sdpd/ve: atom {} would move {} in one step at step {} (velocity {} "
+      error->one(FLERR,
+                 "Fix sdpd/ve: atom {} would move {} in one step at step {} (velocity {} "
                  "{} {}), more than half its smoothing length: the run is unstable (timestep "
-                 "too large for the sound speed, viscosity or relaxation time?)", atom->tag[i],
-                 step, update->ntimestep + 1, v[i][0], v[i][1], v[i][2]);
+                 "too large for the sound speed, viscosity or relaxation time?)",
+                 atom->tag[i], step, update->ntimestep + 1, v[i][0], v[i][1], v[i][2]);
     for (int k = 0; k < 3; k++) x[i][k] += dtv * v[i][k];
   }
   energy_half_step(0.375);
@@ -347,8 +368,10 @@ void FixSDPDVE::final_integrate()
     const double dtfm = dtf / mass[type[i]];
     for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
     if (!std::isfinite(v[i][0] + v[i][1] + v[i][2]))
-      error->one(FLERR, "Fix sdpd/ve: velocity of atom {} is not finite at step {} (timestep too "
-                 "large for the sound speed or viscosity?)", atom->tag[i], update->ntimestep);
+      error->one(FLERR,
+                 "Fix sdpd/ve: velocity of atom {} is not finite at step {} (timestep too "
+                 "large for the sound speed or viscosity?)",
+                 atom->tag[i], update->ntimestep);
   }
   energy_half_step(0.125);
   conformation_half_step(true);
@@ -388,12 +411,21 @@ void FixSDPDVE::energy_half_step(double kick_share)
 
 /* ---------------------------------------------------------------------- */
 
-void FixSDPDVE::post_run()
+double FixSDPDVE::total_repairs()
 {
   double total = 0.0;
   MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  return total;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::post_run()
+{
+  const double total = total_repairs();
   if (total > nrepairs_reported && comm->me == 0)
-    error->warning(FLERR, "Fix sdpd/ve: {} conformation eigenvalue(s) fell to <= {} and were "
+    error->warning(FLERR,
+                   "Fix sdpd/ve: {} conformation eigenvalue(s) fell to <= {} and were "
                    "reset (positive-definiteness repairs); reduce the timestep",
                    total - nrepairs_reported, SDPDVE::EIGENVALUE_FLOOR);
   nrepairs_reported = total;
@@ -406,11 +438,7 @@ void FixSDPDVE::post_run()
 
 double FixSDPDVE::compute_vector(int n)
 {
-  if (n == 1) {
-    double total = 0.0;
-    MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-    return total;
-  }
+  if (n == 1) return total_repairs();
   double local = 0.0;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
@@ -424,8 +452,7 @@ double FixSDPDVE::compute_vector(int n)
 
 void FixSDPDVE::write_restart(FILE *fp)
 {
-  double total = 0.0;
-  MPI_Allreduce(&nrepairs, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double total = total_repairs();
   if (comm->me == 0) {
     int size = sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);

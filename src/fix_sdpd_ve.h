@@ -44,7 +44,7 @@ class FixSDPDVE : public Fix {
   SDPDVE::ConformationNoise noise_model;
   int seed;
   double dtv, dtf;
-  double nrepairs;          // cumulative count of eigenvalues reset to the floor (this rank)
+  double nrepairs;    // cumulative count of eigenvalues reset to the floor (this rank)
   double nrepairs_reported;
   class PairSDPDVE *pair;
   class AtomVecSDPDVE *avec;
@@ -54,6 +54,7 @@ class FixSDPDVE : public Fix {
   template <class Step> void for_polymer_atoms(Step step);
   void energy_half_step(double kick_share);
   void count_status(SDPDVE::StepStatus, int i);
+  double total_repairs();    // nrepairs summed over the ranks
   void check_timestep_limits();
   std::vector<double> max_step;    // per type: the largest displacement per step allowed
 };

@@ -720,7 +720,8 @@ void PairSDPDVE::compute_stress_over_density()
 {
   const int nall = atom->nlocal + atom->nghost;
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
-  if (nall > nmax || !stress_d2) {
+  // the arrays of solid atoms only where there are solid types
+  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
     memory->destroy(temperature_);
@@ -731,11 +732,13 @@ void PairSDPDVE::compute_stress_over_density()
     memory->destroy(v_eff);
     memory->destroy(rigid_sums);
     memory->destroy(rigid_gradient);
-    memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
-    memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
-    memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
-    memory->create(wall_slip, nmax, 3, "pair:wall_slip");
-    memory->create(v_eff, nmax, 3, "pair:v_eff");
+    if (any_solid) {
+      memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
+      memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
+      memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
+      memory->create(wall_slip, nmax, 3, "pair:wall_slip");
+      memory->create(v_eff, nmax, 3, "pair:v_eff");
+    }
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     memory->create(temperature_, nmax, "pair:temperature");
     memory->create(energy_rate_, nmax, "pair:energy_rate");
@@ -1328,7 +1331,7 @@ double PairSDPDVE::memory_usage()
 {
   // per atom: Pi/d^2 (6), T, dE/dt, dS/dt, the wall sums, slip and velocities (16), the rigid
   // sums and gradient (27); the in-range neighbour lists; the row scratch
-  return Pair::memory_usage() + 52.0 * nmax * sizeof(double) +
+  return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) +
       (double) in_range_j.capacity() * sizeof(int) +
       (double) in_range_first.capacity() * sizeof(size_t) +
       (double) columns_.capacity() * sizeof(double);

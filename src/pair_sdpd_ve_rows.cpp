@@ -9,7 +9,7 @@
 
 #include "neigh_list.h"
 
-#include "sdpd_ve_noise.h"
+#include "sdpd_ve_noise_simd.h"
 #include "sdpd_ve_pair.h"
 #include "sdpd_ve_simd.h"
 
@@ -23,10 +23,9 @@ namespace {
 
 template <SDPDVE::KernelType K>
 SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
-                                  const int *__restrict jlist, int jnum,
-                                  const int *__restrict type, const double *__restrict inv_h,
-                                  const double *__restrict w0, double *__restrict w_out,
-                                  double *__restrict rsq_out)
+                                  const int *__restrict jlist, int jnum, const int *__restrict type,
+                                  const double *__restrict inv_h, const double *__restrict w0,
+                                  double *__restrict w_out, double *__restrict rsq_out)
 {
   const double xt = xi[0], yt = xi[1], zt = xi[2];
   double sum = 0.0;
@@ -74,7 +73,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   double *__restrict odsj = columns + COL_DSJ * stride;
   double *__restrict orev = columns + COL_REV * stride;
   const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
-  constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;           // with the heat noise
+  constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;         // with the heat noise
   const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
   const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
   const double si0 = in.s[0], si1 = in.s[1], si2 = in.s[2], si3 = in.s[3], si4 = in.s[4],
@@ -249,7 +248,7 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
 DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel)
 {
   return kernel == SDPDVE::KernelType::QUINTIC ? density_row<SDPDVE::KernelType::QUINTIC>
-                                                : density_row<SDPDVE::KernelType::WENDLAND_C2>;
+                                               : density_row<SDPDVE::KernelType::WENDLAND_C2>;
 }
 
 ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise,
@@ -276,8 +275,8 @@ ScatterRowFn SDPDVERows::scatter_row_for(bool kappa, bool thermal, int dimension
 }
 
 void SDPDVERows::uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
-                       const tagint *__restrict tag, const int *__restrict jc, int n,
-                       double *columns)
+                                   const tagint *__restrict tag, const int *__restrict jc, int n,
+                                   double *columns)
 {
   std::uint32_t lo[ROW_CHUNK], hi[ROW_CHUNK];
   for (int k = 0; k < n; k++) {
@@ -288,7 +287,6 @@ void SDPDVERows::uniform_noise_row(std::uint64_t seed, std::uint64_t step, tagin
   SDPDVE::pair_uniform_rows(static_cast<std::uint32_t>(seed), step, lo, hi, n, ROW_CHUNK,
                             columns + COL_DRAW * ROW_CHUNK);
 }
-
 
 void SDPDVERows::gaussian_noise_row(std::uint64_t seed, std::uint64_t step, tagint tag_i,
                                     const tagint *tag, const int *jc, int n, int count,

@@ -36,13 +36,42 @@ enum class StepStatus { OK, REPAIRED, OVEREXTENDED, NOT_FINITE };
 // positive-definite cone although the exact dynamics cannot.
 constexpr double EIGENVALUE_FLOOR = 1.0e-8;
 
+// The element index k of the row-major 3x3 matrices: (r, c) is k = element(r, c), the diagonal
+// (a, a) is diagonal_element(a) = 4 a. The stored eigenvectors (evec, NEVEC) are the rows u_0,
+// u_1 in the same layout.
+constexpr int MATRIX_ELEMENTS = 9;
+constexpr int element(int r, int c)
+{
+  return 3 * r + c;
+}
+constexpr int diagonal_element(int a)
+{
+  return 4 * a;
+}
+constexpr bool on_diagonal(int k)    // k = element(a, a)
+{
+  return k % 4 == 0;
+}
+constexpr int diagonal_index(int k)    // a of k = diagonal_element(a)
+{
+  return k / 4;
+}
+constexpr int element_row(int k)
+{
+  return k / 3;
+}
+constexpr int element_column(int k)
+{
+  return k % 3;
+}
+
 // velocity gradient in the eigenbasis, K = U kappa U^T
 inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
 {
   const Mat3 u = eigenvector_matrix(evec);
   Mat3 k;
   for (int m = 0; m < 3; ++m)
-    for (int n = 0; n < 3; ++n) k(m, n) = kappa[3 * m + n];
+    for (int n = 0; n < 3; ++n) k(m, n) = kappa[element(m, n)];
   return u * k * u.transpose();
 }
 
@@ -55,11 +84,11 @@ constexpr int LANES = 4;
 using LaneFlag = std::int64_t;
 
 struct LaneMatrices {
-  alignas(64) double e[9][LANES];
+  alignas(64) double e[MATRIX_ELEMENTS][LANES];
   void set(int lane, const Mat3 &m)
   {
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) e[3 * r + c][lane] = m(r, c);
+      for (int c = 0; c < 3; ++c) e[element(r, c)][lane] = m(r, c);
   }
 };
 
@@ -69,7 +98,7 @@ struct LaneMatrices {
 inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int dimension,
                             const LaneFlag *rotate)
 {
-  const int aa = 4 * a, bb = 4 * b, ab = 3 * a + b;
+  const int aa = diagonal_element(a), bb = diagonal_element(b), ab = element(a, b);
   double t_rot[LANES], sine[LANES], tau[LANES], keep[LANES];
 #pragma omp simd
   for (int l = 0; l < LANES; ++l) {
@@ -109,7 +138,8 @@ inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int 
   // the third axis (3D): (m_ak, m_bk) rotate like a vector
   if (dimension == 3) {
     const int k = 3 - a - b;
-    double *mak = m.e[a < k ? 3 * a + k : 3 * k + a], *mbk = m.e[b < k ? 3 * b + k : 3 * k + b];
+    double *mak = m.e[a < k ? element(a, k) : element(k, a)];
+    double *mbk = m.e[b < k ? element(b, k) : element(k, b)];
 #pragma omp simd
     for (int l = 0; l < LANES; ++l) {
       const double x = mak[l], y = mbk[l];
@@ -118,7 +148,7 @@ inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int 
     }
   }
   for (int k = 0; k < 3; ++k) {    // q <- q J
-    double *qka = q.e[3 * k + a], *qkb = q.e[3 * k + b];
+    double *qka = q.e[element(k, a)], *qkb = q.e[element(k, b)];
 #pragma omp simd
     for (int l = 0; l < LANES; ++l) {
       const double x = qka[l], y = qkb[l];
@@ -137,16 +167,20 @@ inline void jacobi_rotation(LaneMatrices &m, LaneMatrices &q, int a, int b, int 
 // round-off, so that it does not depend on the other lanes.
 inline void jacobi_eigen(LaneMatrices &m, int dimension, LaneMatrices &q)
 {
-  for (int k = 0; k < 9; ++k)
-    for (int l = 0; l < LANES; ++l) q.e[k][l] = (k % 4 == 0) ? 1.0 : 0.0;
+  for (int k = 0; k < MATRIX_ELEMENTS; ++k)
+    for (int l = 0; l < LANES; ++l) q.e[k][l] = on_diagonal(k) ? 1.0 : 0.0;
   for (int sweep = 0; sweep < 16; ++sweep) {
     LaneFlag rotate[LANES], active = 0;
 #pragma omp simd reduction(+ : active)
     for (int l = 0; l < LANES; ++l) {
-      double off = m.e[1][l] * m.e[1][l], diag = m.e[0][l] * m.e[0][l] + m.e[4][l] * m.e[4][l];
+      const double m00 = m.e[diagonal_element(0)][l], m11 = m.e[diagonal_element(1)][l];
+      const double m01 = m.e[element(0, 1)][l];
+      double off = m01 * m01, diag = m00 * m00 + m11 * m11;
       if (dimension == 3) {
-        off += m.e[2][l] * m.e[2][l] + m.e[5][l] * m.e[5][l];
-        diag += m.e[8][l] * m.e[8][l];
+        const double m22 = m.e[diagonal_element(2)][l];
+        const double m02 = m.e[element(0, 2)][l], m12 = m.e[element(1, 2)][l];
+        off += m02 * m02 + m12 * m12;
+        diag += m22 * m22;
       }
       // off-diagonal below round-off of the diagonal
       rotate[l] = off > 1.0e-36 * diag;
@@ -162,9 +196,8 @@ inline void jacobi_eigen(LaneMatrices &m, int dimension, LaneMatrices &q)
 // diagonal of m after jacobi_eigen), each M given in the basis of the rows of its evec.
 // Eigen-pairs keep the order and sign closest to the old basis, so that at rest nothing is
 // relabelled; lanes with status other than OK are left as they are.
-inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int lanes,
-                             int dimension, double *const *lambda, double *const *evec,
-                             StepStatus *status)
+inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int lanes, int dimension,
+                             double *const *lambda, double *const *evec, StepStatus *status)
 {
   const int d = dimension;
   // per lane: match the new eigenvectors (columns of q) to the old axes greedily by overlap;
@@ -179,20 +212,20 @@ inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int l
       int best = -1;
       for (int c = 0; c < d; ++c)
         if (!taken[c] &&
-            (best < 0 || std::fabs(q.e[3 * a + c][l]) > std::fabs(q.e[3 * a + best][l])))
+            (best < 0 || std::fabs(q.e[element(a, c)][l]) > std::fabs(q.e[element(a, best)][l])))
           best = c;
       taken[best] = true;
       column_of[a] = best;
     }
     for (int a = 0; a < 3; ++a) {
       const int c = column_of[a];
-      const double sign = q.e[3 * a + c][l] < 0.0 ? -1.0 : 1.0;
-      for (int b = 0; b < 3; ++b) p.e[3 * a + b][l] = sign * q.e[3 * b + c][l];
+      const double sign = q.e[element(a, c)][l] < 0.0 ? -1.0 : 1.0;
+      for (int b = 0; b < 3; ++b) p.e[element(a, b)][l] = sign * q.e[element(b, c)][l];
     }
-    for (int k = 0; k < NEVEC; ++k) old_u[k][l] = store ? evec[l][k] : (k % 4 == 0 ? 1.0 : 0.0);
+    for (int k = 0; k < NEVEC; ++k) old_u[k][l] = store ? evec[l][k] : (on_diagonal(k) ? 1.0 : 0.0);
     if (!store) continue;
     for (int a = 0; a < d; ++a) {
-      lambda[l][a] = m.e[4 * column_of[a]][l];
+      lambda[l][a] = m.e[diagonal_element(column_of[a])][l];
       if (!(lambda[l][a] > EIGENVALUE_FLOOR)) {
         lambda[l][a] = EIGENVALUE_FLOOR;
         status[l] = StepStatus::REPAIRED;
@@ -213,8 +246,8 @@ inline void store_eigenpairs(const LaneMatrices &q, const LaneMatrices &m, int l
     double r[6];
     for (int a = 0; a < 2; ++a)
       for (int k = 0; k < 3; ++k)
-        r[3 * a + k] =
-            p.e[3 * a][l] * u[k] + p.e[3 * a + 1][l] * u[3 + k] + p.e[3 * a + 2][l] * u[6 + k];
+        r[element(a, k)] = p.e[element(a, 0)][l] * u[element(0, k)] +
+            p.e[element(a, 1)][l] * u[element(1, k)] + p.e[element(a, 2)][l] * u[element(2, k)];
     const double n0 = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
     for (int k = 0; k < 3; ++k) r[k] /= n0;
     const double overlap = r[3] * r[0] + r[4] * r[1] + r[5] * r[2];
@@ -236,11 +269,11 @@ inline void rediagonalise(LaneMatrices m, int lanes, int dimension, double *cons
 {
   for (int l = 0; l < LANES; ++l) {
     bool finite = true;
-    for (int e = 0; e < 9; ++e) finite = finite && std::isfinite(m.e[e][l]);
+    for (int e = 0; e < MATRIX_ELEMENTS; ++e) finite = finite && std::isfinite(m.e[e][l]);
     if (l < lanes) status[l] = finite ? StepStatus::OK : StepStatus::NOT_FINITE;
     // idle and non-finite lanes: nothing to rotate
     if (!finite || l >= lanes)
-      for (int e = 0; e < 9; ++e) m.e[e][l] = e % 4 == 0 ? 1.0 : 0.0;
+      for (int e = 0; e < MATRIX_ELEMENTS; ++e) m.e[e][l] = on_diagonal(e) ? 1.0 : 0.0;
   }
   LaneMatrices q;
   jacobi_eigen(m, dimension, q);
@@ -287,8 +320,8 @@ struct StepLanes {
   {
     const Mat3 u_l = eigenvector_matrix(evec);
     for (int a = 0; a < 3; ++a) lambda[a][lane] = lambda_l[a];
-    for (int k = 0; k < 9; ++k) {
-      u.e[k][lane] = u_l(k / 3, k % 3);
+    for (int k = 0; k < MATRIX_ELEMENTS; ++k) {
+      u.e[k][lane] = u_l(element_row(k), element_column(k));
       kappa.e[k][lane] = kappa_l[k];
     }
     tau[lane] = p.tau;
@@ -312,16 +345,16 @@ template <int D> void gradient_in_eigenbasis(const StepLanes &in, LaneMatrices &
 #pragma omp simd
       for (int l = 0; l < LANES; ++l) {
         double sum = 0.0;
-        for (int p = 0; p < D; ++p) sum += in.u.e[3 * r + p][l] * in.kappa.e[3 * p + c][l];
-        uk.e[3 * r + c][l] = sum;
+        for (int p = 0; p < D; ++p) sum += in.u.e[element(r, p)][l] * in.kappa.e[element(p, c)][l];
+        uk.e[element(r, c)][l] = sum;
       }
   for (int r = 0; r < D; ++r)
     for (int c = 0; c < D; ++c)
 #pragma omp simd
       for (int l = 0; l < LANES; ++l) {
         double sum = 0.0;
-        for (int p = 0; p < D; ++p) sum += uk.e[3 * r + p][l] * in.u.e[3 * c + p][l];
-        k.e[3 * r + c][l] = sum;
+        for (int p = 0; p < D; ++p) sum += uk.e[element(r, p)][l] * in.u.e[element(c, p)][l];
+        k.e[element(r, c)][l] = sum;
       }
 }
 
@@ -341,8 +374,9 @@ void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatrices &k,
   double f[LANES], dt_over_tau[LANES], inv_denominator[LANES];
 #pragma omp simd
   for (int l = 0; l < LANES; ++l) {
-    const double trace = m.e[0][l] + m.e[4][l] + (D == 3 ? m.e[8][l] : 0.0);
-    f[l] = 1.0 / (1.0 - (trace - D) / in.b[l]);    // the Peterlin factor (polymer.h)
+    const double trace = m.e[diagonal_element(0)][l] + m.e[diagonal_element(1)][l] +
+        (D == 3 ? m.e[diagonal_element(2)][l] : 0.0);
+    f[l] = PolymerParams::peterlin(trace, D, in.b[l]);
     dt_over_tau[l] = dt / in.tau[l];
     inv_denominator[l] = 1.0 / (1.0 + dt_over_tau[l] * f[l]);
   }
@@ -352,12 +386,12 @@ void sweep(const LaneMatrices &m0, const LaneMatrices &m, const LaneMatrices &k,
 #pragma omp simd
       for (int l = 0; l < LANES; ++l) {
         double sum = 0.0;
-        for (int p = 0; p < D; ++p) sum += k.e[3 * r + p][l] * m.e[3 * p + c][l];
-        km.e[3 * r + c][l] = sum;
+        for (int p = 0; p < D; ++p) sum += k.e[element(r, p)][l] * m.e[element(p, c)][l];
+        km.e[element(r, c)][l] = sum;
       }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) {
-      const int rc = 3 * r + c, cr = 3 * c + r;
+      const int rc = element(r, c), cr = element(c, r);
       const double one = r == c ? source : 0.0;
       if (r >= D || c >= D) {
         for (int l = 0; l < LANES; ++l) next.e[rc][l] = m0.e[rc][l];
@@ -384,8 +418,9 @@ void step_matrix(const StepLanes &in, bool implicit, double dt, double source, L
 {
   LaneMatrices k, m0, next;
   gradient_in_eigenbasis<D>(in, k);
-  for (int e = 0; e < 9; ++e)
-    for (int l = 0; l < LANES; ++l) m0.e[e][l] = e % 4 == 0 ? in.lambda[e / 4][l] : 0.0;
+  for (int e = 0; e < MATRIX_ELEMENTS; ++e)
+    for (int l = 0; l < LANES; ++l)
+      m0.e[e][l] = on_diagonal(e) ? in.lambda[diagonal_index(e)][l] : 0.0;
   if (!implicit) {
     sweep<D>(m0, m0, k, in, false, dt, source, m);
     return;
@@ -401,15 +436,15 @@ void step_matrix(const StepLanes &in, bool implicit, double dt, double source, L
       double change = 0.0, size = 0.0;
       for (int r = 0; r < D; ++r)
         for (int c = 0; c < D; ++c) {
-          change = std::max(change, std::fabs(next.e[3 * r + c][l] - m.e[3 * r + c][l]));
-          size = std::max(size, std::fabs(next.e[3 * r + c][l]));
+          change = std::max(change, std::fabs(next.e[element(r, c)][l] - m.e[element(r, c)][l]));
+          size = std::max(size, std::fabs(next.e[element(r, c)][l]));
         }
       // (a NaN, skipped by max, is reported by the rediagonalisation)
       go_on[l] = iterating[l] & (change > 1.0e-15 * (1.0 + size));
       active += go_on[l];
     }
     // a lane takes the sweep while it iterates, and keeps the M it stopped with after
-    for (int e = 0; e < 9; ++e)
+    for (int e = 0; e < MATRIX_ELEMENTS; ++e)
 #pragma omp simd
       for (int l = 0; l < LANES; ++l) m.e[e][l] = iterating[l] ? next.e[e][l] : m.e[e][l];
     for (int l = 0; l < LANES; ++l) iterating[l] = go_on[l];
@@ -419,21 +454,24 @@ void step_matrix(const StepLanes &in, bool implicit, double dt, double source, L
 
 // Half steps of `count` particles, LANES at a time: M of step_matrix, rediagonalised into new
 // eigen-pairs; status as for rediagonalise, then FENE-P overextension.
-inline void conformation_steps(bool implicit, int count, double *const *lambda,
-                               double *const *evec, const double *const *kappa,
-                               const PolymerParams *const *p, double dt, int dimension,
-                               double source, StepStatus *status)
+inline void conformation_steps(bool implicit, int count, double *const *lambda, double *const *evec,
+                               const double *const *kappa, const PolymerParams *const *p, double dt,
+                               int dimension, double source, StepStatus *status)
 {
   for (int first = 0; first < count; first += LANES) {
     const int lanes = std::min(LANES, count - first);
     StepLanes in;
     for (int l = 0; l < LANES; ++l) {
-      if (l < lanes) in.set(l, lambda[first + l], evec[first + l], kappa[first + l], *p[first + l]);
-      else in.set_idle(l);
+      if (l < lanes)
+        in.set(l, lambda[first + l], evec[first + l], kappa[first + l], *p[first + l]);
+      else
+        in.set_idle(l);
     }
     LaneMatrices m;
-    if (dimension == 3) step_matrix<3>(in, implicit, dt, source, m);
-    else step_matrix<2>(in, implicit, dt, source, m);
+    if (dimension == 3)
+      step_matrix<3>(in, implicit, dt, source, m);
+    else
+      step_matrix<2>(in, implicit, dt, source, m);
     rediagonalise(m, lanes, dimension, lambda + first, evec + first, status + first);
     for (int l = 0; l < lanes; ++l)
       status[first + l] =

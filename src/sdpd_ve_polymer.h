@@ -30,6 +30,13 @@ struct PolymerParams {
   double peterlin(double trace, int dimension) const
   {
     if (model != PolymerModel::FENE_P) return 1.0;
+    return peterlin(trace, dimension, b);
+  }
+
+  // the FENE-P formula for extensibility b, 1/(1 - (tr c - D)/b); exactly 1 for b = infinity
+  // (Hookean), so that the conformation lanes (sdpd_ve_conformation.h) take it without a branch
+  static double peterlin(double trace, int dimension, double b)
+  {
     return 1.0 / (1.0 - (trace - dimension) / b);
   }
 
@@ -37,12 +44,6 @@ struct PolymerParams {
   bool overextended(double trace, int dimension) const
   {
     return model == PolymerModel::FENE_P && !(trace < b + dimension);
-  }
-
-  // polymer stress eigenvalue for conformation eigenvalue lambda: -G (f lambda - 1), G = n kB T
-  static double stress_eigenvalue(double modulus, double f, double lambda)
-  {
-    return -modulus * (f * lambda - 1.0);
   }
 };
 

@@ -1,12 +1,14 @@
-// The noise pieces without particles: the counter-based generator (sdpd_ve_noise.h), the
-// fluctuation-dissipation balance of the pair noise (sdpd_ve_friction.h), and the conformation
-// noise sub-steps and their stationary laws (sdpd_ve_conformation_noise.h, Howto_sdpd_ve §5).
+// The noise pieces without particles: the counter-based generator (sdpd_ve_noise.h and its SIMD
+// rows, sdpd_ve_noise_simd.h), the fluctuation-dissipation balance of the pair noise
+// (sdpd_ve_friction.h), and the conformation noise sub-steps and their stationary laws
+// (sdpd_ve_conformation_noise.h, Howto_sdpd_ve §5).
 //
 // Statistical tolerances are 5 standard errors of the estimate for the stated sample size (the
 // seeds are fixed, so each test is deterministic; 5 sigma keeps a correct implementation from
 // failing by bad luck when a seed or sample size changes).
 #include "sdpd_ve_conformation_noise.h"
 #include "sdpd_ve_friction.h"
+#include "sdpd_ve_noise_simd.h"
 
 #include <gtest/gtest.h>
 
@@ -206,8 +208,8 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
       }
       for (int m = 0; m < 3; ++m)
         for (int n = 0; n < 3; ++n) {
-          const double target =
-              (m < dim && n < dim) ? 2.0 * (fr.a * (m == n) + fr.b * e[m] * e[n]) : 0.0;
+          const double target = (m < dim && n < dim) ? 2.0 * (fr.a * (m == n) + fr.b * e[m] * e[n])
+                                                     : 0.0;
           EXPECT_NEAR(cov[m][n], target, 1e-14) << "D " << dim << " zeta " << zeta;
         }
     }
@@ -359,8 +361,10 @@ TEST(ConformationNoise, TensorModelStationaryLaw)
     EXPECT_NEAR(xx.mean(), 1.0, 5.0 * std::sqrt(2.0 / np / n)) << "D " << dim;
     EXPECT_NEAR(yy.mean(), 1.0, 5.0 * std::sqrt(2.0 / np / n)) << "D " << dim;
     EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(1.0 / np / n)) << "D " << dim;
-    EXPECT_NEAR(xy.variance(), 1.0 / np, 5.0 * variance_error(1.0 / np, 6.0 / np, n)) << "D " << dim;
-    EXPECT_NEAR(xx.variance(), 2.0 / np, 5.0 * variance_error(2.0 / np, 12.0 / np, n)) << "D " << dim;
+    EXPECT_NEAR(xy.variance(), 1.0 / np, 5.0 * variance_error(1.0 / np, 6.0 / np, n))
+        << "D " << dim;
+    EXPECT_NEAR(xx.variance(), 2.0 / np, 5.0 * variance_error(2.0 / np, 12.0 / np, n))
+        << "D " << dim;
   }
 }
 

@@ -1,0 +1,25 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The pair style sdpd/ve of a run, for the styles that read its parameters (fix sdpd/ve, the
+// computes): the pair style itself or its one sub-style of pair_style hybrid or hybrid/overlay
+// (Force::pair_match); nullptr if there is none.
+
+#ifndef SDPD_VE_FIND_PAIR_H
+#define SDPD_VE_FIND_PAIR_H
+
+#include "force.h"
+#include "lammps.h"
+#include "pair_sdpd_ve.h"
+
+namespace LAMMPS_NS {
+
+inline PairSDPDVE *find_pair_sdpd_ve(LAMMPS *lmp)
+{
+  return dynamic_cast<PairSDPDVE *>(lmp->force->pair_match("^sdpd/ve", 0));
+}
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,183 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight (AVX2) or
+// sixteen (AVX-512F) pairs per instruction, and pair_uniform_rows, which picks the widest the CPU
+// has at run time. Every path is bit-identical to the scalar reference pair_uniforms of
+// sdpd_ve_noise.h (test_noise checks). The x86 intrinsics are kept here, out of the header that
+// every file includes; only the row noise (pair_sdpd_ve_rows.cpp) and its test include this one.
+
+#ifndef SDPD_VE_NOISE_SIMD_H
+#define SDPD_VE_NOISE_SIMD_H
+
+#include "sdpd_ve_noise.h"
+
+#include <cstdint>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SDPD_VE_PHILOX_X86_SIMD 1
+#endif
+
+namespace SDPDVE {
+
+#ifdef SDPD_VE_PHILOX_X86_SIMD
+// Eight pairs at once: 32-bit lanes, _mm256_mul_epu32 multiplies the even lanes, and the odd
+// lanes after a shift; the high and low words are blended back into lane order.
+__attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i &c0, __m256i &c1,
+                                                               __m256i &c2, __m256i &c3,
+                                                               std::uint32_t k0, std::uint32_t k1)
+{
+  const __m256i m0 = _mm256_set1_epi64x(0xD2511F53u), m1 = _mm256_set1_epi64x(0xCD9E8D57u);
+  for (int round = 0; round < 10; ++round) {
+    const __m256i even0 = _mm256_mul_epu32(c0, m0);
+    const __m256i odd0 = _mm256_mul_epu32(_mm256_srli_epi64(c0, 32), m0);
+    const __m256i even1 = _mm256_mul_epu32(c2, m1);
+    const __m256i odd1 = _mm256_mul_epu32(_mm256_srli_epi64(c2, 32), m1);
+    const __m256i hi0 = _mm256_blend_epi32(_mm256_srli_epi64(even0, 32), odd0, 0xAA);
+    const __m256i lo0 = _mm256_blend_epi32(even0, _mm256_slli_epi64(odd0, 32), 0xAA);
+    const __m256i hi1 = _mm256_blend_epi32(_mm256_srli_epi64(even1, 32), odd1, 0xAA);
+    const __m256i lo1 = _mm256_blend_epi32(even1, _mm256_slli_epi64(odd1, 32), 0xAA);
+    const __m256i key0 = _mm256_set1_epi32(static_cast<int>(k0));
+    const __m256i key1 = _mm256_set1_epi32(static_cast<int>(k1));
+    c0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c1), key0);
+    c2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c3), key1);
+    c1 = lo1;
+    c3 = lo0;
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+}
+
+__attribute__((target("avx2"))) inline void unit_uniforms_avx2(__m256i words, double *out)
+{
+  const __m256i sign = _mm256_set1_epi32(static_cast<int>(0x80000000u));
+  const __m256d scale = _mm256_set1_pd(1.7320508075688772935 * 0x1.0p-31);
+  const __m256d half = _mm256_set1_pd(0.5);
+  const __m256i s = _mm256_xor_si256(words, sign);
+  const __m256d a = _mm256_cvtepi32_pd(_mm256_castsi256_si128(s));
+  const __m256d b = _mm256_cvtepi32_pd(_mm256_extracti128_si256(s, 1));
+  _mm256_storeu_pd(out, _mm256_mul_pd(_mm256_add_pd(a, half), scale));
+  _mm256_storeu_pd(out + 4, _mm256_mul_pd(_mm256_add_pd(b, half), scale));
+}
+
+__attribute__((target("avx2"))) inline void
+pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                       const std::uint32_t *hi, int n, int stride, double *out)
+{
+  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
+  const __m256i step_lo = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
+  const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
+  int k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const __m256i tlo = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(lo + k));
+    const __m256i thi = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(hi + k));
+    for (std::uint32_t b = 0; b < 2; ++b) {
+      __m256i c0 = tlo, c1 = thi, c2 = step_lo;
+      __m256i c3 = _mm256_set1_epi32(static_cast<int>(step_hi | b));
+      philox4x32_10_avx2(c0, c1, c2, c3, seed, stream);
+      unit_uniforms_avx2(c0, out + (4 * b + 0) * stride + k);
+      unit_uniforms_avx2(c1, out + (4 * b + 1) * stride + k);
+      unit_uniforms_avx2(c2, out + (4 * b + 2) * stride + k);
+      unit_uniforms_avx2(c3, out + (4 * b + 3) * stride + k);
+    }
+  }
+  for (; k < n; ++k) {
+    double u[8];
+    pair_uniforms(seed, timestep, lo[k], hi[k], u);
+    for (int c = 0; c < 8; ++c) out[c * stride + k] = u[c];
+  }
+}
+// The same with 16 lanes (AVX-512F): twice the pairs per instruction
+__attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i &c0, __m512i &c1,
+                                                                    __m512i &c2, __m512i &c3,
+                                                                    std::uint32_t k0,
+                                                                    std::uint32_t k1)
+{
+  const __m512i m0 = _mm512_set1_epi64(0xD2511F53u), m1 = _mm512_set1_epi64(0xCD9E8D57u);
+  constexpr __mmask16 odd = 0xAAAA;
+  for (int round = 0; round < 10; ++round) {
+    const __m512i even0 = _mm512_mul_epu32(c0, m0);
+    const __m512i odd0 = _mm512_mul_epu32(_mm512_srli_epi64(c0, 32), m0);
+    const __m512i even1 = _mm512_mul_epu32(c2, m1);
+    const __m512i odd1 = _mm512_mul_epu32(_mm512_srli_epi64(c2, 32), m1);
+    const __m512i hi0 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even0, 32), odd0);
+    const __m512i lo0 = _mm512_mask_blend_epi32(odd, even0, _mm512_slli_epi64(odd0, 32));
+    const __m512i hi1 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even1, 32), odd1);
+    const __m512i lo1 = _mm512_mask_blend_epi32(odd, even1, _mm512_slli_epi64(odd1, 32));
+    const __m512i key0 = _mm512_set1_epi32(static_cast<int>(k0));
+    const __m512i key1 = _mm512_set1_epi32(static_cast<int>(k1));
+    c0 = _mm512_xor_si512(_mm512_xor_si512(hi1, c1), key0);
+    c2 = _mm512_xor_si512(_mm512_xor_si512(hi0, c3), key1);
+    c1 = lo1;
+    c3 = lo0;
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+}
+
+__attribute__((target("avx512f"))) inline void unit_uniforms_avx512(__m512i words, double *out)
+{
+  const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
+  const __m512d scale = _mm512_set1_pd(1.7320508075688772935 * 0x1.0p-31);
+  const __m512d half = _mm512_set1_pd(0.5);
+  const __m512i s = _mm512_xor_si512(words, sign);
+  const __m512d a = _mm512_cvtepi32_pd(_mm512_castsi512_si256(s));
+  const __m512d b = _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(s, 1));
+  _mm512_storeu_pd(out, _mm512_mul_pd(_mm512_add_pd(a, half), scale));
+  _mm512_storeu_pd(out + 8, _mm512_mul_pd(_mm512_add_pd(b, half), scale));
+}
+
+__attribute__((target("avx512f"))) inline void
+pair_uniform_rows_avx512(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                         const std::uint32_t *hi, int n, int stride, double *out)
+{
+  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
+  const __m512i step_lo = _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
+  const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
+  int k = 0;
+  for (; k + 16 <= n; k += 16) {
+    const __m512i tlo = _mm512_loadu_si512(lo + k), thi = _mm512_loadu_si512(hi + k);
+    for (std::uint32_t b = 0; b < 2; ++b) {
+      __m512i c0 = tlo, c1 = thi, c2 = step_lo;
+      __m512i c3 = _mm512_set1_epi32(static_cast<int>(step_hi | b));
+      philox4x32_10_avx512(c0, c1, c2, c3, seed, stream);
+      unit_uniforms_avx512(c0, out + (4 * b + 0) * stride + k);
+      unit_uniforms_avx512(c1, out + (4 * b + 1) * stride + k);
+      unit_uniforms_avx512(c2, out + (4 * b + 2) * stride + k);
+      unit_uniforms_avx512(c3, out + (4 * b + 3) * stride + k);
+    }
+  }
+  pair_uniform_rows_avx2(seed, timestep, lo + k, hi + k, n - k, stride, out + k);
+}
+#endif
+
+// The eight numbers of n pairs given by their (min, max) tags: number c of pair k goes to
+// out[c stride + k]. Uses AVX2 where the CPU has it; the result is the same either way.
+inline void pair_uniform_rows(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                              const std::uint32_t *hi, int n, int stride, double *out,
+                              bool allow_simd = true)
+{
+#ifdef SDPD_VE_PHILOX_X86_SIMD
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx512 && allow_simd) {
+    pair_uniform_rows_avx512(seed, timestep, lo, hi, n, stride, out);
+    return;
+  }
+  if (avx2 && allow_simd) {
+    pair_uniform_rows_avx2(seed, timestep, lo, hi, n, stride, out);
+    return;
+  }
+#endif
+  for (int k = 0; k < n; ++k) {
+    double u[8];
+    pair_uniforms(seed, timestep, lo[k], hi[k], u);
+    for (int c = 0; c < 8; ++c) out[c * stride + k] = u[c];
+  }
+}
+
+}    // namespace SDPDVE
+
+#endif
