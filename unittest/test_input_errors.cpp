@@ -44,6 +44,8 @@ TEST_F(InputErrors, PairStyleSettings)
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise yes seed 3 distribution normal"},
                       "distribution must be uniform or gaussian");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 colour red"}, "unknown keyword colour");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 friction sideways"},
+                      "friction must be full or central");
 }
 
 TEST_F(InputErrors, PairCoeffRanges)
@@ -237,4 +239,12 @@ TEST_F(InputErrors, FixNveOnPolymerAtomsWarns)
   warnings = lmp->error->get_numwarn();
   cmd("run 1");
   EXPECT_EQ(lmp->error->get_numwarn(), warnings);
+}
+
+TEST_F(InputErrors, CentralFrictionFixesTheBulkViscosity)
+{
+  cmds(with(BOX, {"pair_style sdpd/ve temperature 1 friction central",
+                  "pair_coeff * * 0.15 viscosity 0.1 bulk 0.05 eos ideal 1.0",
+                  "fix integrate all sdpd/ve"}));
+  EXPECT_LAMMPS_ERROR({"run 0"}, "friction central fixes the bulk viscosity at \\(D\\+2\\) eta/D");
 }
