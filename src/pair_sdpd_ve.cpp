@@ -673,6 +673,7 @@ void PairSDPDVE::compute_density()
   double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows_.stride;
   const DensityRowFn density_row = density_row_for(kernel_type);
+  const int *solid = solid_.data();
 
   size_t next = 0;
   for (int ii = 0; ii < inum; ii++) {
@@ -684,7 +685,6 @@ void PairSDPDVE::compute_density()
     const double *w0 = rows_.w0.data() + (size_t) itype * stride;
     const double *cutsq_i = cutsq[itype];
     const int solid_i = solid_[itype];
-    const int *solid = solid_.data();
     in_range_first[ii] = next;
     double di = kernel[itype][itype].value(0.0);
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
@@ -1172,17 +1172,23 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
   for (int k = 0; k < n; k++) density[first + k] = buf[k];
 }
 
+// the per-atom sums of solid atoms that the reverse stage in progress moves, and their width
+double **PairSDPDVE::solid_sums(int &ncol) const
+{
+  ncol = comm_stage == STAGE_WALL_SUMS ? WALL_SUMS : RIGID_SUMS;
+  return comm_stage == STAGE_WALL_SUMS ? wall_sums : rigid_sums;
+}
+
 int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
-  } else if (comm_stage == STAGE_WALL_SUMS) {
+  } else if (comm_stage == STAGE_WALL_SUMS || comm_stage == STAGE_RIGID_SUMS) {
+    int ncol;
+    double **sums = solid_sums(ncol);
     for (int i = first; i < first + n; i++)
-      for (int c = 0; c < WALL_SUMS; c++) buf[m++] = wall_sums[i][c];
-  } else if (comm_stage == STAGE_RIGID_SUMS) {
-    for (int i = first; i < first + n; i++)
-      for (int c = 0; c < RIGID_SUMS; c++) buf[m++] = rigid_sums[i][c];
+      for (int c = 0; c < ncol; c++) buf[m++] = sums[i][c];
   } else {
     for (int i = first; i < first + n; i++) {
       if (kappa_flag)
@@ -1201,12 +1207,11 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
-  } else if (comm_stage == STAGE_WALL_SUMS) {
+  } else if (comm_stage == STAGE_WALL_SUMS || comm_stage == STAGE_RIGID_SUMS) {
+    int ncol;
+    double **sums = solid_sums(ncol);
     for (int k = 0; k < n; k++)
-      for (int c = 0; c < WALL_SUMS; c++) wall_sums[list[k]][c] += buf[m++];
-  } else if (comm_stage == STAGE_RIGID_SUMS) {
-    for (int k = 0; k < n; k++)
-      for (int c = 0; c < RIGID_SUMS; c++) rigid_sums[list[k]][c] += buf[m++];
+      for (int c = 0; c < ncol; c++) sums[list[k]][c] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
       if (kappa_flag)

@@ -129,6 +129,7 @@ class PairSDPDVE : public Pair {
   void compute_density();
   void compute_stress_over_density();
   void compute_rigid_gradient();
+  double **solid_sums(int &ncol) const;
   void compute_wall_extrapolation();
   void compute_forces();
   void finish_pair_sums();
