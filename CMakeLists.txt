@@ -54,9 +54,10 @@ set(BUILD_MPI ON CACHE BOOL "" FORCE)
 set(BUILD_OMP OFF CACHE BOOL "")
 set(BUILD_SHARED_LIBS ON CACHE BOOL "")
 set(LAMMPS_EXCEPTIONS ON CACHE BOOL "")
-# image output libraries are optional in LAMMPS; off so that every machine builds the same thing
-set(WITH_JPEG OFF CACHE BOOL "")
-set(WITH_PNG OFF CACHE BOOL "")
+# dump image writes PNG and JPEG (Debian's libpng-dev and libjpeg-dev, tools/debian-packages.txt);
+# ffmpeg movies stay off (a large dependency for a feature LAMMPS can do without)
+set(WITH_JPEG ON CACHE BOOL "")
+set(WITH_PNG ON CACHE BOOL "")
 set(WITH_FFMPEG OFF CACHE BOOL "")
 
 # Register this package's styles with LAMMPS' style-header generator (internal properties of
