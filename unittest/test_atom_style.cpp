@@ -246,3 +246,25 @@ TEST_F(LammpsTest, SetRequiresAtomStyle)
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"sdpd/ve/set all energy 1"}),
                       "requires atom style sdpd/ve");
 }
+
+// dump image writes PNG and JPEG (the build links libpng and libjpeg), colouring by a
+// conformation component
+TEST_F(LammpsTest, DumpImageWritesPngAndJpeg)
+{
+  cmds(SDPDVETest::lattice_box(2, 8, false));
+  cmds({"pair_style sdpd/ve temperature 1e-4",
+        "pair_coeff * * 0.1875 viscosity 0.1 eos ideal 1.0 polymer hookean 10 1.0",
+        "sdpd/ve/set all conformation 1.2 0.9 0.1", "compute c all property/atom cxy",
+        "variable cxy atom c_c", "dump png all image 1 dump_image_test.*.png v_cxy type",
+        "dump jpg all image 1 dump_image_test.*.jpg type type",
+        "run 0"});
+  const std::pair<const char *, std::string> files[] = {
+      {"dump_image_test.0.png", std::string("\x89PNG", 4)}, {"dump_image_test.0.jpg", "\xff\xd8\xff"}};
+  for (const auto &f : files) {
+    std::ifstream in(f.first, std::ios::binary);
+    ASSERT_TRUE(in.good()) << f.first << " was not written";
+    std::string head(f.second.size(), '\0');
+    in.read(&head[0], head.size());
+    EXPECT_EQ(head, f.second) << f.first << " does not start with its format's signature";
+  }
+}
