@@ -52,7 +52,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr),
     zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), kappa_flag(true), central_friction(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
+    thermal_flag(false), kappa_flag(true), central_friction(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
     wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), rigid_sums(nullptr),
     rigid_gradient(nullptr), any_solid(false), avec(nullptr)
@@ -125,6 +125,7 @@ void PairSDPDVE::allocate()
 /* ----------------------------------------------------------------------
    pair_style sdpd/ve temperature kT [kernel quintic|wendland] [noise yes|no] [seed S]
                       [distribution uniform|gaussian] [thermal yes|no]
+                      [friction full|central] [stress symmetric|flux]
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::settings(int narg, char **arg)
@@ -134,6 +135,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   gaussian_noise = false;
   thermal_flag = false;
   central_friction = false;
+  momentum_flux_virial = false;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -154,6 +156,11 @@ void PairSDPDVE::settings(int narg, char **arg)
       if (fr == "full") central_friction = false;
       else if (fr == "central") central_friction = true;
       else error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
+    } else if (key == "stress") {
+      const std::string st = arg[iarg + 1];
+      if (st == "symmetric") momentum_flux_virial = false;
+      else if (st == "flux") momentum_flux_virial = true;
+      else error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
     } else if (key == "thermal") {
       thermal_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "distribution") {
@@ -167,7 +174,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       have_seed = true;
     } else
       error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution, thermal, friction)", key);
+                 "noise, seed, distribution, thermal, friction, stress)", key);
     iarg += 2;
   }
   if (!have_temperature)
@@ -1121,9 +1128,11 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
     const int j = jc[k];
     const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
     const double f_rev[3] = {rev[k], rev[ROW_CHUNK + k], rev[2 * ROW_CHUNK + k]};
-    const double f_diss[3] = {fx[k] - f_rev[0], fy[k] - f_rev[1], fz[k] - f_rev[2]};
-    const SDPDVE::SymmetricMatrix v =
-        SDPDVE::pair_virial(dimension, r, f_rev, f_diss, weight[type[j]]);
+    const double f[3] = {fx[k], fy[k], fz[k]};
+    const double f_diss[3] = {f[0] - f_rev[0], f[1] - f_rev[1], f[2] - f_rev[2]};
+    const SDPDVE::SymmetricMatrix v = momentum_flux_virial
+        ? SDPDVE::pair_momentum_flux(r, f)
+        : SDPDVE::pair_virial(dimension, r, f_rev, f_diss, weight[type[j]]);
     v_tally_tensor(i, j, nlocal, newton_pair, v.xx, v.yy, v.zz, v.xy, v.xz, v.yz);
   }
 }
@@ -1228,27 +1237,29 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[6] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0, seed,
-                       gaussian_noise ? 1 : 0, thermal_flag ? 1 : 0, central_friction ? 1 : 0};
+  const int ints[7] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0,     seed,
+                       gaussian_noise ? 1 : 0,          thermal_flag ? 1 : 0, central_friction ? 1 : 0,
+                       momentum_flux_virial ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(ints, sizeof(int), 6, fp);
+  fwrite(ints, sizeof(int), 7, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ints[6] = {0, 0, 0, 0, 0, 0};
+  int ints[7] = {0, 0, 0, 0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, ints, sizeof(int), 6, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(ints, 6, MPI_INT, 0, world);
+  MPI_Bcast(ints, 7, MPI_INT, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
   seed = ints[2];
   gaussian_noise = ints[3] != 0;
   thermal_flag = ints[4] != 0;
   central_friction = ints[5] != 0;
+  momentum_flux_virial = ints[6] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)

@@ -90,6 +90,7 @@ class PairSDPDVE : public Pair {
   bool thermal_flag;                  // energies evolve (non-isothermal model)
   bool kappa_flag;                    // compute the velocity gradient (init_style decides)
   bool central_friction;              // friction central: b e (e . v_ij) only
+  bool momentum_flux_virial;          // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
   int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 

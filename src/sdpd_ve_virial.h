@@ -14,6 +14,13 @@
 //    for the central b-part; its mean is eta (G + G^T) + (zeta - 2 eta / D) 1 tr G in any D.
 //    The noise goes through the same map as the friction it balances.
 // The forces are not changed by this, only what is reported as the virial.
+//
+// The alternative tally (pair_style ... stress flux) is the momentum flux itself: sum r_b f_a
+// stored as the (a, b) component, the flux of a-momentum across planes normal to b, which LAMMPS
+// stores as xy, xz, yz for (a, b) = (x, y), (x, z), (y, z). Its mean is the stress above for the
+// flows v_x(y), v_x(z), v_y(z) (LAMMPS' tilts xy, xz, yz) but not for the transposed ones; its
+// fluctuations are those that fluctuation-dissipation fixes (the noise's momentum flux has the
+// variance 2 kB T x the friction's flux per unit rate), which is what Green-Kubo integrates.
 
 #ifndef SDPD_VE_VIRIAL_H
 #define SDPD_VE_VIRIAL_H
@@ -46,6 +53,13 @@ inline SymmetricMatrix pair_virial(int dimension, const double *r, const double 
   return {component(0, 0) - iso, component(1, 1) - iso,
           component(2, 2) - (dimension == 3 ? iso : 0.0),
           component(0, 1),       component(0, 2),       component(1, 2)};
+}
+
+// The momentum flux of a pair (stress flux): f the total force on i from j, r = x_i - x_j;
+// xx yy zz, then r_y f_x, r_z f_x, r_z f_y.
+inline SymmetricMatrix pair_momentum_flux(const double *r, const double *f)
+{
+  return {r[0] * f[0], r[1] * f[1], r[2] * f[2], r[1] * f[0], r[2] * f[0], r[2] * f[1]};
 }
 
 }    // namespace SDPDVE

@@ -3,6 +3,10 @@
 // G''(omega) against Oldroyd-B (Howto_sdpd_ve §6.5) in 2D and 3D, FENE-P at small amplitude
 // against its linearised (Oldroyd-B) limit, and the solvent alone (G' = 0, G'' = eta omega).
 //
+// Green-Kubo at rest (examples/microrheology/in.greenkubo, 3D, thermal noise in momentum and
+// conformation): G(t) from the autocorrelation of the box stress, against G exp(-t / tau) and
+// eta0 = eta_s + G tau.
+//
 // The moduli are fitted here, independently of tools/rheology/saos.py: least squares of
 // sigma_xy(t) = gamma0 [G' sin(omega t) + G'' cos(omega t)] + s0 over the whole periods after the
 // transient. Before the per-pair virial of sdpd_ve_virial.h (the old r_x f_y tally) the solvent
@@ -10,6 +14,12 @@
 // 90% at omega tau = 10.
 #include "closed_forms.h"
 #include "lammps_fixture.h"
+
+#include "domain.h"
+#include "update.h"
+#include "variable.h"
+
+#include "fix.h"
 
 #include <fstream>
 #include <map>
@@ -184,4 +194,92 @@ TEST_F(OscillatoryShear, OldroydB3D)
     const Moduli m = run_saos(fmt::format("saos3d_wt{}", wt), 3, wt, "hookean", 8, 2, 6.0);
     expect_oldroyd_b(m, wt, 3, 0.03);
   }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Green-Kubo: in.greenkubo's fix ave/correlate (running average over the run) of the five stress
+// components whose autocorrelation is (kB T / V) G(t) in an isotropic fluid.
+class GreenKubo : public LammpsTest {
+ protected:
+  struct Result {
+    double g_p = 0.0, tau_p = 0.0, eta0 = 0.0, g_first_lag = 0.0;
+  };
+  // fluid: G = 1, tau = 0.25, eta_s = 0.025 (eta0 = 0.275), Np = 100 (thermal velocity gradients
+  // over a particle ~ 0.2 / tau: the conformation stays near linear response), 7^3 particles,
+  // h = dr, ideal-gas solvent cs = 2, dt = 0.02 tau; stress flux (pair_sdpd_ve.rst)
+  static constexpr double kTauGK = 0.25, kEtaGK = 0.025;
+  Result run_gk(const std::string &model, double trun, unsigned seed)
+  {
+    restart_instance();
+    const std::map<std::string, std::string> vars = {
+        {"N", "7"}, {"hfac", "1.0"}, {"model", model}, {"G", "1.0"}, {"Np", "100"},
+        {"tau", fmt::format("{}", kTauGK)}, {"eta", fmt::format("{}", kEtaGK)}, {"cs", "2.0"},
+        {"eos", "ideal"}, {"stress", "flux"}, {"trun", fmt::format("{}", trun)},
+        {"tequil", "5.0"}, {"tcorr", "1.5"}, {"seed", std::to_string(seed)},
+        {"out", "gk_" + model + ".dat"}};
+    for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
+    lmp->input->file(SDPD_VE_EXAMPLES_DIR "/microrheology/in.greenkubo");
+    auto *fix = lmp->modify->get_fix_by_id("gk");
+    EXPECT_NE(fix, nullptr);
+    const double kT = lmp->input->variable->compute_equal("v_kT");
+    const double volume = lmp->domain->xprd * lmp->domain->yprd * lmp->domain->zprd;
+    const double dt = lmp->update->dt;
+    const int nlag = fix->size_array_rows;
+    std::vector<double> t(nlag), g(nlag);
+    for (int k = 0; k < nlag; k++) {
+      t[k] = fix->compute_array(k, 0) * dt;
+      double sum = 0.0;
+      for (int c = 0; c < 5; c++) sum += fix->compute_array(k, 2 + c);
+      g[k] = volume / kT * sum / 5.0;
+    }
+    // slow part: least squares of ln G over 0.3 tau ... 3 tau (the solvent's fast part has decayed
+    // by 0.3 tau: its lag-0 white part is over at the first lag)
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (int k = 0; k < nlag; k++) {
+      if (t[k] < 0.3 * kTauGK - 1e-12 || t[k] > 3.0 * kTauGK || g[k] <= 0.0) continue;
+      const double y = std::log(g[k]);
+      sx += t[k], sy += y, sxx += t[k] * t[k], sxy += t[k] * y, n++;
+    }
+    EXPECT_GT(n, 10);
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    const double intercept = (sy - slope * sx) / n;
+    Result r;
+    r.g_p = std::exp(intercept);
+    r.tau_p = -1.0 / slope;
+    // trapezoid from lag 0 (its white part counts half, as in the Helfand form) + fitted tail
+    for (int k = 0; k < nlag; k++) r.eta0 += (k == 0 ? 0.5 : 1.0) * dt * g[k];
+    r.eta0 += r.g_p * r.tau_p * std::exp(-t.back() / r.tau_p);
+    r.g_first_lag = nlag > 1 ? g[1] : 0.0;
+    return r;
+  }
+};
+
+TEST_F(GreenKubo, TensorNoiseRelaxationModulus)
+{
+  // 2000 tau of sampling (1e5 steps): from the spread of the five components, each lag of G(t) is
+  // known to about 3% (1 sigma) and the fitted G_p, tau_p to 2-3%. Required (issue): G(0) and tau
+  // within 10%, eta0 within 10%. Measured: G_p = 1.029 G, tau_p = 0.968 tau, eta0 = 0.986 of
+  // eta_s + G tau. The solvent's part of eta0 (0.022 of 0.275 here) comes out 0.87 eta_s at
+  // h = dr in a Newtonian run (Howto_sdpd_ve §16).
+  const Result r = run_gk("tensor", 2000.0, 9137);
+  EXPECT_NEAR(r.g_p / 1.0, 1.0, 0.10);
+  EXPECT_NEAR(r.tau_p / kTauGK, 1.0, 0.10);
+  EXPECT_NEAR(r.eta0 / (kEtaGK + 1.0 * kTauGK), 1.0, 0.10);
+  RecordProperty("tensor_Gp_over_G", fmt::format("{:.4f}", r.g_p));
+  RecordProperty("tensor_taup_over_tau", fmt::format("{:.4f}", r.tau_p / kTauGK));
+  RecordProperty("tensor_eta0_rel", fmt::format("{:.4f}", r.eta0 / (kEtaGK + kTauGK)));
+}
+
+TEST_F(GreenKubo, EigenNoiseMissesStressFluctuations)
+{
+  // The paper's eigenvalue noise has no orientational noise: at rest the eigenvectors move only
+  // with the thermal velocity gradient, so the stress fluctuates less than fluctuation-
+  // dissipation requires. Measured: G_p = 0.45 G (tau_p = 0.97 tau) at Np = 100, 0.58 G at
+  // Np = 10. Checked: G_p below 0.75 G (the tensor model's value is 1 within 10%), over 1000 tau.
+  const Result r = run_gk("eigen", 1000.0, 9137);
+  EXPECT_LT(r.g_p, 0.75);
+  EXPECT_GT(r.g_p, 0.1);
+  RecordProperty("eigen_Gp_over_G", fmt::format("{:.4f}", r.g_p));
+  RecordProperty("eigen_taup_over_tau", fmt::format("{:.4f}", r.tau_p / kTauGK));
 }
