@@ -12,6 +12,8 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
+#include "modify.h"
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
@@ -21,6 +23,7 @@
 
 #include "sdpd_ve_citation.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -52,7 +55,8 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
 
 FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rotation(Rotation::JACOBI), noise_model(SDPDVE::ConformationNoise::NONE),
-    seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0), nrepairs_reported(0.0), pair(nullptr), avec(nullptr)
+    seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0), nrepairs_reported(0.0), pair(nullptr), avec(nullptr),
+    force_time_state(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   time_integrate = 1;
@@ -61,6 +65,14 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
+  std::fill(force_time_box, force_time_box + BOX_SIZE, 0.0);
+  force_time_box[BOX_STEP] = -1.0;
 
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
@@ -100,9 +112,16 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
                "use rotation jacobi");
 }
 
+FixSDPDVE::~FixSDPDVE()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(force_time_state);
+}
+
 int FixSDPDVE::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | POST_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -129,6 +148,21 @@ void FixSDPDVE::init()
                "moved by LAMMPS (left frozen, by fix move, or as rigid bodies by fix "
                "rigid/small), not by fix sdpd/ve: give fix sdpd/ve the fluid's group",
                group->names[igroup], any);
+  // Lees-Edwards (fix deform ... remap v): fix deform sets the box at the end of a step, after
+  // the forces, so the forces of step n would see the periodic images of step n - 1 while the
+  // atoms are at step n: an error of gamma_dot L dt in the images' offset, and one that depends
+  // on which side of the sheared boundary an atom was last wrapped to. post_integrate brings
+  // the box update of step n forward (fix deform computes it from the step number alone, so
+  // its own call at the end of the step sets the same box again). Only with a single fix
+  // deform, the one with remap v.
+  deform_fix = nullptr;
+  if (domain->deform_vremap) {
+    const auto deforms = modify->get_fix_by_style("^deform");
+    if (deforms.size() == 1) deform_fix = deforms[0];
+    else if (comm->me == 0)
+      error->warning(FLERR, "Fix sdpd/ve: {} fix deform commands: the periodic images under "
+                     "remap v lag the atoms by one step", deforms.size());
+  }
   if (noise_model == SDPDVE::ConformationNoise::TENSOR)
     for (int t = 1; t <= atom->ntypes; t++) {
       const SDPDVE::PolymerParams &p = pair->polymer(t);
@@ -278,7 +312,240 @@ void FixSDPDVE::count_status(SDPDVE::StepStatus s, int i)
 
 void FixSDPDVE::setup(int)
 {
+  // the forces of the setup are those of the step the state was kept at: back to full step
+  for (size_t k = 0; k < swapped_atoms.size(); k++) {
+    const int i = swapped_atoms[k];
+    swap_state(i, &full_step_state[k * SWAPPED]);
+    for (int d = 0; d < 3; d++) atom->x[i][d] -= position_shift[3 * k + d];
+  }
+  swapped_atoms.clear();
+  full_step_state.clear();
+  position_shift.clear();
+  if (box_swapped) {
+    swap_box(full_step_box);
+    box_swapped = false;
+  }
+  if (swapped_any) {
+    comm->forward_comm();
+    swapped_any = false;
+  }
   check_timestep_limits();
+}
+
+/* ----------------------------------------------------------------------
+   exact continuation (see the header): before the setup force computation, the atoms whose
+   force-time state was kept at this step get it back (their full-step values held aside), and
+   the box its shape of that force evaluation
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::setup_pre_force(int)
+{
+  swapped_atoms.clear();
+  full_step_state.clear();
+  position_shift.clear();
+  const double now = static_cast<double>(update->ntimestep);
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && force_time_state[i][STATE_STEP] == now) swapped_atoms.push_back(i);
+  int mine = swapped_atoms.empty() ? 0 : 1, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  // h of the box now and at the kept force evaluation (LAMMPS order xx yy zz yz xz xy): an atom
+  // wrapped since (the setup's pbc, with the box of now) is put where that image is in the kept
+  // box, as it was seen then
+  const bool box = force_time_box[BOX_STEP] == now;
+  double dh[6] = {0, 0, 0, 0, 0, 0};
+  if (box) {
+    for (int d = 0; d < 3; d++)
+      dh[d] = (domain->boxhi[d] - domain->boxlo[d]) -
+          (force_time_box[BOX_HI + d] - force_time_box[BOX_LO + d]);
+    dh[3] = domain->yz - force_time_box[BOX_TILT + 2];
+    dh[4] = domain->xz - force_time_box[BOX_TILT + 1];
+    dh[5] = domain->xy - force_time_box[BOX_TILT];
+  }
+  full_step_state.resize(swapped_atoms.size() * SWAPPED);
+  position_shift.assign(swapped_atoms.size() * 3, 0.0);
+  for (size_t k = 0; k < swapped_atoms.size(); k++) {
+    double *held = &full_step_state[k * SWAPPED];
+    const int i = swapped_atoms[k];
+    const double *kept = force_time_state[i];
+    double wrapped[3];
+    image_change(i, kept + STATE_IMAGE, wrapped);
+    // held <- kept (then exchanged with the current values by swap_state)
+    std::copy(kept + 1, kept + 1 + SWAPPED, held);
+    if (domain->deform_vremap && (mask[i] & domain->deform_groupbit)) {
+      // Domain::pbc adds the box rate to v when it wraps an atom up across a lower face
+      const double *rate = domain->h_rate;
+      held[STATE_V - 1] -= rate[0] * wrapped[0] + rate[5] * wrapped[1] + rate[4] * wrapped[2];
+      held[STATE_V] -= rate[1] * wrapped[1] + rate[3] * wrapped[2];
+      held[STATE_V + 1] -= rate[2] * wrapped[2];
+    }
+    double *shift = &position_shift[3 * k];
+    shift[0] = dh[0] * wrapped[0] + dh[5] * wrapped[1] + dh[4] * wrapped[2];
+    shift[1] = dh[1] * wrapped[1] + dh[3] * wrapped[2];
+    shift[2] = dh[2] * wrapped[2];
+    for (int d = 0; d < 3; d++) atom->x[i][d] += shift[d];
+    swap_state(i, held);
+  }
+  if (box) {
+    std::copy(force_time_box, force_time_box + BOX_SIZE, full_step_box);
+    swap_box(full_step_box);
+    box_swapped = true;
+  }
+  // ghosts carry x, v, energy and conformation (comm_modify vel yes)
+  comm->forward_comm();
+  swapped_any = true;
+}
+
+/* the change of atom i's image flags since kept_image */
+void FixSDPDVE::image_change(int i, const double *kept_image, double *change) const
+{
+  const imageint image = atom->image[i];
+  change[0] = static_cast<double>((image & IMGMASK) - IMGMAX) - kept_image[0];
+  change[1] = static_cast<double>((image >> IMGBITS & IMGMASK) - IMGMAX) - kept_image[1];
+  change[2] = static_cast<double>((image >> IMG2BITS) - IMGMAX) - kept_image[2];
+}
+
+static_assert(SDPDVE::NEVEC == 6, "FixSDPDVE::force_time_state holds 6 eigenvector components");
+
+/* exchange the atom's v, energy, lambda, evec with values[0 .. SWAPPED) */
+void FixSDPDVE::swap_state(int i, double *values)
+{
+  double *v = atom->v[i];
+  double *slots[SWAPPED];
+  for (int k = 0; k < 3; k++) slots[STATE_V - 1 + k] = &v[k];
+  slots[STATE_ENERGY - 1] = &avec->energy[i];
+  for (int k = 0; k < 3; k++) slots[STATE_LAMBDA - 1 + k] = &avec->lambda[i][k];
+  for (int k = 0; k < SDPDVE::NEVEC; k++) slots[STATE_EVEC - 1 + k] = &avec->evec[i][k];
+  for (int k = 0; k < SWAPPED; k++) std::swap(*slots[k], values[k]);
+}
+
+/* exchange the global box (bounds and tilts) with values[BOX_LO ...]; atoms keep their
+   coordinates (as under fix deform remap v), the ghosts follow at the next forward_comm */
+void FixSDPDVE::swap_box(double *values)
+{
+  for (int k = 0; k < 3; k++) {
+    std::swap(domain->boxlo[k], values[BOX_LO + k]);
+    std::swap(domain->boxhi[k], values[BOX_HI + k]);
+  }
+  std::swap(domain->xy, values[BOX_TILT]);
+  std::swap(domain->xz, values[BOX_TILT + 1]);
+  std::swap(domain->yz, values[BOX_TILT + 2]);
+  domain->set_global_box();
+  domain->set_local_box();
+}
+
+/* Lees-Edwards images at the time of the positions (see init) */
+void FixSDPDVE::post_integrate()
+{
+  if (deform_fix && update->ntimestep % deform_fix->nevery == 0) deform_fix->end_of_step();
+}
+
+/* keep the force-time state of the group's atoms (values the pair is about to use) */
+void FixSDPDVE::pre_force(int)
+{
+  const double now = static_cast<double>(update->ntimestep);
+  force_time_box[BOX_STEP] = now;
+  for (int k = 0; k < 3; k++) {
+    force_time_box[BOX_LO + k] = domain->boxlo[k];
+    force_time_box[BOX_HI + k] = domain->boxhi[k];
+  }
+  force_time_box[BOX_TILT] = domain->xy;
+  force_time_box[BOX_TILT + 1] = domain->xz;
+  force_time_box[BOX_TILT + 2] = domain->yz;
+  for (int k = 0; k < 6; k++) force_time_box[BOX_RATE + k] = domain->h_rate[k];
+  force_time_box[BOX_VREMAP] = domain->deform_vremap ? 1.0 : 0.0;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double *s = force_time_state[i];
+    s[STATE_STEP] = now;
+    for (int k = 0; k < 3; k++) s[STATE_V + k] = atom->v[i][k];
+    s[STATE_ENERGY] = avec->energy[i];
+    for (int k = 0; k < 3; k++) s[STATE_LAMBDA + k] = avec->lambda[i][k];
+    for (int k = 0; k < SDPDVE::NEVEC; k++) s[STATE_EVEC + k] = avec->evec[i][k];
+    const imageint image = atom->image[i];
+    s[STATE_IMAGE] = (image & IMGMASK) - IMGMAX;
+    s[STATE_IMAGE + 1] = (image >> IMGBITS & IMGMASK) - IMGMAX;
+    s[STATE_IMAGE + 2] = (image >> IMG2BITS) - IMGMAX;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPDVE::grow_arrays(int nmax)
+{
+  memory->grow(force_time_state, nmax, STATE_SIZE, "fix_sdpd_ve:force_time_state");
+}
+
+void FixSDPDVE::copy_arrays(int i, int j, int)
+{
+  std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, force_time_state[j]);
+}
+
+void FixSDPDVE::set_arrays(int i)
+{
+  std::fill(force_time_state[i], force_time_state[i] + STATE_SIZE, 0.0);
+  force_time_state[i][STATE_STEP] = -1.0;    // no state kept
+}
+
+int FixSDPDVE::pack_exchange(int i, double *buf)
+{
+  std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, buf);
+  return STATE_SIZE;
+}
+
+int FixSDPDVE::unpack_exchange(int nlocal, double *buf)
+{
+  std::copy(buf, buf + STATE_SIZE, force_time_state[nlocal]);
+  return STATE_SIZE;
+}
+
+int FixSDPDVE::pack_restart(int i, double *buf)
+{
+  // LAMMPS' per-atom restart layout: the count (itself included), then the values
+  buf[0] = STATE_SIZE + 1;
+  std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, buf + 1);
+  return STATE_SIZE + 1;
+}
+
+void FixSDPDVE::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  double *kept = force_time_state[nlocal];
+  std::copy(&extra[nlocal][m], &extra[nlocal][m] + STATE_SIZE, kept);
+  // read_restart has wrapped the atoms that were outside the box into it, without the velocity
+  // shift of Lees-Edwards: add it (Domain::pbc's), to the velocity and to the kept one
+  if (force_time_box[BOX_VREMAP] != 0.0 && kept[STATE_STEP] == force_time_box[BOX_STEP]) {
+    double wrapped[3];
+    image_change(nlocal, kept + STATE_IMAGE, wrapped);
+    const double *rate = force_time_box + BOX_RATE;
+    const double dv[3] = {rate[0] * wrapped[0] + rate[5] * wrapped[1] + rate[4] * wrapped[2],
+                          rate[1] * wrapped[1] + rate[3] * wrapped[2], rate[2] * wrapped[2]};
+    for (int d = 0; d < 3; d++) {
+      atom->v[nlocal][d] -= dv[d];
+      kept[STATE_V + d] -= dv[d];
+      kept[STATE_IMAGE + d] += wrapped[d];
+    }
+  }
+}
+
+int FixSDPDVE::size_restart(int)
+{
+  return STATE_SIZE + 1;
+}
+
+int FixSDPDVE::maxsize_restart()
+{
+  return STATE_SIZE + 1;
+}
+
+double FixSDPDVE::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * STATE_SIZE * sizeof(double);
 }
 
 void FixSDPDVE::check_timestep_limits()
@@ -454,16 +721,19 @@ void FixSDPDVE::write_restart(FILE *fp)
 {
   const double total = total_repairs();
   if (comm->me == 0) {
-    int size = sizeof(double);
+    int size = (1 + BOX_SIZE) * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(&total, sizeof(double), 1, fp);
+    fwrite(force_time_box, sizeof(double), BOX_SIZE, fp);
   }
 }
 
 void FixSDPDVE::restart(char *buf)
 {
   // the whole count is kept by rank 0
-  const double total = reinterpret_cast<double *>(buf)[0];
+  const double *values = reinterpret_cast<double *>(buf);
+  const double total = values[0];
   nrepairs = (comm->me == 0) ? total : 0.0;
   nrepairs_reported = total;
+  std::copy(values + 1, values + 1 + BOX_SIZE, force_time_box);
 }

@@ -567,21 +567,35 @@ void PairSDPDVE::check_unique_ids()
 void PairSDPDVE::check_noise_images()
 {
   if (!noise_flag) return;
-  double width[3];
-  if (domain->triclinic) {
-    const double *hi = domain->h_inv;
-    width[0] = 1.0 / std::sqrt(hi[0] * hi[0] + hi[5] * hi[5] + hi[4] * hi[4]);
-    width[1] = 1.0 / std::sqrt(hi[1] * hi[1] + hi[3] * hi[3]);
-    width[2] = 1.0 / hi[2];
-  } else
-    for (int k = 0; k < 3; k++) width[k] = domain->prd[k];
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
-  for (int k = 0; k < domain->dimension; k++)
-    if (periodic[k] && !(width[k] > 2.0 * cutforce))
-      error->all(FLERR, "Pair style sdpd/ve: with noise yes the periodic box width in {} ({}) "
-                 "must exceed twice the cutoff ({}): the noise of a pair is keyed on its atom "
-                 "IDs, so a pair must not interact through two images", "xyz"[k], width[k],
-                 2.0 * cutforce);
+  // A pair sees j through two images T1, T2 only if |T1 - T2| < 2 rc: the shortest periodic
+  // lattice vector decides, not the face-to-face widths (which are shorter in a tilted box:
+  // 0.894 L at xy = L/2, where the shortest vector is still L). The combinations n_a a + n_b b +
+  // n_c c of the periodic edge vectors with |n| <= 3 contain the shortest vector of any box whose
+  // tilts are at most the edge they lean on (LAMMPS warns beyond half of it; flips keep them
+  // there).
+  const double *h = domain->h;    // xx yy zz yz xz xy
+  const double edge[3][3] = {{h[0], 0.0, 0.0}, {h[5], h[1], 0.0}, {h[4], h[3], h[2]}};
+  const int periodic[3] = {domain->xperiodic, domain->yperiodic,
+                           domain->dimension == 3 ? domain->zperiodic : 0};
+  const int range[3] = {periodic[0] ? 3 : 0, periodic[1] ? 3 : 0, periodic[2] ? 3 : 0};
+  double shortest = -1.0, vec[3] = {0.0, 0.0, 0.0};
+  for (int na = -range[0]; na <= range[0]; na++)
+    for (int nb = -range[1]; nb <= range[1]; nb++)
+      for (int nc = -range[2]; nc <= range[2]; nc++) {
+        if (na == 0 && nb == 0 && nc == 0) continue;
+        double t[3];
+        for (int k = 0; k < 3; k++) t[k] = na * edge[0][k] + nb * edge[1][k] + nc * edge[2][k];
+        const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+        if (shortest < 0.0 || len < shortest) {
+          shortest = len;
+          for (int k = 0; k < 3; k++) vec[k] = t[k];
+        }
+      }
+  if (shortest >= 0.0 && !(shortest > 2.0 * cutforce))
+    error->all(FLERR, "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
+               "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
+               "keyed on its atom IDs, so a pair must not interact through two images",
+               vec[0], vec[1], vec[2], shortest, 2.0 * cutforce);
 }
 
 /* ---------------------------------------------------------------------- */

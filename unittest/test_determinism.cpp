@@ -289,23 +289,70 @@ TEST_P(Determinism, VirialPerAtomSumsToGlobal)
   });
 }
 
-TEST_P(Determinism, RestartContinuesTheSameRun)
-{
-  const std::string noise = GetParam();
-  auto full = make_lammps(MPI_COMM_WORLD);
-  run_commands(full, system_commands("on", noise));
-  run_commands(full, {"run 20", "write_restart determinism.restart", "run 20"});
-  const auto s_full = gather_state(full, MPI_COMM_WORLD);
-  delete full;
+// A run split by run N / run N, or by write_restart / read_restart, continues the straight run
+// to round-off: fix sdpd/ve keeps the state of velocity Verlet's last force evaluation (the
+// half-step v, E, c) per atom and in the restart file. Before it did, the setup of the second run
+// evaluated the forces with the full-step values: after 20 + 20 steps the split runs differed
+// from the straight one by 1e-7 without noise (2D), by 1e-4 to 1e-2 with noise (the issue's
+// measurements: 4.8e-4 conformation noise only, 4.2e-3 momentum noise only, 6.6e-3 both under
+// Lees-Edwards). After read_restart only neighbor, fix sdpd/ve (same ID), fix enforce2d and fix
+// deform are given again: pair style, coefficients, seeds, comm_modify vel, timestep and newton
+// come from the restart file.
+class Restart : public ::testing::TestWithParam<std::tuple<std::string, bool>> {
+ protected:
+  void SetUp() override { write_lattice_data(); }
+  std::vector<std::string> after_read_restart() const
+  {
+    const auto [noise, le] = GetParam();
+    std::vector<std::string> c = {fmt::format("neighbor {} bin", 0.3 / N), integrator(noise),
+                                  "fix plane all enforce2d"};
+    if (le) c.push_back("fix shear all deform 1 xy erate 0.5 remap v");
+    return c;
+  }
+  std::vector<std::string> shear() const
+  {
+    const auto [noise, le] = GetParam();
+    if (!le) return {};
+    return {"change_box all triclinic", "fix shear all deform 1 xy erate 0.5 remap v"};
+  }
+};
 
+TEST_P(Restart, SplitRunsContinueTheStraightRun)
+{
+  auto straight = make_lammps(MPI_COMM_WORLD);
+  run_commands(straight, system_commands("on", std::get<0>(GetParam())));
+  run_commands(straight, shear());
+  run_commands(straight, {"run 40"});
+  const auto s_straight = gather_state(straight, MPI_COMM_WORLD);
+  delete straight;
+
+  auto split = make_lammps(MPI_COMM_WORLD);
+  run_commands(split, system_commands("on", std::get<0>(GetParam())));
+  run_commands(split, shear());
+  run_commands(split, {"run 20", "run 20"});
+  const double d_split = max_difference(s_straight, gather_state(split, MPI_COMM_WORLD));
+  EXPECT_LT(d_split, ROUNDOFF) << "run 20; run 20";
+  delete split;
+
+  auto first = make_lammps(MPI_COMM_WORLD);
+  run_commands(first, system_commands("on", std::get<0>(GetParam())));
+  run_commands(first, shear());
+  run_commands(first, {"run 20", "write_restart determinism.restart"});
+  delete first;
   auto resumed = make_lammps(MPI_COMM_WORLD);
-  run_commands(resumed, {"read_restart determinism.restart", "comm_modify vel yes",
-                         pair_style(noise), fmt::format("neighbor {} bin", 0.3 / N),
-                         integrator(noise),
-                         "fix plane all enforce2d", "timestep 0.001", "run 20"});
-  EXPECT_LT(max_difference(s_full, gather_state(resumed, MPI_COMM_WORLD)), ROUNDOFF);
+  run_commands(resumed, {"read_restart determinism.restart"});
+  run_commands(resumed, after_read_restart());
+  run_commands(resumed, {"run 20"});
+  const double d_restart = max_difference(s_straight, gather_state(resumed, MPI_COMM_WORLD));
+  EXPECT_LT(d_restart, ROUNDOFF) << "write_restart; read_restart";
   delete resumed;
+  RecordProperty("split_max_difference", fmt::format("{:.2e}", d_split));
+  RecordProperty("restart_max_difference", fmt::format("{:.2e}", d_restart));
 }
+
+INSTANTIATE_TEST_SUITE_P(NoiseAndShear, Restart,
+                         ::testing::Combine(::testing::Values("none", "tensor", "thermal"),
+                                            ::testing::Bool()));
 
 // Walls of solid particles (pair_coeff 2 2 h solid) with the momentum and tensor noise under a
 // body force: newton on/off and 1 vs 2 ranks give the same trajectory (the wall extrapolation's

@@ -84,7 +84,7 @@ TEST_F(InputErrors, PairInit)
   EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1 noise yes seed 5",
                                  "pair_coeff * * 0.2 viscosity 0.1 eos ideal 1",
                                  "fix integrate all sdpd/ve", "run 0"}),
-                      "box width in x .* must exceed twice the cutoff");
+                      "shortest periodic vector .* must exceed twice the cutoff");
   restart_instance();
   const std::vector<std::string> real_units = {
       "units real", "atom_style sdpd/ve", "comm_modify vel yes", "region box block 0 1 0 1 0 1",
@@ -247,4 +247,30 @@ TEST_F(InputErrors, CentralFrictionFixesTheBulkViscosity)
                   "pair_coeff * * 0.15 viscosity 0.1 bulk 0.05 eos ideal 1.0",
                   "fix integrate all sdpd/ve"}));
   EXPECT_LAMMPS_ERROR({"run 0"}, "friction central fixes the bulk viscosity at \\(D\\+2\\) eta/D");
+}
+
+// The noise width check is the shortest periodic vector of the box, not its face-to-face widths:
+// a 3D 10^3 box at h = 1.5 dr (2 rc = 0.9 L) tilted to xy = yz = xz = L/2, the largest tilt that
+// flips allow, is accepted (its shortest vector is still L; the old check refused it from
+// |xy| > 0.484 L, where the face-to-face width fell below 0.9 L), and an 8^3 one (2 rc = 1.125 L)
+// is refused at any tilt.
+TEST_F(InputErrors, NoiseImagesCheckUsesShortestLatticeVector)
+{
+  for (int n : {10, 8}) {
+    restart_instance();
+    const double dr = 1.0 / n;
+    const std::vector<std::string> box = {
+        "units lj", "atom_style sdpd/ve", "atom_modify map array", "comm_modify vel yes",
+        fmt::format("lattice sc {}", std::pow(n, 3)),
+        "region box prism 0 1 0 1 0 1 0.5 0.5 0.5 units box", "create_box 1 box",
+        "create_atoms 1 box", fmt::format("mass 1 {}", std::pow(dr, 3)),
+        "pair_style sdpd/ve temperature 1e-4 noise yes seed 5",
+        fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1", 1.5 * dr),
+        fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate all sdpd/ve", "run 0"};
+    if (n == 10) {
+      EXPECT_EQ(SDPDVETest::error_of(lmp, box), "") << "10^3 at tilt L/2 must be accepted";
+    } else {
+      EXPECT_LAMMPS_ERROR(box, "shortest periodic vector .* must exceed twice the cutoff");
+    }
+  }
 }

@@ -1,4 +1,4 @@
-// [validation] Rheometry with the stress output (Howto_sdpd_ve §12, §16): small-amplitude
+// [validation] Rheometry with the stress output (Howto_sdpd_ve §12, §15): small-amplitude
 // oscillatory shear by examples/microrheology/in.saos at reduced resolution, G'(omega) and
 // G''(omega) against Oldroyd-B (Howto_sdpd_ve §6.5) in 2D and 3D, FENE-P at small amplitude
 // against its linearised (Oldroyd-B) limit, and the solvent alone (G' = 0, G'' = eta omega).
@@ -146,7 +146,7 @@ TEST_F(OscillatoryShear, OldroydB2D)
   // The fluid's inertia: at omega tau = 10 the shear wave's penetration depth
   // sqrt(2 eta0 / (rho omega)) is half the box and the velocity deviates from homogeneous shear
   // by about as much as the shear itself (nonaffine ~ 0.3, i.e. the whole gamma0 omega L /
-  // sqrt(12)); the box average is still G* gamma(t) (linear response, Howto_sdpd_ve §16).
+  // sqrt(12)); the box average is still G* gamma(t) (linear response, Howto_sdpd_ve §15).
   for (double wt : {0.1, 1.0, 10.0}) {
     const Moduli m = run_saos(fmt::format("saos2d_wt{}", wt), 2, wt, "hookean", 20, wt < 1 ? 1 : 3);
     expect_oldroyd_b(m, wt, 2, 0.03);
@@ -261,7 +261,7 @@ TEST_F(GreenKubo, TensorNoiseRelaxationModulus)
   // known to about 3% (1 sigma) and the fitted G_p, tau_p to 2-3%. Required (issue): G(0) and tau
   // within 10%, eta0 within 10%. Measured: G_p = 1.029 G, tau_p = 0.968 tau, eta0 = 0.986 of
   // eta_s + G tau. The solvent's part of eta0 (0.022 of 0.275 here) comes out 0.87 eta_s at
-  // h = dr in a Newtonian run (Howto_sdpd_ve §16).
+  // h = dr in a Newtonian run (Howto_sdpd_ve §15).
   const Result r = run_gk("tensor", 2000.0, 9137);
   EXPECT_NEAR(r.g_p / 1.0, 1.0, 0.10);
   EXPECT_NEAR(r.tau_p / kTauGK, 1.0, 0.10);

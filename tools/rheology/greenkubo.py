@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The relaxation modulus G(t) from equilibrium stress fluctuations (doc/Howto_sdpd_ve.rst §16).
+"""The relaxation modulus G(t) from equilibrium stress fluctuations (doc/Howto_sdpd_ve.rst §15).
 
 Reads the output of LAMMPS' fix ave/correlate (type auto) on stress components that each have
 the autocorrelation (kB T / V) G(t) in an isotropic fluid: in examples/microrheology/in.greenkubo
@@ -16,8 +16,10 @@ and dt come from the header file that in.greenkubo writes (FILE.head), or from -
 
     tools/rheology/greenkubo.py gk_tensor.dat [--fit 0.3 3] [--plot gt.png] [--moduli]
 
---moduli also prints G'(w), G''(w) of the fitted Maxwell mode plus the solvent part eta_s w
-(the Green-Kubo points of the figure in examples/microrheology).
+--moduli also prints G*(w) = i w (one-sided Fourier transform of G(t)) on a grid of omega tau_p
+from 0.1 to 10: G' = w int G(t) sin(wt) dt, G'' = w int G(t) cos(wt) dt over the measured lags
+(the first weighted dt/2) plus the fitted exponential beyond the last lag (the Green-Kubo points
+of the figure in examples/microrheology).
 """
 import argparse
 import os
@@ -79,6 +81,20 @@ def analyse(lag_steps, corr, kT, volume, dt, fit):
                 eta_fast=eta0 - g_p * tau_p)
 
 
+def complex_modulus(r, omega, dt):
+    """G', G'' at omega from the measured G(t) and the fitted tail beyond the last lag."""
+    t, g = r["t"], r["g"]
+    weights = np.full(len(t), dt)
+    weights[0] = 0.5 * dt
+    g1 = omega * np.sum(weights * g * np.sin(omega * t))
+    g2 = omega * np.sum(weights * g * np.cos(omega * t))
+    # tail: omega int_T^inf G_p e^{-t/tau} e^{-i omega t} dt, T = t_max + dt/2 (the trapezoid's end)
+    end = t[-1] + 0.5 * dt
+    rate = complex(1.0 / r["tau_p"], omega)
+    tail = 1j * omega * r["g_p"] * np.exp(-rate * end) / rate
+    return g1 + tail.real, g2 + tail.imag
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("file")
@@ -106,9 +122,8 @@ def main(argv=None):
     if args.moduli:
         print("# omega G' G''")
         for w in np.logspace(-1, 1, 9) / r["tau_p"]:
-            wt = w * r["tau_p"]
-            print(f"{w:.6g} {r['g_p'] * wt**2 / (1 + wt**2):.6g} "
-                  f"{r['eta_fast'] * w + r['g_p'] * wt / (1 + wt**2):.6g}")
+            g1, g2 = complex_modulus(r, w, dt)
+            print(f"{w:.6g} {g1:.6g} {g2:.6g}")
     if args.plot:
         import matplotlib
         matplotlib.use("Agg")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""G'(omega) and G''(omega) from small-amplitude oscillatory shear (doc/Howto_sdpd_ve.rst §16).
+"""G'(omega) and G''(omega) from small-amplitude oscillatory shear (doc/Howto_sdpd_ve.rst §15).
 
 Reads the files that examples/microrheology/in.saos writes (header lines "# omega W gamma0 A
 transient_periods K ...", then rows "t strain sigma_xy"), or any file with those three columns

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""The figure of examples/microrheology: G'/G and G''/G against omega tau from oscillatory shear
+(tools/rheology/saos.py output) and Green-Kubo (tools/rheology/greenkubo.py --moduli output),
+over the closed forms of Oldroyd-B, G' = (wt)^2/(1+(wt)^2), G'' = beta/(1-beta) wt + wt/(1+(wt)^2)
+in units of G (Howto_sdpd_ve §6.5). Writes OUT.png and OUT.pdf.
+
+    plot.py saos3d.txt greenkubo.txt --beta 0.0909 --tau-gk 0.25 --tau-saos 1 --out fig_moduli
+"""
+import argparse
+
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def table(path, after=None):
+    """Rows of numbers of a text output, from the line after the one starting with `after`."""
+    rows, on = [], after is None
+    with open(path) as f:
+        for line in f:
+            if after is not None and line.startswith(after):
+                on = True
+                continue
+            if not on or line.startswith("#"):
+                continue
+            words = line.split()
+            try:
+                rows.append([float(w) for w in words[:3]])
+            except ValueError:
+                continue
+    return np.array(rows)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("saos")
+    ap.add_argument("greenkubo")
+    ap.add_argument("--beta", type=float, required=True, help="eta_s / eta0")
+    ap.add_argument("--tau-saos", type=float, default=1.0)
+    ap.add_argument("--tau-gk", type=float, default=1.0)
+    ap.add_argument("--modulus", type=float, default=1.0, help="G")
+    ap.add_argument("--out", default="fig_moduli")
+    a = ap.parse_args()
+    s = table(a.saos)
+    gk = table(a.greenkubo, after="# omega G' G''")
+    wt = np.logspace(-1.3, 1.3, 200)
+    ratio = a.beta / (1.0 - a.beta)    # eta_s / (G tau)
+    fig, ax = plt.subplots(figsize=(5.2, 4.2))
+    ax.loglog(wt, wt**2 / (1 + wt**2), "C0-", lw=1, label=r"$G'/G$ Oldroyd-B")
+    ax.loglog(wt, ratio * wt + wt / (1 + wt**2), "C1-", lw=1, label=r"$G''/G$ Oldroyd-B")
+    ax.loglog(s[:, 0] * a.tau_saos, s[:, 1] / a.modulus, "C0o", mfc="none", label="SAOS")
+    ax.loglog(s[:, 0] * a.tau_saos, s[:, 2] / a.modulus, "C1o", mfc="none")
+    ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 1] / a.modulus, "C0^", label="Green-Kubo")
+    ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 2] / a.modulus, "C1^")
+    ax.set_xlabel(r"$\omega\tau$")
+    ax.set_ylabel(r"$G'/G$, $G''/G$")
+    ax.set_title(rf"Oldroyd-B, 3D, $\beta = \eta_s/\eta_0$ = {a.beta:.3g}", fontsize=10)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    for ext in ("png", "pdf"):
+        fig.savefig(f"{a.out}.{ext}")
+
+
+if __name__ == "__main__":
+    main()
