@@ -3,6 +3,9 @@
 // viscous heating, and temperature fluctuations with noise.
 #include "lammps_fixture.h"
 
+#include "domain.h"
+
+#include "fix.h"
 #include "modify.h"
 #include "variable.h"
 
@@ -140,6 +143,51 @@ TEST_P(Thermal, ShearHeatingRate)
                    fmt::format("{:.4f}", measured / expected));
     EXPECT_NEAR(measured / expected, 1.0, 0.02) << "D " << dim << " polymer " << polymer;
   }
+}
+
+TEST_P(Thermal, ShearHeatingSteadyThroughBoxFlips)
+{
+  // Lees-Edwards shear with box flips of a fluid with bulk viscosity and a row of atoms on the
+  // sheared boundary plane (lattice origin 0; the case: 10 across, h = 1.5 dr, eta = 0.5,
+  // zeta = 0.3, rate 0.3, dt = 0.005), through three flips in one run: the viscous heating rate
+  // over every 10 steps follows a smooth curve (the sheared lattice modulates it by 0.1-0.5%
+  // with the period of the strain), without a jump at a flip: each value within 1e-3 of the mean
+  // of its two neighbours. Before fix sdpd/ve brought fix deform's box update forward to the
+  // time of the positions (the periodic images lagged the atoms by one step), the 10 steps after
+  // a flip heated at 2.65 times the steady rate in 3D (and the kinetic energy fell by 3%).
+  const int dim = GetParam();
+  const int n = 10;
+  const double dr = 1.0 / n, h = 1.5 * dr, rate = 0.3, eta = 0.5, zeta = 0.3, cv = 1e4;
+  const double t0 = 1e-4, dt = 0.005;
+  const int every = 10, nflip = static_cast<int>(std::lround(1.0 / (rate * dt)));
+  cmds(lattice_box(dim, n, true));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes", t0),
+        fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0 heat_capacity {}", h,
+                    eta, zeta, cv),
+        fmt::format("sdpd/ve/set all energy {}", cv * t0),
+        fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+        fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+        "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+        "compute th all sdpd/ve/thermo", "thermo_modify norm no", "variable e equal c_th[2]",
+        "variable tilt equal xy", fmt::format("fix series all vector {} v_e v_tilt", every),
+        // the tilt reaches 0.5 after half a flip period, then flips every period: three flips
+        fmt::format("run {}", every * ((nflip / 2 + 3 * nflip) / every + 2))});
+  auto *series = lmp->modify->get_fix_by_id("series");
+  const int rows = series->size_array_rows;
+  std::vector<double> rates;
+  int flips = 0;
+  for (int k = 1; k < rows; k++) {
+    rates.push_back((series->compute_array(k, 0) - series->compute_array(k - 1, 0)) / (every * dt));
+    if (series->compute_array(k, 1) < series->compute_array(k - 1, 1)) flips++;
+  }
+  EXPECT_GE(flips, 3);
+  double mean = 0.0, worst = 0.0;
+  for (double r : rates) mean += r / rates.size();
+  for (size_t k = 1; k + 1 < rates.size(); k++)
+    worst = std::max(worst, std::fabs(rates[k] - 0.5 * (rates[k - 1] + rates[k + 1])) / mean);
+  RecordProperty("worst_jump_over_mean", fmt::format("{:.2e}", worst));
+  RecordProperty("mean_over_eta_rate2", fmt::format("{:.4f}", mean / (eta * rate * rate)));
+  EXPECT_LT(worst, 1e-3) << "D " << dim << ": the heating rate jumps at a box flip";
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, Thermal, ::testing::Values(2, 3));
