@@ -178,3 +178,67 @@ TEST_P(NewtonianKolmogorov, SteadyAmplitude2D)
 
 INSTANTIATE_TEST_SUITE_P(Viscosities, NewtonianKolmogorov,
                          ::testing::Values(std::make_pair(0.0, 0.01), std::make_pair(0.1, 0.02)));
+
+// ---------------------------------------------------------------------------------------------
+// A standing sound wave, v_x = u0 sin(kx) at t = 0 in a periodic box (Newtonian, ideal gas,
+// k = 2 pi): the mode's amplitude A(t) = <v_x sin(kx)> / <sin^2> oscillates as a damped
+// oscillator, A0 e^{-Gamma t} [cos(W t) + (Gamma/W) sin(W t)], whose extrema lie exactly at
+// W t = n pi with |A| = A0 e^{-Gamma t}. The damping rate is the longitudinal viscosity's,
+// Gamma = k^2 [zeta + 2 eta (D - 1)/D] / (2 rho) (Howto_sdpd_ve §4): the test of the bulk
+// viscosity where it acts (a friction b without its (D+2) factor on zeta lowers Gamma by half at
+// zeta = eta, 3 (D+1) zeta / (2 (D+2)) of the longitudinal coefficient).
+class SoundWave : public LammpsTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(SoundWave, DampingRateIsTheLongitudinalViscosity)
+{
+  // 2D 30 across, 3D slab 20 x 20 x 4 layers (a 3D lattice: the wave travels along x), h = 1.5
+  // dr, cs = 1, eta = 0.01, zeta = 0 and eta: Gamma = 0.2 - 0.46, W = 6.28; 3 periods. The lattice
+  // moments (Howto_sdpd_ve §8) carry the b-part of the longitudinal coefficient (a/2 + 3 beta)
+  // with the fourth-rank moment along a lattice axis, 1-3% off; the wave's own discretisation
+  // (kh)^2 ~ 0.1 changes W, not Gamma, to that order. Measured Gamma / closed form: 2D 0.989
+  // (zeta = 0), 0.997 (zeta = eta); 3D 0.979, 0.983 (the b-part is 3/8 of the coefficient at
+  // zeta = 0 and the 3D lattice's fourth moment is a few % low). Bound 3%.
+  const int dim = GetParam();
+  const int n = dim == 2 ? 30 : 20;
+  const double dr = 1.0 / n, h = 1.5 * dr, cs = 1.0, eta = 0.01, k = 2.0 * M_PI, u0 = 1e-3;
+  const double dt = 0.1 * h / cs;
+  for (double zeta : {0.0, eta}) {
+    restart_instance();
+    cmds(lattice_box(dim, n, false, dim == 3 ? 4 : 0));
+    cmds({"pair_style sdpd/ve temperature 1.0",
+          fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal {}", h, eta, zeta, cs),
+          fmt::format("variable ux atom {}*sin({}*x)", u0, k), "velocity all set v_ux 0 0",
+          "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+          fmt::format("variable proj atom vx*sin({}*x)/0.5", k),
+          "compute proj all reduce ave v_proj", "thermo_style custom step c_proj", "run 0"});
+    const int steps = static_cast<int>(std::lround(3.0 / dt));
+    std::vector<double> amp;
+    amp.push_back(global_scalar(lmp, "proj"));
+    for (int s = 0; s < steps; s++) {
+      cmd("run 1 pre no post no");
+      amp.push_back(lmp->modify->get_compute_by_id("proj")->compute_scalar());
+    }
+    // local extrema of |A|, refined by a parabola through the three samples around each
+    std::vector<double> te, le;
+    for (size_t s = 1; s + 1 < amp.size(); s++) {
+      const double a = std::fabs(amp[s - 1]), b = std::fabs(amp[s]), c = std::fabs(amp[s + 1]);
+      if (b >= a && b > c && b > 0.05 * u0) {
+        const double denom = a - 2 * b + c;
+        const double off = denom != 0.0 ? 0.5 * (a - c) / denom : 0.0;
+        te.push_back((s + off) * dt);
+        le.push_back(std::log(b - 0.25 * (a - c) * off));
+      }
+    }
+    ASSERT_GE(te.size(), 4u);
+    // least squares of ln|A| on t (the extrema with t > 0)
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t j = 0; j < te.size(); j++) sx += te[j], sy += le[j], sxx += te[j] * te[j], sxy += te[j] * le[j];
+    const double m = te.size();
+    const double gamma = -(m * sxy - sx * sy) / (m * sxx - sx * sx);
+    const double expected = k * k * (zeta + 2.0 * eta * (dim - 1) / dim) / 2.0;    // rho = 1
+    RecordProperty(fmt::format("zeta{}_gamma_ratio", zeta), fmt::format("{:.4f}", gamma / expected));
+    EXPECT_NEAR(gamma / expected, 1.0, 0.03) << "D " << dim << " zeta " << zeta;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, SoundWave, ::testing::Values(2, 3));
