@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Histograms of the conformation at rest against the exact laws (Howto_sdpd_ve §5.5-5.6; Fig. 10).
 
-    plot.py dump.eigen_Np10 dump.eigen_Np100 ... [--plot equilibrium.png]
+    plot.py dump.eigen_Np10 dump.eigen_Np100 ... [--plot equilibrium.png]    (the extension picks the format: png, pdf or svg)
 
 eigen:  eigenvalues against Gamma(Np/2 + 1, rate Np/2) (Eq. 94), mean 1 + 2/Np
 tensor: c_xx against Gamma(Np/2, rate Np/2) (the diagonal of a Wishart(Np, 1/Np)),

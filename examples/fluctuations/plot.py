@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """c_xy(t) of one particle in Kolmogorov start-up with conformation noise (the paper's Fig. 11).
 
-    plot.py fluct_eigen_Np10.dat fluct_eigen_Np100.dat ... [--plot fluctuations.png]
+    plot.py fluct_eigen_Np10.dat fluct_eigen_Np100.dat ... [--plot fluctuations.png]    (the extension picks the format: png, pdf or svg)
 
 Prints, per file, the variance of c_xy about the mean profile C cos(ky), averaged over t > 2 tau,
 times Np. For the tensor model the exact value in steady laminar flow is 1 + 3 C^2 / 2 (Wishart

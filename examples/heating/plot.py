@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Mean temperature in sheared Oldroyd-B flow against the closed-form heating (examples/heating).
 
-    plot.py heating.dat [--plot heating.png]
+    plot.py heating.dat [--plot heating.png]    (the extension picks the format: png, pdf or svg)
 
 Energy balance per unit area (V = 1): N C_v dT/dt = (eta + eta_p(T)) rate^2 with
 eta_p = eta_p0 T / T0 (polymer stress Np d kB T (c - 1) at the steady conformation), so

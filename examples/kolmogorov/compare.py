@@ -185,7 +185,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("series", help="time series written by in.kolmogorov (startup.dat)")
     ap.add_argument("--profile", help="profile file written by in.kolmogorov: compare steady profiles")
-    ap.add_argument("--plot", help="write a PNG")
+    ap.add_argument("--plot", help="write a figure (the extension picks the format: png, or pdf/svg for vector output)")
     args = ap.parse_args()
     p, d = read_series(args.series)
     if args.profile:

@@ -15,7 +15,9 @@ import numpy as np
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("sweep", help="sweep.dat: Wi t cxx cyy cxy per line")
-    ap.add_argument("--plot", help="prefix of the PNGs (e.g. fig: fig2_cxy.png, fig3_n1.png)")
+    ap.add_argument("--plot", help="prefix of the figures (e.g. fig: fig2_cxy.png, fig3_n1.png)")
+    ap.add_argument("--format", default="png", choices=["png", "pdf", "svg"],
+                    help="figure format (pdf and svg are vector output)")
     ap.add_argument("--tol", type=float, default=0.05, help="largest acceptable relative error")
     args = ap.parse_args()
     with open(args.sweep) as f:
@@ -50,7 +52,7 @@ def main():
             ax.legend()
             fig.text(0.01, 0.01, head, fontsize=6)
             fig.tight_layout()
-            fig.savefig(f"{args.plot}{fig_no}_{name}.png", dpi=110)
+            fig.savefig(f"{args.plot}{fig_no}_{name}.{args.format}", dpi=110)
     return 0 if worst <= args.tol else 1
 
 
