@@ -220,6 +220,27 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
   EXPECT_EQ(noise_amplitudes(2, friction_coefficients(2, 0.1, 0.0)).b, 0.0);
 }
 
+// The friction coefficients against what they must give, not against their own formula: on an
+// isotropic distribution the pair friction's mean stress is (a/2 + beta)(G + G^T) + (beta - a/2)
+// 1 tr G with beta = b / (2 (D + 2)) (Howto_sdpd_ve §12), which must be eta (G + G^T) + (zeta -
+// 2 eta / D) 1 tr G; and friction central has a = 0 with the same eta. The pair noise's FDT
+// target above uses the code's a and b; this pins a and b themselves.
+TEST(PairNoise, FrictionGivesShearAndBulkViscosity)
+{
+  for (int dim : {2, 3})
+    for (double eta : {0.1, 2.5})
+      for (double zeta : {0.0, 0.3 * eta}) {
+        const Friction fr = friction_coefficients(dim, eta, zeta);
+        const double beta = fr.b / (2.0 * (dim + 2));
+        EXPECT_NEAR(fr.a / 2.0 + beta, eta, 1e-14 * eta) << "D " << dim << " zeta " << zeta;
+        EXPECT_NEAR(beta - fr.a / 2.0, zeta - 2.0 * eta / dim, 1e-14 * eta)
+            << "D " << dim << " zeta " << zeta;
+        const Friction central = central_friction_coefficients(dim, eta);
+        EXPECT_EQ(central.a, 0.0);
+        EXPECT_NEAR(central.b / (2.0 * (dim + 2)), eta, 1e-14 * eta) << "friction central, D " << dim;
+      }
+}
+
 // ---- conformation noise -------------------------------------------------------------------
 
 TEST(ConformationNoise, WishartMoments)
