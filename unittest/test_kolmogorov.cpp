@@ -296,11 +296,13 @@ INSTANTIATE_TEST_SUITE_P(
                       StartupCase{3, 2.0, 10.0, 0.02, 0.10, 0.03},
                       StartupCase{3, 200.0, 20.0, 0.02, 0.12, 0.08}));
 
-// The same start-ups in 2D with a Tait solvent (no background pressure), against Eqs. 67-68 with
+// The same start-ups in 2D and 3D with a Tait solvent (no background pressure), against Eqs. 67-68 with
 // the lattice factors (eta -> p eta, G -> q^2 G, C -> q C, same g0): this isolates what the
 // resolution does from what the ideal-gas background pressure does. Measured max errors (U, C):
 // tau = 0.02: 0.08%, 0.18%; tau = 2: 0.40%, 0.18%; tau = 200: 0.47%, 0.22% (the rows slide by
-// 1.4 dr there); against the plain Eqs. 67-68 the same runs are off by 1.1-3.8%. Bound 1%.
+// 1.4 dr there); against the plain Eqs. 67-68 the same runs are off by 1.1-3.8%. 3D (20 across,
+// slab of 4 layers): tau = 0.02: 0.08%, 0.18%; tau = 2: 0.56%, 0.25% (an independent check of a
+// 3D cube start-up gave 0.56%, 0.25%); against the plain equations 2.7-6.5%. Bound 1%.
 class KolmogorovStartupLattice : public KolmogorovTest,
                                  public ::testing::WithParamInterface<StartupCase> {};
 
@@ -308,13 +310,15 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
 {
   const StartupCase sc = GetParam();
   const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
-  run_example(fmt::format("startup2d_tait_tau{}", sc.tau),
-              {{"dim", "2"}, {"N", "30"}, {"hfac", "1.5"}, {"tau", fmt::format("{}", sc.tau)},
-               {"G", "0.01"}, {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "tait"},
+  const int n = sc.dim == 2 ? 30 : 20;
+  run_example(fmt::format("startup{}d_tait_tau{}", sc.dim, sc.tau),
+              {{"dim", std::to_string(sc.dim)}, {"N", std::to_string(n)}, {"Nz", "4"},
+               {"hfac", "1.5"}, {"tau", fmt::format("{}", sc.tau)}, {"G", "0.01"},
+               {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "tait"},
                {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
                {"tend", fmt::format("{}", sc.tend)}});
   ASSERT_GT(series.size(), 150u);
-  const std::pair<double, double> qp = lattice_factors(30, 1.5, 2);
+  const std::pair<double, double> qp = lattice_factors(n, 1.5, sc.dim);
   const double q = qp.first, p = qp.second;    // plain variables: a lambda captures q below
   Kolmogorov lattice{p * fluid.eta, q * q * fluid.G, fluid.tau, 0.0};
   lattice.v0 = fluid.g0() * fluid.rho / (fluid.k * fluid.k * (lattice.eta + lattice.G * lattice.tau));
@@ -322,8 +326,8 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
     const auto [u, c_tilde] = lattice.startup(t);
     return std::make_pair(u, q * c_tilde);
   });
-  EXPECT_LT(err_u, sc.tol_u) << "tau " << sc.tau;
-  EXPECT_LT(err_c, sc.tol_c) << "tau " << sc.tau;
+  EXPECT_LT(err_u, sc.tol_u) << "tau " << sc.tau << " dim " << sc.dim;
+  EXPECT_LT(err_c, sc.tol_c) << "tau " << sc.tau << " dim " << sc.dim;
   RecordProperty("U_rel_err", fmt::format("{:.4f}", err_u));
   RecordProperty("C_rel_err", fmt::format("{:.4f}", err_c));
 }
@@ -331,14 +335,17 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
 INSTANTIATE_TEST_SUITE_P(Weissenberg, KolmogorovStartupLattice,
                          ::testing::Values(StartupCase{2, 0.02, 4.0, 0.25, 0.01, 0.01},
                                            StartupCase{2, 2.0, 10.0, 0.02, 0.01, 0.01},
-                                           StartupCase{2, 200.0, 20.0, 0.02, 0.01, 0.01}));
+                                           StartupCase{2, 200.0, 20.0, 0.02, 0.01, 0.01},
+                                           StartupCase{3, 0.02, 4.0, 0.25, 0.01, 0.01},
+                                           StartupCase{3, 2.0, 10.0, 0.02, 0.01, 0.01}));
 
 // ---- Newtonian Kolmogorov flow in 3D (N_p = 0; Howto_sdpd_ve §6.4 with n kB T = 0, §8) ---
 // As NewtonianKolmogorov.SteadyAmplitude2D in test_flow.cpp, in a periodic slab of 4 layers:
 // eta = 0.1, cs = 1, v0 = 0.01, h = 1.5 dr, from the closed-form profile for two viscous times.
 // 40 across (6400 particles, ~16 s; 60 across would take ~80 s). Measured
 // v0 / (rho g0 / (eta k^2)) = 1.0075; the lattice factor 1/p predicts 1.0085 (the rest: the
-// background-pressure drift); bound 1.5%. The ratio is 1/(effective viscosity / eta): errors in
+// background-pressure drift); bound 0.3% around the lattice prediction (a friction 2% off moves
+// the ratio by 1.7%). The ratio is 1/(effective viscosity / eta): errors in
 // the 3D friction coefficients (a = b = 5 eta/3) or in the kernel normalisation show directly.
 TEST_F(KolmogorovTest, NewtonianSteadyAmplitude3D)
 {
@@ -351,7 +358,7 @@ TEST_F(KolmogorovTest, NewtonianSteadyAmplitude3D)
                               {"start", "steady"}, {"tend", fmt::format("{}", tend)}});
   const double ratio = vx_modes().s / v0;
   const double p = lattice_factors(n, 1.5, 3).second;
-  EXPECT_NEAR(ratio, 1.0, 0.015);
+  EXPECT_NEAR(ratio, 1.0 / p, 0.003);
   RecordProperty("amplitude_ratio", fmt::format("{:.5f}", ratio));
   RecordProperty("lattice_prediction", fmt::format("{:.5f}", 1.0 / p));
 }
