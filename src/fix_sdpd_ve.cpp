@@ -47,6 +47,14 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
 {
   SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
 }
+// out = h n for a box matrix h in LAMMPS' order (xx yy zz yz xz xy, upper triangular): the
+// displacement (h = the box) or the velocity shift (h = domain->h_rate) of an image change n
+void box_matrix_times(const double *h, const double *n, double *out)
+{
+  out[0] = h[0] * n[0] + h[5] * n[1] + h[4] * n[2];
+  out[1] = h[1] * n[1] + h[3] * n[2];
+  out[2] = h[2] * n[2];
+}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -375,15 +383,12 @@ void FixSDPDVE::setup_pre_force(int)
     std::copy(kept + 1, kept + 1 + SWAPPED, held);
     if (domain->deform_vremap && (mask[i] & domain->deform_groupbit)) {
       // Domain::pbc adds the box rate to v when it wraps an atom up across a lower face
-      const double *rate = domain->h_rate;
-      held[STATE_V - 1] -= rate[0] * wrapped[0] + rate[5] * wrapped[1] + rate[4] * wrapped[2];
-      held[STATE_V] -= rate[1] * wrapped[1] + rate[3] * wrapped[2];
-      held[STATE_V + 1] -= rate[2] * wrapped[2];
+      double dv[3];
+      box_matrix_times(domain->h_rate, wrapped, dv);
+      for (int d = 0; d < 3; d++) held[STATE_V - 1 + d] -= dv[d];
     }
     double *shift = &position_shift[3 * k];
-    shift[0] = dh[0] * wrapped[0] + dh[5] * wrapped[1] + dh[4] * wrapped[2];
-    shift[1] = dh[1] * wrapped[1] + dh[3] * wrapped[2];
-    shift[2] = dh[2] * wrapped[2];
+    box_matrix_times(dh, wrapped, shift);
     for (int d = 0; d < 3; d++) atom->x[i][d] += shift[d];
     swap_state(i, held);
   }
@@ -397,13 +402,20 @@ void FixSDPDVE::setup_pre_force(int)
   swapped_any = true;
 }
 
+/* atom i's image flags, decoded */
+void FixSDPDVE::image_of(int i, double *flags) const
+{
+  const imageint image = atom->image[i];
+  flags[0] = static_cast<double>((image & IMGMASK) - IMGMAX);
+  flags[1] = static_cast<double>((image >> IMGBITS & IMGMASK) - IMGMAX);
+  flags[2] = static_cast<double>((image >> IMG2BITS) - IMGMAX);
+}
+
 /* the change of atom i's image flags since kept_image */
 void FixSDPDVE::image_change(int i, const double *kept_image, double *change) const
 {
-  const imageint image = atom->image[i];
-  change[0] = static_cast<double>((image & IMGMASK) - IMGMAX) - kept_image[0];
-  change[1] = static_cast<double>((image >> IMGBITS & IMGMASK) - IMGMAX) - kept_image[1];
-  change[2] = static_cast<double>((image >> IMG2BITS) - IMGMAX) - kept_image[2];
+  image_of(i, change);
+  for (int d = 0; d < 3; d++) change[d] -= kept_image[d];
 }
 
 static_assert(SDPDVE::NEVEC == 6, "FixSDPDVE::force_time_state holds 6 eigenvector components");
@@ -464,10 +476,7 @@ void FixSDPDVE::pre_force(int)
     s[STATE_ENERGY] = avec->energy[i];
     for (int k = 0; k < 3; k++) s[STATE_LAMBDA + k] = avec->lambda[i][k];
     for (int k = 0; k < SDPDVE::NEVEC; k++) s[STATE_EVEC + k] = avec->evec[i][k];
-    const imageint image = atom->image[i];
-    s[STATE_IMAGE] = (image & IMGMASK) - IMGMAX;
-    s[STATE_IMAGE + 1] = (image >> IMGBITS & IMGMASK) - IMGMAX;
-    s[STATE_IMAGE + 2] = (image >> IMG2BITS) - IMGMAX;
+    image_of(i, s + STATE_IMAGE);
   }
 }
 
@@ -522,9 +531,8 @@ void FixSDPDVE::unpack_restart(int nlocal, int nth)
   if (force_time_box[BOX_VREMAP] != 0.0 && kept[STATE_STEP] == force_time_box[BOX_STEP]) {
     double wrapped[3];
     image_change(nlocal, kept + STATE_IMAGE, wrapped);
-    const double *rate = force_time_box + BOX_RATE;
-    const double dv[3] = {rate[0] * wrapped[0] + rate[5] * wrapped[1] + rate[4] * wrapped[2],
-                          rate[1] * wrapped[1] + rate[3] * wrapped[2], rate[2] * wrapped[2]};
+    double dv[3];
+    box_matrix_times(force_time_box + BOX_RATE, wrapped, dv);
     for (int d = 0; d < 3; d++) {
       atom->v[nlocal][d] -= dv[d];
       kept[STATE_V + d] -= dv[d];
@@ -603,10 +611,9 @@ void FixSDPDVE::initial_integrate(int)
     if (domain->deform_vremap) {
       double lamda[3];
       domain->x2lamda(x[i], lamda);
-      const double *rate = domain->h_rate, *ratelo = domain->h_ratelo;
-      u[0] -= rate[0] * lamda[0] + rate[5] * lamda[1] + rate[4] * lamda[2] + ratelo[0];
-      u[1] -= rate[1] * lamda[1] + rate[3] * lamda[2] + ratelo[1];
-      u[2] -= rate[2] * lamda[2] + ratelo[2];
+      double stream[3];
+      box_matrix_times(domain->h_rate, lamda, stream);
+      for (int k = 0; k < 3; k++) u[k] -= stream[k] + domain->h_ratelo[k];
     }
     const double step = dtv * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     if (!(step <= max_step[type[i]]))

@@ -108,6 +108,7 @@ class FixSDPDVE : public Fix {
   bool box_swapped = false;
   void swap_box(double *values);
   void swap_state(int i, double *held);
+  void image_of(int i, double *flags) const;
   void image_change(int i, const double *kept_image, double *change) const;
 };
 
