@@ -65,6 +65,14 @@ def read_correlate(path):
     return b[:, 1], b[:, 2], b[:, 3:]
 
 
+def trapezoid_weights(n, dt):
+    """Weights of the one-sided integral over lags 0 .. n-1: dt, the first dt/2 (its white-noise
+    part counts half, as in the Helfand form)."""
+    weights = np.full(n, dt)
+    weights[0] = 0.5 * dt
+    return weights
+
+
 def analyse(lag_steps, corr, kT, volume, dt, fit):
     t = lag_steps * dt
     components = volume / kT * corr
@@ -74,9 +82,7 @@ def analyse(lag_steps, corr, kT, volume, dt, fit):
         raise ValueError("fewer than 3 positive points in the fit window")
     slope, intercept = np.polyfit(t[window], np.log(g[window]), 1)
     g_p, tau_p = np.exp(intercept), -1.0 / slope
-    weights = np.full(len(t), dt)
-    weights[0] = 0.5 * dt
-    eta0 = np.sum(weights * g) + g_p * tau_p * np.exp(-t[-1] / tau_p)
+    eta0 = np.sum(trapezoid_weights(len(t), dt) * g) + g_p * tau_p * np.exp(-t[-1] / tau_p)
     return dict(t=t, g=g, components=components, g_p=g_p, tau_p=tau_p, eta0=eta0,
                 eta_fast=eta0 - g_p * tau_p)
 
@@ -84,8 +90,7 @@ def analyse(lag_steps, corr, kT, volume, dt, fit):
 def complex_modulus(r, omega, dt):
     """G', G'' at omega from the measured G(t) and the fitted tail beyond the last lag."""
     t, g = r["t"], r["g"]
-    weights = np.full(len(t), dt)
-    weights[0] = 0.5 * dt
+    weights = trapezoid_weights(len(t), dt)
     g1 = omega * np.sum(weights * g * np.sin(omega * t))
     g2 = omega * np.sum(weights * g * np.cos(omega * t))
     # tail: omega int_T^inf G_p e^{-t/tau} e^{-i omega t} dt, T = t_max + dt/2 (the trapezoid's end)
