@@ -46,6 +46,8 @@ TEST_F(InputErrors, PairStyleSettings)
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 colour red"}, "unknown keyword colour");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 friction sideways"},
                       "friction must be full or central");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 stress antisymmetric"},
+                      "stress must be symmetric or flux");
 }
 
 TEST_F(InputErrors, PairCoeffRanges)
