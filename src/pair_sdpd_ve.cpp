@@ -24,6 +24,7 @@
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
+#include "sdpd_ve_wall.h"
 
 #include "sdpd_ve_citation.h"
 
@@ -40,8 +41,8 @@ namespace {
 // what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
 // sums (reverse) and its results (forward: Pi/d^2 and v - v_extrapolated of solid atoms)
 enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
-constexpr int WALL_SUMS = 10;      // Shepard weight, Pi (6), relative velocity (3)
-constexpr int WALL_FORWARD = 9;    // Pi/d^2 (6), v - v_extrapolated (3)
+constexpr int WALL_SUMS = 16;      // Shepard weight, Pi (6), friction flux (3), Gamma (6)
+constexpr int WALL_FORWARD = 12;   // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
 constexpr int RIGID_SUMS = 18;     // A and B of the rigid velocity gradient (9 each)
 constexpr int RIGID_FORWARD = 9;   // the rigid velocity gradient L
 }
@@ -54,7 +55,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
     thermal_flag(false), kappa_flag(true), central_friction(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
     stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
-    wall_sums(nullptr), wall_slip(nullptr), v_eff(nullptr), rigid_sums(nullptr),
+    wall_sums(nullptr), wall_slip(nullptr), wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr),
     rigid_gradient(nullptr), any_solid(false), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
@@ -78,6 +79,7 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(entropy_rate_);
   memory->destroy(wall_sums);
   memory->destroy(wall_slip);
+  memory->destroy(wall_noise);
   memory->destroy(v_eff);
   memory->destroy(rigid_sums);
   memory->destroy(rigid_gradient);
@@ -750,6 +752,7 @@ void PairSDPDVE::compute_stress_over_density()
     memory->destroy(entropy_rate_);
     memory->destroy(wall_sums);
     memory->destroy(wall_slip);
+    memory->destroy(wall_noise);
     memory->destroy(v_eff);
     memory->destroy(rigid_sums);
     memory->destroy(rigid_gradient);
@@ -758,6 +761,7 @@ void PairSDPDVE::compute_stress_over_density()
       memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
       memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
       memory->create(wall_slip, nmax, 3, "pair:wall_slip");
+      memory->create(wall_noise, nmax, 3, "pair:wall_noise");
       memory->create(v_eff, nmax, 3, "pair:v_eff");
     }
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
@@ -840,6 +844,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   compute_rigid_gradient();          //    solid atoms: the rigid motion of their body
   compute_wall_extrapolation();      //    solid atoms: Pi and velocity seen by the fluid
   compute_forces();                  // 3: forces, kappa and thermal sums, virial
+  apply_wall_noise();                //    fluid-solid pairs: the noise of the mirror velocity
   finish_pair_sums();                //    reverse comm, kappa_i /= d_i, reversible work
 }
 
@@ -922,13 +927,15 @@ void PairSDPDVE::compute_rigid_gradient()
 
 /* ----------------------------------------------------------------------
    stage 2, solid atoms (Howto_sdpd_ve §14): the generalized wall boundary condition of Adami,
-   Hu & Adams (2012). For each solid atom w, Shepard averages over its fluid neighbours f with
-   weights W(r_wf) of the fluid's reversible stress Pi_f (pressure and polymer stress) and of the
-   velocity relative to the wall: Pi_w = sum Pi_f W / sum W, and the viscous terms see the solid
-   at v_w + (v_w - v~_w), v~_w = sum v_f W / sum W, which makes the velocity vanish on the
-   surface. The relative velocity is what is summed and communicated, so that Lees-Edwards'
-   velocity shifts of ghost atoms cancel. A solid atom without fluid neighbours keeps Pi = 0 and
-   its own velocity (it interacts with no fluid).
+   Hu & Adams (2012). For each solid atom w, over its fluid neighbours f: the Shepard average
+   (weights W(r_wf)) of the fluid's reversible stress, Pi_w = sum Pi_f W / sum W; and the fluid's
+   velocity relative to the body's rigid motion averaged with the pairs' friction tensors as
+   weights, s_w = Gamma_w^-1 sum A_fw (v_f - v_w - L_w r_fw), Gamma_w = sum A_fw: the viscous
+   terms see the solid at v_w - s_w, which makes the velocity vanish on the surface. With noise,
+   the random velocity y_w that the mirror needs for fluctuation-dissipation (sdpd_ve_wall.h),
+   applied to the friction alone by apply_wall_noise(). The relative velocity is what is summed
+   and communicated, so that Lees-Edwards' velocity shifts of ghost atoms cancel. A solid atom
+   without fluid neighbours keeps Pi = 0 and its own velocity (it interacts with no fluid).
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::compute_wall_extrapolation()
@@ -937,12 +944,16 @@ void PairSDPDVE::compute_wall_extrapolation()
   double **x = atom->x;
   double **v = atom->v;
   const int *type = atom->type;
+  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int nclear = force->newton_pair ? nall : nlocal;
+  const int dimension = domain->dimension;
+  const int stride = rows_.stride;
   const double *density = avec->density;
   for (int i = 0; i < nclear; i++)
     for (int k = 0; k < WALL_SUMS; k++) wall_sums[i][k] = 0.0;
+  wall_pairs_.clear();
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -955,42 +966,99 @@ void PairSDPDVE::compute_wall_extrapolation()
       const int jtype = type[j];
       if (solid_[itype] == solid_[jtype]) continue;    // fluid-fluid (solid-solid is not listed)
       const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
+      // x_f - x_w = sign (x_i - x_j)
+      const double sign = wall == j ? 1.0 : -1.0;
+      const double r[3] = {sign * (x[i][0] - x[j][0]), sign * (x[i][1] - x[j][1]),
+                           sign * (x[i][2] - x[j][2])};
+      const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      const SDPDVE::Kernel &kern = kernel[itype][jtype];
+      const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
+      const size_t pair = (size_t) itype * stride + jtype;
+      const SDPDVE::SymmetricMatrix a = SDPDVE::friction_tensor(
+          dimension, kern.gradient_factor(dist) / (density[fluid] * density[wall]), rows_.a[pair],
+          rows_.b[pair], e);
+      if (noise_flag) wall_pairs_.push_back({i, j, {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz}});
       if (wall >= nclear) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double w = kernel[itype][jtype].value(std::sqrt(dx * dx + dy * dy + dz * dz));
+      const double w = kern.value(dist);
       const double d2 = density[fluid] * density[fluid];
       double *sum = wall_sums[wall];
       sum[0] += w;
       for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
-      // the fluid's velocity relative to the body's rigid motion at x_f:
-      // v_f - v_w - L_w (x_f - x_w)
-      const double sign = wall == j ? 1.0 : -1.0;    // x_f - x_w = sign (x_i - x_j)
-      const double r[3] = {sign * dx, sign * dy, sign * dz};
+      // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
+      // motion at x_f
       const double *L = rigid_gradient[wall];
+      double rel[3], flux[3];
       for (int c = 0; c < 3; c++)
-        sum[7 + c] += w * (v[fluid][c] - v[wall][c] -
-                           (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]));
+        rel[c] = v[fluid][c] - v[wall][c] - (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
+      SDPDVE::symmetric_times(a, rel, flux);
+      for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
+      const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
+      for (int c = 0; c < 6; c++) sum[10 + c] += gamma[c];
     }
   }
   comm_stage = STAGE_WALL_SUMS;
   if (force->newton_pair) comm->reverse_comm(this, WALL_SUMS);
 
+  const double two_kT_over_dt = 2.0 * kT / update->dt;
+  const std::uint64_t step = update->ntimestep;
   for (int i = 0; i < nlocal; i++) {
-    if (!solid_[type[i]]) {
-      for (int c = 0; c < 3; c++) wall_slip[i][c] = 0.0;
-      continue;
-    }
+    for (int c = 0; c < 3; c++) wall_slip[i][c] = wall_noise[i][c] = 0.0;
+    if (!solid_[type[i]]) continue;
     const double *sum = wall_sums[i];
     const double inv = sum[0] > 0.0 ? 1.0 / sum[0] : 0.0;
     const double inv_d2 = 1.0 / (density[i] * density[i]);
     for (int c = 0; c < 6; c++) stress_d2[i][c] = sum[1 + c] * inv * inv_d2;
-    // v_w - v~_w = -(sum (v_f - v_w) W) / sum W
-    for (int c = 0; c < 3; c++) wall_slip[i][c] = -sum[7 + c] * inv;
+    double xi[3] = {0.0, 0.0, 0.0};
+    if (noise_flag) {
+      SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::WALL, step, tag[i], 0);
+      for (int c = 0; c < 3; c++) xi[c] = gaussian_noise ? rng.gaussian() : rng.uniform_unit();
+    }
+    SDPDVE::wall_slip_and_noise(sum + 10, sum + 7, two_kT_over_dt, noise_flag ? xi : nullptr,
+                                wall_slip[i], wall_noise[i]);
   }
   comm_stage = STAGE_WALL;
   comm->forward_comm(this, WALL_FORWARD);
   for (int i = 0; i < nall; i++)
     for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (solid_[type[i]] ? wall_slip[i][c] : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   stage 3, fluid-solid pairs with noise (Howto_sdpd_ve §14, sdpd_ve_wall.h): the mirror's noise
+   velocity y_w acts through the pair's friction alone, A_fw y_w on the fluid atom and -A_fw y_w on
+   the solid one (not through the velocity gradient, which must not see a white noise); tallied in
+   the virial as the pair noise is
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::apply_wall_noise()
+{
+  if (!any_solid || !noise_flag) return;
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int dimension = domain->dimension;
+  const int stride = rows_.stride;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (const WallPair &p : wall_pairs_) {
+    const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
+    const SDPDVE::SymmetricMatrix a = {p.a[0], p.a[1], p.a[2], p.a[3], p.a[4], p.a[5]};
+    double on_fluid[3];
+    SDPDVE::symmetric_times(a, wall_noise[wall], on_fluid);
+    const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
+    const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
+    for (int c = 0; c < 3; c++) f[p.i][c] += fi[c];
+    if (p.j < nlocal || newton_pair)
+      for (int c = 0; c < 3; c++) f[p.j][c] -= fi[c];
+    if (vflag_either) {
+      const double r[3] = {x[p.i][0] - x[p.j][0], x[p.i][1] - x[p.j][1], x[p.i][2] - x[p.j][2]};
+      const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
+          ? SDPDVE::pair_momentum_flux(r, fi)
+          : SDPDVE::pair_virial(dimension, r, zero, fi,
+                                rows_.virial_weight[(size_t) type[p.i] * stride + type[p.j]]);
+      v_tally_tensor(p.i, p.j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1167,6 +1235,7 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
       const int i = list[k];
       for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
       for (int c = 0; c < 3; c++) buf[m++] = wall_slip[i][c];
+      for (int c = 0; c < 3; c++) buf[m++] = wall_noise[i][c];
     }
     return m;
   }
@@ -1188,6 +1257,7 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) {
       for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
       for (int c = 0; c < 3; c++) wall_slip[i][c] = buf[m++];
+      for (int c = 0; c < 3; c++) wall_noise[i][c] = buf[m++];
     }
     return;
   }

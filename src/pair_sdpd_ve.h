@@ -99,9 +99,16 @@ class PairSDPDVE : public Pair {
   double **stress_d2;                 // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
   double *temperature_;               // T_i, owned and ghost
   double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
-  // solid atoms (compute_wall_extrapolation): the Shepard sums, v - v_extrapolated, and the
-  // velocities the pair forces see (v, plus v - v_extrapolated for solid atoms)
-  double **wall_sums, **wall_slip, **v_eff;
+  // solid atoms (compute_wall_extrapolation, sdpd_ve_wall.h): the sums over fluid neighbours,
+  // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
+  // plus v - v_mirror for solid atoms)
+  double **wall_sums, **wall_slip, **wall_noise, **v_eff;
+  // the fluid-solid pairs of this step and their friction tensors, for the mirror's noise
+  struct WallPair {
+    int i, j;          // as in the neighbour list
+    double a[6];       // A_fw (xx yy zz xy xz yz)
+  };
+  std::vector<WallPair> wall_pairs_;
   // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid
   // neighbours, and the rigid velocity gradient L = A B^-1 of the body at each solid atom
   double **rigid_sums, **rigid_gradient;
@@ -132,6 +139,7 @@ class PairSDPDVE : public Pair {
   void compute_rigid_gradient();
   double **solid_sums(int &ncol) const;
   void compute_wall_extrapolation();
+  void apply_wall_noise();
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

@@ -30,7 +30,8 @@ namespace SDPDVE {
 
 enum class NoiseStream : std::uint64_t {
   PAIR_MOMENTUM = 1,    // dW_ij of the momentum noise, then dV_ij of the heat noise
-  CONFORMATION = 3      // per-particle conformation noise
+  CONFORMATION = 3,     // per-particle conformation noise
+  WALL = 4              // per-solid-atom noise of the mirrored wall velocity (sdpd_ve_wall.h)
 };
 
 class CounterRandom {

@@ -71,5 +71,7 @@ sdpd_ve_add_test(test_stress LAMMPS SOURCES test_stress.cpp LABELS validation)
 sdpd_ve_add_test(test_pair SOURCES test_pair.cpp LABELS unit)
 # solid walls: Poiseuille and Couette flows against closed forms
 sdpd_ve_add_test(test_walls LAMMPS SOURCES test_walls.cpp LABELS validation)
+# Brownian bodies and walls in a thermal fluid (runs examples/colloid/in.brownian)
+sdpd_ve_add_test(test_colloid LAMMPS SOURCES test_colloid.cpp LABELS validation)
 # rheometry: oscillatory shear (examples/microrheology/in.saos) against Oldroyd-B
 sdpd_ve_add_test(test_rheology LAMMPS SOURCES test_rheology.cpp LABELS validation)

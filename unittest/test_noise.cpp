@@ -1,6 +1,6 @@
 // The noise pieces without particles: the counter-based generator (sdpd_ve_noise.h and its SIMD
 // rows, sdpd_ve_noise_simd.h), the fluctuation-dissipation balance of the pair noise
-// (sdpd_ve_friction.h), and the conformation noise sub-steps and their stationary laws
+// (sdpd_ve_friction.h) and of the mirrored wall velocity (sdpd_ve_wall.h), and the conformation noise sub-steps and their stationary laws
 // (sdpd_ve_conformation_noise.h, Howto_sdpd_ve §5).
 //
 // Statistical tolerances are 5 standard errors of the estimate for the stated sample size (the
@@ -9,6 +9,9 @@
 #include "sdpd_ve_conformation_noise.h"
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_noise_simd.h"
+#include "sdpd_ve_wall.h"
+
+#include <Eigen/Dense>
 
 #include <gtest/gtest.h>
 
@@ -239,6 +242,101 @@ TEST(PairNoise, FrictionGivesShearAndBulkViscosity)
         EXPECT_EQ(central.a, 0.0);
         EXPECT_NEAR(central.b / (2.0 * (dim + 2)), eta, 1e-14 * eta) << "friction central, D " << dim;
       }
+}
+
+// The wall boundary condition and its noise against fluctuation-dissipation, by linear algebra
+// and not by the formula of sdpd_ve_wall.h: one solid atom w among n fluid atoms with pair
+// friction tensors A_f (random distances and directions). The forces are linear in the
+// velocities, F = -Gamma v (friction -A_f (v_f - v_w - s_w) on f, the opposite on w, s_w from
+// wall_slip_and_noise), and in the noise numbers (the pair noise of covariance 2 kT A_f / dt on
+// each pair, and the mirror's y_w acting as A_f y_w on f, -A_f y_w on w). Maxwell-Boltzmann at kT
+// is stationary (Lyapunov, any masses) when the force-noise covariance times dt equals
+// kT (Gamma + Gamma^T). Checked for the friction central (rotating bodies) and full, 2D and 3D,
+// and with the mirror's noise left out, where it must fail.
+TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
+{
+  const double kT = 0.37, dt = 0.01;
+  std::uint64_t draw = 1;
+  auto uniform = [&draw]() {    // a fixed sequence in (0, 1)
+    CounterRandom r(7, NoiseStream::WALL, 0, draw++, 0);
+    return r.uniform();
+  };
+  for (int dim : {2, 3})
+    for (bool central : {true, false}) {
+      const Friction fr = central ? central_friction_coefficients(dim, 0.1)
+                                  : friction_coefficients(dim, 0.1, 0.0);
+      const int n = 7, nv = 3 * (n + 1);    // fluid atoms 0 .. n-1, the solid atom n
+      std::vector<SymmetricMatrix> a(n);
+      for (int f = 0; f < n; ++f) {
+        double e[3] = {uniform() - 0.5, uniform() - 0.5, dim == 3 ? uniform() - 0.5 : 0.0};
+        const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        for (double &c : e) c /= norm;
+        a[f] = friction_tensor(dim, 0.5 + uniform(), fr.a, fr.b, e);
+      }
+      auto times = [](const SymmetricMatrix &m, const Eigen::Vector3d &u) {
+        double in[3] = {u[0], u[1], u[2]}, out[3];
+        symmetric_times(m, in, out);
+        return Eigen::Vector3d(out[0], out[1], out[2]);
+      };
+      SymmetricMatrix sum = {0, 0, 0, 0, 0, 0};
+      for (const auto &m : a) {
+        sum.xx += m.xx; sum.yy += m.yy; sum.zz += m.zz;
+        sum.xy += m.xy; sum.xz += m.xz; sum.yz += m.yz;
+      }
+      const double gamma[6] = {sum.xx, sum.yy, sum.zz, sum.xy, sum.xz, sum.yz};
+      // the forces for velocities v (noise off)
+      auto forces = [&](const Eigen::VectorXd &v) {
+        Eigen::Vector3d vw = v.segment<3>(3 * n), flux = Eigen::Vector3d::Zero();
+        for (int f = 0; f < n; ++f) flux += times(a[f], v.segment<3>(3 * f) - vw);
+        double fl[3] = {flux[0], flux[1], flux[2]}, slip[3], noise[3];
+        wall_slip_and_noise(gamma, fl, 0.0, nullptr, slip, noise);
+        Eigen::VectorXd out = Eigen::VectorXd::Zero(nv);
+        for (int f = 0; f < n; ++f) {
+          const Eigen::Vector3d rel = v.segment<3>(3 * f) - vw - Eigen::Vector3d(slip[0], slip[1], slip[2]);
+          out.segment<3>(3 * f) -= times(a[f], rel);
+          out.segment<3>(3 * n) += times(a[f], rel);
+        }
+        return out;
+      };
+      Eigen::MatrixXd friction(nv, nv);    // F = -friction v
+      for (int k = 0; k < nv; ++k) friction.col(k) = -forces(Eigen::VectorXd::Unit(nv, k));
+      // momentum: the friction forces sum to zero for every v
+      for (int k = 0; k < nv; ++k) {
+        Eigen::Vector3d total = Eigen::Vector3d::Zero();
+        for (int p = 0; p <= n; ++p) total += friction.col(k).segment<3>(3 * p);
+        EXPECT_LT(total.norm(), 1e-13) << "D " << dim;
+      }
+      // the pair noise: +zeta_f on f, -zeta_f on w, Cov zeta_f = 2 kT A_f / dt
+      Eigen::MatrixXd pair_cov = Eigen::MatrixXd::Zero(nv, nv);
+      for (int f = 0; f < n; ++f) {
+        Eigen::Matrix3d m;
+        m << a[f].xx, a[f].xy, a[f].xz, a[f].xy, a[f].yy, a[f].yz, a[f].xz, a[f].yz, a[f].zz;
+        m *= 2.0 * kT / dt;
+        pair_cov.block<3, 3>(3 * f, 3 * f) += m;
+        pair_cov.block<3, 3>(3 * n, 3 * n) += m;
+        pair_cov.block<3, 3>(3 * f, 3 * n) -= m;
+        pair_cov.block<3, 3>(3 * n, 3 * f) -= m;
+      }
+      // the mirror's noise: linear in its three numbers
+      Eigen::MatrixXd mirror(nv, 3);
+      for (int k = 0; k < 3; ++k) {
+        double xi[3] = {0, 0, 0}, zero[3] = {0, 0, 0}, slip[3], y[3];
+        xi[k] = 1.0;
+        wall_slip_and_noise(gamma, zero, 2.0 * kT / dt, xi, slip, y);
+        Eigen::VectorXd col = Eigen::VectorXd::Zero(nv);
+        for (int f = 0; f < n; ++f) {
+          const Eigen::Vector3d g = times(a[f], Eigen::Vector3d(y[0], y[1], y[2]));
+          col.segment<3>(3 * f) += g;
+          col.segment<3>(3 * n) -= g;
+        }
+        mirror.col(k) = col;
+      }
+      const Eigen::MatrixXd target = kT * (friction + friction.transpose());
+      const Eigen::MatrixXd with = (pair_cov + mirror * mirror.transpose()) * dt;
+      const Eigen::MatrixXd without = pair_cov * dt;
+      EXPECT_LT((with - target).norm(), 1e-12 * target.norm()) << "D " << dim << " central " << central;
+      EXPECT_GT((without - target).norm(), 0.1 * target.norm()) << "D " << dim << " central " << central;
+    }
 }
 
 // ---- conformation noise -------------------------------------------------------------------

@@ -123,8 +123,8 @@ TEST_F(WallTest, NewtonianPoiseuilleNoSlipAndDrag)
   // eta = 0.1, g = 0.008: u = g y (1 - y) / (2 nu), centreline 0.01 (Re 0.1, Mach 0.01), run 8
   // viscous times h^2/nu (slowest mode e^-8). 20 across, h = 1.5 dr: the interior carries the
   // lattice error of the viscous term (0.3%, Howto_sdpd_ve §8); the first row (y = dr/2) sees
-  // the boundary condition: measured 1.10 of the exact value there, i.e. a slip length of
-  // 0.05 dr (frozen walls: 2.3 and 0.5-0.7 dr). Checked: centreline 1%, first row 15%, and the
+  // the boundary condition: measured 1.09 of the exact value there, i.e. a slip length of
+  // 0.04 dr (frozen walls: 2.3 and 0.5-0.7 dr). Checked: centreline 1%, first row 15%, and the
   // drag on the walls equal to the body force on the fluid (steady state, 1%); the pair forces
   // sum to zero over fluid and wall (exact momentum exchange, round-off).
   const int n = 20;
@@ -157,8 +157,8 @@ TEST_F(WallTest, OldroydBPoiseuilleStartupWatersKing)
 {
   // E = tau eta0 / (rho h^2) = 1, beta = 1/9, h = 0.5, tau = 1 (eta0 = 0.25, G = 2/9), Ubar =
   // 0.01 (g = 3 nu0 Ubar / h^2), cs = 1: peak 2.551 Ubar at T = 1.22, 2.466 at T = 1, 1.5 at
-  // steady state. Measured max error over T <= 4: 3.8% at 20 across, 1.34% at 40 across (the
-  // measured peak 2.8% and 1.1% high). Checked: within 2% at 40 across, and the error at 40 below
+  // steady state. Measured max error over T <= 4: 3.7% at 20 across, 1.26% at 40 across (the
+  // measured peak 2.7% and 1.0% high). Checked: within 2% at 40 across, and the error at 40 below
   // 0.6 of that at 20 (it falls faster than 1/N; examples/walls goes further).
   const auto [coarse, coarse_peak] = run_waters_king(20);
   restart_instance();
@@ -176,10 +176,10 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
 {
   // the top wall moves at U = 0.01 by fix move from t = 0; E = tau eta0/(rho H^2) = 0.25 with
   // H = 1, beta = 1/9, tau = 1 (eta0 = 0.25), 40 across. The velocity at mid-height against
-  // §6.9 over T <= 10: measured max error 2.25% of U/2 (6.7% at 20 across: the error is at the
+  // §6.9 over T <= 10: measured max error 2.17% of U/2 (6.7% at 20 across: the error is at the
   // shear-wave front, T < 1), checked to 3%. At T = 10 the shear is steady (transients e^-5):
-  // c_xy = tau U / H and c_xx - c_yy = 2 (tau U/H)^2 in the central half (measured 0.4% and
-  // 0.7% low) and in the two fluid rows next to the moving wall, where the extrapolated polymer
+  // c_xy = tau U / H and c_xx - c_yy = 2 (tau U/H)^2 in the central half (measured 0.2% and
+  // 0.3% low) and in the two fluid rows next to the moving wall, where the extrapolated polymer
   // stress of the wall acts (measured 0.2% and 0.7% low; at T = 6, 1.5% high), checked to 3%.
   const int n = 40;
   const double dr = 1.0 / n, rho = 1.0, tau = 1.0, E = 0.25, beta = 1.0 / 9.0, U = 0.01;
@@ -229,7 +229,7 @@ TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
   // Acrivos' definition is the mean pressure gradient times the cell area, i.e. the measured
   // force on the cylinder over 1 - phi (here the body force acts on the fluid only and no mean
   // pressure gradient exists); U is the cell average of the velocity (zero on the cylinder).
-  // Measured F/(eta U) against the series at the area-equivalent phi: -1.7% at 40 across
+  // Measured F/(eta U) against the series at the area-equivalent phi: -1.6% at 40 across
   // (a = 7.2 dr), +0.04% at 80 across (a = 14.3 dr, examples/colloid). Checked to 2.5% at 40.
   const int n = 40;
   const double dr = 1.0 / n, eta = 0.1, g = 0.01, phi_nominal = 0.1;
@@ -273,7 +273,7 @@ TEST_F(WallTest, TorqueFreeDiskRotatesAtHalfTheShearRate)
   // solvent), with the angular-momentum-conserving friction (pair_style ... friction central) and
   // the extrapolation in the body's frame (Howto_sdpd_ve §14): it drifts with the flow at U/2 and
   // spins at -gamma_dot/2. The fluid starts in the linear profile, the disk at rest; measured at
-  // t = 2.8 (the disk settles within t = 1.4): spin 0.981 of gamma_dot/2, drift 0.996 of U/2
+  // t = 2.8 (the disk settles within t = 1.4): spin 0.980 of gamma_dot/2, drift 0.996 of U/2
   // (a = 4 dr; a/H = 0.1). With the paper's non-central friction the same disk spins at 1.64 (1.84 without the
   // body frame): checked here is the central case, to 3%, and the translation to 1%.
   const int n = 40;
@@ -327,7 +327,7 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
   // boundary (fix rigid/small gave straddling atoms the velocity of the wrong image, and the pair
   // style refuses it under remap v). Spin (fix rigid/small's own, compute rigid/local) sampled
   // every 20 steps after the disk has settled (t > 1.4), while the centre crosses y = 0:
-  // measured mean 0.993 of gamma_dot/2, every sample within 0.9%; checked: mean within 3%,
+  // measured mean 0.988 of gamma_dot/2, every sample within 1.8%; checked: mean within 3%,
   // every sample within 5%.
   const int n = 40;
   const double dr = 1.0 / n, eta = 0.1, rate = 0.01, radius = 0.1, dt = 0.1 * std::pow(1.5 * dr, 2) / eta;

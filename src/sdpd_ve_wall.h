@@ -1,0 +1,87 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The velocity boundary condition at solid atoms and its thermal noise (Howto_sdpd_ve §14).
+//
+// The friction of a fluid atom f on a solid atom w is -A_fw (v_f - v_w + s_w), A_fw =
+// (F_fw / (d_f d_w)) (a 1 + b e e^T) the pair's friction tensor (sdpd_ve_friction.h) and
+// s_w = Gamma_w^-1 sum_f A_fw (v_f - v_w - L_w r_fw) the fluid's mean velocity relative to the
+// body's rigid motion, averaged with the friction tensors as weights, Gamma_w = sum_f A_fw: the
+// solid atom is seen moving at v_w - s_w, the mirror image of the fluid (Adami, Hu & Adams 2012),
+// so that the velocity vanishes on the surface.
+//
+// Fluctuation-dissipation. The mirror term makes the friction matrix of the velocities
+// non-symmetric; the Maxwell-Boltzmann distribution stays stationary when the noise covariance is
+// kB T times its symmetric part (Lyapunov). With the friction-tensor weights that symmetric part is,
+// as a quadratic form in the velocities,
+//     2 sum_pairs (v_f - v_w)^T A_fw (v_f - v_w) + 2 s_w^T Gamma_w s_w
+// (exact for friction central, where A_fw L_w r_fw = 0, and for bodies that only translate),
+// positive semi-definite: the pair noise provides the first term, and the second is a random
+// velocity y_w of covariance (2 kB T / dt) Gamma_w^-1 added to what the fluid sees of w in the
+// friction alone: the fluid atom f gets A_fw y_w and w gets -A_fw y_w (the momentum exchanged
+// is exact, and w receives -Gamma_w y_w in all, of covariance 2 kB T Gamma_w / dt). Weighting
+// the mirror by the kernel W instead, as Adami et al. do, leaves a rigid body in a thermal fluid
+// at about 2/3 of kB T.
+
+#ifndef SDPD_VE_WALL_H
+#define SDPD_VE_WALL_H
+
+#include "sdpd_ve_friction.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace SDPDVE {
+
+// A_fw = fric (a 1 + b e e^T) with fric = F_fw / (d_f d_w) and e the pair's unit vector; in 2D
+// without its z row and column
+inline SymmetricMatrix friction_tensor(int dimension, double fric, double a, double b,
+                                       const double *e)
+{
+  const double ez = dimension == 3 ? e[2] : 0.0, az = dimension == 3 ? a : 0.0;
+  return {fric * (a + b * e[0] * e[0]), fric * (a + b * e[1] * e[1]), fric * (az + b * ez * ez),
+          fric * b * e[0] * e[1],       fric * b * e[0] * ez,         fric * b * e[1] * ez};
+}
+
+inline void symmetric_times(const SymmetricMatrix &m, const double *u, double *out)
+{
+  out[0] = m.xx * u[0] + m.xy * u[1] + m.xz * u[2];
+  out[1] = m.xy * u[0] + m.yy * u[1] + m.yz * u[2];
+  out[2] = m.xz * u[0] + m.yz * u[1] + m.zz * u[2];
+}
+
+// From Gamma_w (xx yy zz xy xz yz) and flux = sum_f A_fw (v_f - v_w - L_w r_fw): the slip
+// v_w - v_seen = -s_w = -Gamma^+ flux, and, given three numbers xi of zero mean and unit variance,
+// the noise velocity y = sqrt(2 kB T / dt) Gamma^(+1/2) xi (covariance (2 kB T / dt) Gamma^+).
+// Gamma^+ is the pseudo-inverse: directions in which no fluid neighbour exerts friction (eigenvalues
+// below 1e-12 of the largest, e.g. z in 2D, or a single central pair) get neither.
+inline void wall_slip_and_noise(const double *gamma, const double *flux, double two_kT_over_dt,
+                                const double *xi, double *slip, double *noise)
+{
+  Eigen::Matrix3d g;
+  g << gamma[0], gamma[3], gamma[4], gamma[3], gamma[1], gamma[5], gamma[4], gamma[5], gamma[2];
+  for (int c = 0; c < 3; c++) slip[c] = noise[c] = 0.0;
+  const double largest = g.cwiseAbs().maxCoeff();
+  if (!(largest > 0.0)) return;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(g);
+  const Eigen::Vector3d lambda = eig.eigenvalues();
+  const Eigen::Matrix3d &q = eig.eigenvectors();
+  const Eigen::Vector3d fl(flux[0], flux[1], flux[2]);
+  const double floor = 1e-12 * lambda.maxCoeff();
+  Eigen::Vector3d s = Eigen::Vector3d::Zero(), y = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; k++) {
+    if (!(lambda[k] > floor)) continue;
+    s += q.col(k) * (q.col(k).dot(fl) / lambda[k]);
+    if (xi) y += q.col(k) * (std::sqrt(two_kT_over_dt / lambda[k]) * xi[k]);
+  }
+  for (int c = 0; c < 3; c++) {
+    slip[c] = -s[c];
+    noise[c] = y[c];
+  }
+}
+
+}    // namespace SDPDVE
+
+#endif

@@ -1,0 +1,267 @@
+#!/usr/bin/python3
+"""A Brownian or pulled colloid: equipartition, MSD, diffusion, mobility, and the generalized
+Stokes-Einstein relation (doc/Howto_sdpd_ve.rst sections 6.11, 6.12 and 15).
+
+Reads the file that examples/colloid/in.brownian writes: a header (kT, the body's mass M and
+principal moments I, the total mass, eta0, F) and rows of time, unwrapped centre (xu yu zu),
+velocity (vx vy vz), angular velocity (wx wy wz) and angular momentum (Lx Ly Lz).
+
+    tools/rheology/brownian.py brownian.dat                      equipartition, MSD, D
+    tools/rheology/brownian.py pulled.dat --skip 2               mobility V/F (a pulled run)
+    tools/rheology/brownian.py creep.dat --mobility 1.05 --eta-mobility 0.1   creep and recoil
+    tools/rheology/brownian.py brownian_ob.dat --mobility 2.1 --eta-mobility 0.1 --gser moduli.txt
+
+Equipartition (section 6.7, with the box's momentum fixed at zero): <M V_mu^2> = kT (1 - M/M_total)
+per component; <L_mu w_mu> = kT per component for a body with equal principal moments (the
+lattice sphere). Errors are one standard error from block averages (--blocks).
+
+Diffusion: D from the slope of the MSD over the lag window --fit (time units), and from the time
+integral of the velocity autocorrelation up to the window's end (Green-Kubo). The Einstein relation
+is D = kT mu with mu the mobility of the same body in the same box (a pulled run).
+
+With --mobility mu (measured in a Newtonian fluid of viscosity --eta-mobility) the script also
+prints the closed-form MSD of a bead in Oldroyd-B (section 6.12, with the bead's mass, fluid
+inertia neglected) and its ratio to the measured one, using the drag coefficients
+zeta = eta / (eta_mobility mu) (the correspondence principle: the box's mobility scales with the
+viscosity). --gser FILE writes G'(w), G''(w) from the measured MSD by Mason's local power-law form
+of the generalized Stokes-Einstein relation,
+
+    |G*(w)| = kT / (pi a <dr^2(1/w)> Gamma(1 + alpha)),  G' = |G*| cos(pi alpha/2),  G'' = |G*| sin(pi alpha/2)
+
+with <dr^2> = 3 <dx^2> the 3D MSD, alpha = dln<dr^2>/dln t at t = 1/w and a = 1/(6 pi eta_mobility mu)
+the hydrodynamic radius of the box (finite-box mobility included); the same transform of the
+closed-form MSD is written beside it, so that the error of the approximation is seen apart from
+that of the simulation.
+
+At finite resolution the polymer stress exerts less drag on a body than a solvent of the same
+viscosity (it acts through a wider stencil; Howto section 15): --mobility0 (the steady mobility
+of the body in the viscoelastic fluid, from a pull with a short tau) replaces eta0 by the
+effective eta0' = eta_mobility mu / mu0 in the closed forms.
+
+Active microrheology (a pulled run in Oldroyd-B, section 6.12): the displacement under the step
+force F from t = 0 against x(t) = F mu eta_mobility [t/eta0 + (tau eta_p/eta0^2)(1 - e^(-t/lambda_r))],
+lambda_r = tau eta_s/eta0 (fluid and bead inertia neglected), and after the release at
+trelease the recoil x(t) - x(t - trelease) of the same form (superposition).
+"""
+import argparse
+import math
+import sys
+
+import numpy as np
+
+
+def read(path):
+    header, rows = {}, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                words = line[1:].split()
+                for k in range(len(words) - 1):
+                    try:
+                        header.setdefault(words[k], float(words[k + 1]))
+                    except ValueError:
+                        pass
+                continue
+            if line.strip():
+                rows.append([float(w) for w in line.split()])
+    data = np.array(rows)
+    # moments of inertia: the three numbers after "I"
+    with open(path) as f:
+        for line in f:
+            words = line[1:].split() if line.startswith("#") else []
+            if "I" in words:
+                k = words.index("I")
+                header["inertia"] = np.array([float(w) for w in words[k + 1:k + 4]])
+    return header, data
+
+
+def block_mean(values, blocks):
+    """Mean of a time series and its standard error from `blocks` consecutive block means."""
+    n = len(values) // blocks * blocks
+    means = values[:n].reshape(blocks, -1).mean(axis=1)
+    return means.mean(), means.std(ddof=1) / math.sqrt(blocks)
+
+
+def equipartition(header, data, blocks):
+    """<M V_mu^2> / (kT (1 - M/M_total)) and <L_mu w_mu> / kT per component, with errors."""
+    kT, M, Mtot = header["kT"], header["M"], header["Mtotal"]
+    trans = [block_mean(M * data[:, 4 + mu] ** 2 / (kT * (1.0 - M / Mtot)), blocks) for mu in range(3)]
+    rot = [block_mean(data[:, 10 + mu] * data[:, 7 + mu] / kT, blocks) for mu in range(3)]
+    return trans, rot
+
+
+def msd(x, maxlag):
+    """Time-origin averaged mean squared displacement of a 1D series at lags 0 ... maxlag-1."""
+    n = len(x)
+    out = np.empty(maxlag)
+    for lag in range(maxlag):
+        d = x[lag:] - x[:n - lag]
+        out[lag] = np.mean(d * d)
+    return out
+
+
+def autocorrelation(v, maxlag):
+    n = len(v)
+    return np.array([np.mean(v[lag:] * v[:n - lag]) for lag in range(maxlag)])
+
+
+def diffusion(data, fit):
+    """D from the MSD slope over the lag window fit = (t1, t2) and from the VACF integral to t2;
+    per component and their mean. Returns (lags, msd per component, D_msd, D_vacf)."""
+    t = data[:, 0]
+    dt = t[1] - t[0]
+    maxlag = int(round(fit[1] / dt)) + 1
+    lags = np.arange(maxlag) * dt
+    m = np.array([msd(data[:, 1 + mu], maxlag) for mu in range(3)])
+    window = (lags >= fit[0]) & (lags <= fit[1])
+    d_msd = [np.polyfit(lags[window], m[mu, window], 1)[0] / 2.0 for mu in range(3)]
+    c = np.array([autocorrelation(data[:, 4 + mu], maxlag) for mu in range(3)])
+    d_vacf = [dt * (c[mu].sum() - 0.5 * c[mu][0] - 0.5 * c[mu][-1]) for mu in range(3)]
+    return lags, m, d_msd, d_vacf
+
+
+def oldroyd_b_msd(t, kT, M, zeta_s, zeta0, tau):
+    """Per-component MSD of a bead of mass M in Oldroyd-B (Howto section 6.12): the inverse
+    Laplace transform of 2 kT (1 + tau s) / (s^2 [M tau s^2 + (M + zeta_s tau) s + zeta0]) by its
+    residues (a double pole at 0 and the two roots of the quadratic, complex when underdamped)."""
+    t = np.asarray(t, dtype=float)
+    q = np.array([M * tau, M + zeta_s * tau, zeta0])
+    roots = np.roots(q).astype(complex)
+
+    def g(s):
+        return 2.0 * kT * (1.0 + tau * s) / np.polyval(q, s)
+
+    g0 = g(0.0)
+    dg0 = 2.0 * kT * (tau * zeta0 - (M + zeta_s * tau)) / zeta0 ** 2
+    out = g0 * t + dg0
+    dq = np.polyder(q)
+    for s in roots:
+        out = out + (2.0 * kT * (1.0 + tau * s) / (s * s * np.polyval(dq, s)) * np.exp(s * t)).real
+    return np.real(out)
+
+
+def newtonian_msd(t, kT, M, zeta):
+    """Per-component MSD of a bead of mass M with Stokes drag zeta (Ornstein-Uhlenbeck)."""
+    t = np.asarray(t, dtype=float)
+    tm = M / zeta
+    return 2.0 * kT / zeta * (t - tm * (1.0 - np.exp(-t / tm)))
+
+
+def creep_recoil(t, f_mu_eta, eta_s, eta0, tau, trelease=1e300):
+    """Displacement of a bead pulled from t = 0 and released at trelease, Oldroyd-B, inertia
+    neglected: f_mu_eta [J(t) - J(t - trelease)], J(t) = t/eta0 + (tau eta_p/eta0^2)(1 - e^(-t/lambda_r))."""
+    t = np.asarray(t, dtype=float)
+    eta_p, lam = eta0 - eta_s, tau * eta_s / eta0
+
+    def J(u):
+        u = np.maximum(u, 0.0)
+        return u / eta0 + tau * eta_p / eta0 ** 2 * (1.0 - np.exp(-u / lam))
+
+    return f_mu_eta * (J(t) - J(t - trelease))
+
+
+def mason_gser(lags, msd3, kT, a, omegas):
+    """Mason's local power-law GSER: G', G'' at each omega from the 3D MSD on a lag grid."""
+    good = (lags > 0) & (msd3 > 0)
+    lt, lm = np.log(lags[good]), np.log(msd3[good])
+    slope = np.gradient(lm, lt)
+    out = []
+    for w in omegas:
+        x = math.log(1.0 / w)
+        if x < lt[0] or x > lt[-1]:
+            out.append((w, float("nan"), float("nan"), float("nan")))
+            continue
+        m = math.exp(np.interp(x, lt, lm))
+        alpha = float(np.interp(x, lt, slope))
+        gabs = kT / (math.pi * a * m * math.gamma(1.0 + alpha))
+        out.append((w, gabs * math.cos(math.pi * alpha / 2), gabs * math.sin(math.pi * alpha / 2), alpha))
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("file")
+    p.add_argument("--skip", type=float, default=0.0, help="discard rows before this time")
+    p.add_argument("--blocks", type=int, default=20)
+    p.add_argument("--fit", type=float, nargs=2, default=None, help="lag window of the MSD slope")
+    p.add_argument("--mobility", type=float, default=None, help="mobility V/F of the body in this box")
+    p.add_argument("--eta-mobility", type=float, default=None, help="viscosity at which it was measured")
+    p.add_argument("--mobility0", type=float, default=None,
+                   help="steady mobility in the viscoelastic fluid (a pull with a short tau): sets the "
+                        "polymer's effective viscosity eta_p' = eta_mobility mu / mu0 - eta_s")
+    p.add_argument("--gser", default=None, help="write G', G'' by GSER to this file")
+    p.add_argument("--msd-out", default=None, help="write lag, MSD per component (and closed form)")
+    args = p.parse_args()
+
+    header, data = read(args.file)
+    data = data[data[:, 0] >= args.skip]
+    kT, M = header["kT"], header["M"]
+    print(f"# {args.file}: {len(data)} rows, t = {data[0, 0]:g} ... {data[-1, 0]:g}, kT {kT:g}, "
+          f"M {M:g}, M/Mtotal {M / header['Mtotal']:.4f}")
+    oldroyd = header.get("eta0", header["eta"]) != header["eta"]
+    if oldroyd and args.mobility is not None and args.mobility0 is not None:
+        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+        eta0_eff = eta_m * args.mobility / args.mobility0
+        print(f"# polymer drag / solvent drag per unit viscosity c_p/c_s = "
+              f"{(eta0_eff - header['eta']) / (header['eta0'] - header['eta']):.4f}: eta0' = {eta0_eff:.6g}")
+        header["eta0"] = eta0_eff
+    if header.get("F", 0.0) != 0.0:
+        F = header["F"]
+        if not oldroyd or args.mobility is None:
+            mean, err = block_mean(data[:, 4], args.blocks)
+            print(f"pulled: F {F:g}  <vx> {mean:.6g} +- {err:.2g}  mobility {mean / F:.6g} +- {err / F:.2g}"
+                  f"  hydrodynamic radius 1/(6 pi eta mu) {1.0 / (6 * math.pi * header['eta'] * mean / F):.5g}")
+            return
+        t = data[:, 0]
+        x = data[:, 1] - data[0, 1]
+        exact = creep_recoil(t, F * args.mobility * (args.eta_mobility or header["eta"]), header["eta"],
+                             header["eta0"], header["tau"], header.get("trelease", 1e300))
+        print("# t x x_closed_form ratio")
+        for k in np.linspace(0, len(t) - 1, 25).astype(int):
+            print(f"{t[k]:9.4g} {x[k]:.6g} {exact[k]:.6g} {x[k] / exact[k] if exact[k] else float('nan'):.4f}")
+        scale = np.abs(exact).max()
+        print(f"max |x - x_closed_form| / max x_closed_form = {np.abs(x - exact).max() / scale:.4f}")
+        return
+    trans, rot = equipartition(header, data, args.blocks)
+    print("<M V^2>/(kT (1-M/Mtot)): " + "  ".join(f"{m:.4f} +- {e:.4f}" for m, e in trans))
+    print("<L w>/kT:                " + "  ".join(f"{m:.4f} +- {e:.4f}" for m, e in rot))
+    if args.fit is None:
+        return
+    lags, m, d_msd, d_vacf = diffusion(data, args.fit)
+    print("D from the MSD slope:    " + "  ".join(f"{d:.5g}" for d in d_msd) + f"   mean {np.mean(d_msd):.5g}")
+    print("D from the VACF:         " + "  ".join(f"{d:.5g}" for d in d_vacf) + f"   mean {np.mean(d_vacf):.5g}")
+    closed = None
+    if args.mobility is not None:
+        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+        print(f"Einstein kT mu: {kT * args.mobility:.5g}  D_msd / (kT mu) = {np.mean(d_msd) / (kT * args.mobility):.4f}"
+              f"  D_vacf / (kT mu) = {np.mean(d_vacf) / (kT * args.mobility):.4f}")
+        scale = 1.0 / (eta_m * args.mobility)     # zeta per unit viscosity in this box
+        if oldroyd:
+            closed = oldroyd_b_msd(lags, kT, M, scale * header["eta"], scale * header["eta0"], header["tau"])
+        else:
+            closed = newtonian_msd(lags, kT, M, scale * header["eta"])
+        mean_msd = m.mean(axis=0)
+        sel = lags > 0
+        ratio = mean_msd[sel] / closed[sel]
+        for frac in (0.05, 0.1, 0.2, 0.5, 1.0):
+            k = int(frac * (len(lags) - 1))
+            print(f"  lag {lags[k]:8.4g}  MSD {mean_msd[k]:.5g}  closed form {closed[k]:.5g}  ratio {mean_msd[k] / closed[k]:.4f}")
+    if args.msd_out:
+        cols = [lags, m[0], m[1], m[2]] + ([closed] if closed is not None else [])
+        np.savetxt(args.msd_out, np.column_stack(cols), header="lag msd_x msd_y msd_z" + (" closed_form" if closed is not None else ""))
+    if args.gser and args.mobility is not None:
+        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+        a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
+        omegas = np.logspace(-1, 1, 9) / header.get("tau", 1.0)
+        measured = mason_gser(lags, 3.0 * m.mean(axis=0), kT, a, omegas)
+        exact = mason_gser(lags, 3.0 * closed, kT, a, omegas)
+        with open(args.gser, "w") as f:
+            f.write(f"# GSER (Mason) from {args.file}: a {a:.6g} (hydrodynamic, from the mobility)\n")
+            f.write("# omega G'_msd G''_msd alpha_msd G'_closed_form_msd G''_closed_form_msd\n")
+            for (w, g1, g2, al), (_, c1, c2, _) in zip(measured, exact):
+                f.write(f"{w:.6g} {g1:.6g} {g2:.6g} {al:.4f} {c1:.6g} {c2:.6g}\n")
+        print(f"wrote {args.gser}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

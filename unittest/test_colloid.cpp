@@ -1,0 +1,256 @@
+// [validation] Brownian bodies and walls in a thermal fluid (Howto_sdpd_ve §14): fluctuation-
+// dissipation at solid surfaces. A rigid sphere of solid particles (fix rigid/small) in a 3D
+// periodic box of Newtonian SDPD fluid with momentum noise (examples/colloid/in.brownian at reduced
+// resolution) must carry kB T in each translational and rotational degree of freedom, and the
+// fluid next to a fixed wall must be at kB T. With the mirror velocity of the wall boundary
+// condition weighted by the kernel W and no noise of its own, the same sphere (12 across) had
+// <M V^2> = 0.67 kB T and <I w^2> = 0.57 kB T.
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "modify.h"
+#include "variable.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#ifndef SDPD_VE_EXAMPLES_DIR
+#error "SDPD_VE_EXAMPLES_DIR must name the examples directory"
+#endif
+
+using namespace SDPDVETest;
+
+namespace {
+
+// mean of a series and the standard error from `blocks` consecutive block means
+std::pair<double, double> block_mean(const std::vector<double> &x, int blocks)
+{
+  const size_t per = x.size() / blocks;
+  std::vector<double> means(blocks, 0.0);
+  for (int b = 0; b < blocks; ++b) {
+    for (size_t k = 0; k < per; ++k) means[b] += x[b * per + k];
+    means[b] /= per;
+  }
+  double mean = 0.0, var = 0.0;
+  for (double m : means) mean += m / blocks;
+  for (double m : means) var += (m - mean) * (m - mean) / (blocks - 1);
+  return {mean, std::sqrt(var / blocks)};
+}
+
+// the number after `key` in the header lines (starting with #) of an in.brownian output file
+double header_value(const std::string &file, const std::string &key)
+{
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] != '#') continue;
+    std::istringstream w(line.substr(1));
+    std::string word;
+    while (w >> word)
+      if (word == key) {
+        double value;
+        if (w >> value) return value;
+      }
+  }
+  ADD_FAILURE() << "no " << key << " in the header of " << file;
+  return 0.0;
+}
+
+}    // namespace
+
+class ColloidTest : public LammpsTest {
+ protected:
+  double value(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
+};
+
+TEST_F(ColloidTest, BrownianSphereEquipartition)
+{
+  // 8 particles across the unit box, h = dr, the sphere = the 32 lattice sites within 0.21 of the
+  // centre (volume-equivalent radius 1.97 dr, M/M_total = 1/16), eta = 0.1, Tait solvent, thermal
+  // Mach number 0.15, friction central, dt half the sound/viscous limits, 200 time units (about
+  // 2000 velocity relaxation times M/zeta). Equipartition with the box's momentum held at zero
+  // (Howto_sdpd_ve §6.7): <M V_mu^2> = kB T (1 - M/M_total), <L_mu w_mu> = kB T (equal principal
+  // moments). Measured: translation 1.004, rotation 0.991 (means of the three components), one
+  // standard error 1.3% from 10 block means; bound 4% (three standard errors). The fluid's own
+  // temperature at this time step: within 0.5% of kB T.
+  const std::string file = "brownian_equipartition.dat";
+  for (const auto &kv : std::vector<std::pair<std::string, std::string>>{
+           {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"trun", "200"}, {"nout", "2"},
+           {"model", "newtonian"}, {"noise", "yes"}, {"F", "0.0"}, {"out", file}})
+    cmd(fmt::format("variable {} index {}", kv.first, kv.second));
+  lmp->input->file(SDPD_VE_EXAMPLES_DIR "/colloid/in.brownian");
+  const double kT = header_value(file, "kT"), M = header_value(file, "M");
+  const double Mtot = header_value(file, "Mtotal");
+  std::vector<double> trans, rot;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream w(line);
+    double c[13];
+    for (double &x : c) w >> x;
+    // columns: t, xu yu zu, vx vy vz, wx wy wz, Lx Ly Lz
+    double t2 = 0.0, r2 = 0.0;
+    for (int mu = 0; mu < 3; ++mu) {
+      t2 += M * c[4 + mu] * c[4 + mu] / (3.0 * kT * (1.0 - M / Mtot));
+      r2 += c[10 + mu] * c[7 + mu] / (3.0 * kT);
+    }
+    trans.push_back(t2);
+    rot.push_back(r2);
+  }
+  ASSERT_GT(trans.size(), 5000u);
+  const auto [t_mean, t_err] = block_mean(trans, 10);
+  const auto [r_mean, r_err] = block_mean(rot, 10);
+  EXPECT_NEAR(t_mean, 1.0, 0.04);
+  EXPECT_NEAR(r_mean, 1.0, 0.04);
+  // the bound is three standard errors: it holds only if the run resolves them
+  EXPECT_LT(std::max(t_err, r_err), 0.02);
+  RecordProperty("translation", fmt::format("{:.4f} +- {:.4f}", t_mean, t_err));
+  RecordProperty("rotation", fmt::format("{:.4f} +- {:.4f}", r_mean, r_err));
+}
+
+TEST_F(ColloidTest, FluidAtFixedWallsIsAtTheTemperature)
+{
+  // A 2D Newtonian fluid with momentum noise between two fixed walls of solid particles (20
+  // across, h = 1.5 dr, eta = 0.1, Tait solvent, thermal Mach number 0.15), at rest. The
+  // temperature of the fluid rows within 1.5 dr of either wall (compute temp/region, without
+  // LAMMPS' default removal of D degrees of freedom per compute, 1.7% of the 60 atoms there) and
+  // of the rest, over 3000 time steps after 1000 of equilibration, sampled every 4 steps: each
+  // within 1.5% of kB T. Measured over 20000 steps: 1.0035 next to the walls, 1.000 in the
+  // middle; with the W-weighted mirror without its noise the rows next to the walls were 4% cold.
+  const int n = 20, layers = 5;
+  const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, rho = 1.0;
+  const double cs = 2.0 * eta / (rho * h), kT = dr * dr * std::pow(0.15 * cs, 2);
+  const double dt = 0.5 * 0.125 * rho * h * h / eta;
+  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+        "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+        fmt::format("region box block 0 1 {} {} {} {} units box", -layers * dr, 1.0 + layers * dr,
+                    -0.5 * dr, 0.5 * dr),
+        "create_box 2 box", "region fluid block INF INF 0 1 INF INF units box",
+        "create_atoms 1 region fluid",
+        fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+        fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+        "create_atoms 2 region top", "create_atoms 2 region bottom", "group fluid type 1",
+        fmt::format("mass * {}", dr * dr),
+        fmt::format("pair_style sdpd/ve temperature {} noise yes seed 2207", kT),
+        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait {} {} 7.0", h, eta, rho, cs),
+        fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.5 * dr),
+        fmt::format("velocity fluid create {} 4411 dist gaussian mom yes", kT),
+        "fix integrate fluid sdpd/ve", "fix plane all enforce2d", fmt::format("timestep {}", dt),
+        fmt::format("region near1 block INF INF 0 {} INF INF units box", 1.5 * dr),
+        fmt::format("region near2 block INF INF {} 1 INF INF units box", 1.0 - 1.5 * dr),
+        "region near union 2 near1 near2",
+        fmt::format("region middle block INF INF {} {} INF INF units box", 1.5 * dr, 1.0 - 1.5 * dr),
+        "compute tnear fluid temp/region near", "compute tmid fluid temp/region middle",
+        "compute_modify tnear extra/dof 0", "compute_modify tmid extra/dof 0",
+        "fix avg all ave/time 4 750 3000 c_tnear c_tmid", "thermo 1000", "run 1000", "run 3000"});
+  const double near = value("f_avg[1]") / kT, middle = value("f_avg[2]") / kT;
+  EXPECT_NEAR(near, 1.0, 0.015);
+  EXPECT_NEAR(middle, 1.0, 0.015);
+  RecordProperty("near_wall_temperature", fmt::format("{:.4f}", near));
+  RecordProperty("middle_temperature", fmt::format("{:.4f}", middle));
+}
+
+namespace {
+
+struct BodyTrack {
+  std::vector<double> t, x, vx;
+};
+
+// time, unwrapped x and vx of the body from an in.brownian output file
+BodyTrack read_track(const std::string &file)
+{
+  BodyTrack track;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream w(line);
+    double c[5];
+    for (double &x : c) w >> x;
+    track.t.push_back(c[0]);
+    track.x.push_back(c[1]);
+    track.vx.push_back(c[4]);
+  }
+  return track;
+}
+
+// creep compliance of a bead in Oldroyd-B per unit (force x mobility x eta_mobility), fluid and
+// bead inertia neglected (Howto_sdpd_ve §6.12): J(t) = t/eta0 + (tau eta_p/eta0^2)(1 - e^(-t/lambda_r)),
+// lambda_r = tau eta_s/eta0; written out here apart from tools/rheology/brownian.py
+double creep_compliance(double t, double eta_s, double eta0, double tau)
+{
+  if (t <= 0.0) return 0.0;
+  const double eta_p = eta0 - eta_s, lambda_r = tau * eta_s / eta0;
+  return t / eta0 + tau * eta_p / (eta0 * eta0) * (1.0 - std::exp(-t / lambda_r));
+}
+
+}    // namespace
+
+TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
+{
+  // Active microrheology (Howto_sdpd_ve §6.12, §15): the sphere of BrownianSphereEquipartition
+  // pulled by a step force F (and -F spread over the fluid), noise off, F small enough for
+  // Wi = tau V/a ~ 0.03. By the correspondence principle the drag is c_s eta_s + c_p eta_p/(1 + tau s)
+  // in the Laplace domain, where c_s = 1/(eta mu) is the drag per unit viscosity of this body in
+  // this box (mu its mobility in the solvent alone, eta = 0.1) and c_p that of the polymer stress.
+  // c_p is not c_s at this resolution: the polymer stress acts through the velocity gradient and
+  // its divergence, a stencil twice as wide as the friction's, and comes out 38% low at
+  // a = 2 dr (24% at 2.5 dr, 13% at 3.4 dr: falling as (dr/a)^2; Howto §15). Both are measured in
+  // steady pulls: the solvent alone, and Oldroyd-B with tau = 0.1 (eta_p = 0.1). Then Oldroyd-B
+  // with tau = 6 (eta_s = eta_p = 0.1): creep for 2 tau, release, recoil for 2 tau, against
+  // x(t) = (F/c_s) [J(t) - J(t - t_release)] with the creep compliance of Oldroyd-B of
+  // viscosities eta_s and eta_p' = (c_p/c_s) eta_p, fluid inertia neglected (a^2/nu = 0.6 against
+  // the retardation time 3.7). Measured: max |x - exact| 1.7% of the largest displacement
+  // (with eta_p' = eta_p: 16%). Checked: 3%.
+  const std::map<std::string, std::string> common = {
+      {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"noise", "no"}, {"nout", "10"}, {"eta", "0.1"}};
+  auto run = [&](std::map<std::string, std::string> vars) {
+    for (const auto &kv : common) vars.insert(kv);
+    for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
+    lmp->input->file(SDPD_VE_EXAMPLES_DIR "/colloid/in.brownian");
+    restart_instance();
+    return read_track(vars["out"]);
+  };
+  // steady drift: the mean velocity over the last third of a pull of 6 time units
+  auto mobility = [](const BodyTrack &track, double F) {
+    double v = 0.0;
+    int n = 0;
+    for (size_t k = 0; k < track.t.size(); ++k)
+      if (track.t[k] >= 4.0) v += track.vx[k], ++n;
+    EXPECT_GT(n, 10);
+    return v / n / F;
+  };
+  const double F = 0.002, eta = 0.1, eta_p = 0.1, tau = 6.0, t_release = 2.0 * tau;
+  const std::string force = fmt::format("{}", F);
+  const double mu_s = mobility(run({{"model", "newtonian"}, {"F", force}, {"trun", "6"},
+                                    {"out", "creep_solvent.dat"}}), F);
+  const double mu_0 = mobility(run({{"model", "oldroydb"}, {"F", force}, {"G", fmt::format("{}", eta_p / 0.1)},
+                                    {"tau", "0.1"}, {"Np", "100"}, {"trun", "6"}, {"tequil", "0"},
+                                    {"out", "creep_fast_polymer.dat"}}), F);
+  const double c_s = 1.0 / (eta * mu_s), c_p = (1.0 / mu_0 - c_s * eta) / eta_p;
+  const BodyTrack creep = run({{"model", "oldroydb"}, {"F", force}, {"G", fmt::format("{}", eta_p / tau)},
+                               {"tau", fmt::format("{}", tau)}, {"Np", "100"},
+                               {"trelease", fmt::format("{}", t_release)},
+                               {"trun", fmt::format("{}", 2.0 * t_release)}, {"tequil", "0"},
+                               {"out", "creep_oldroydb.dat"}});
+  ASSERT_GT(creep.t.size(), 100u);
+  const double eta_pe = c_p / c_s * eta_p, eta0 = eta + eta_pe;
+  double worst = 0.0, worst_nominal = 0.0, largest = 0.0;
+  for (size_t k = 0; k < creep.t.size(); ++k) {
+    const double t = creep.t[k], x = creep.x[k] - creep.x[0];
+    const double exact = F / c_s *
+        (creep_compliance(t, eta, eta0, tau) - creep_compliance(t - t_release, eta, eta0, tau));
+    const double nominal = F / c_s *
+        (creep_compliance(t, eta, eta + eta_p, tau) - creep_compliance(t - t_release, eta, eta + eta_p, tau));
+    worst = std::max(worst, std::fabs(x - exact));
+    worst_nominal = std::max(worst_nominal, std::fabs(x - nominal));
+    largest = std::max(largest, std::fabs(exact));
+  }
+  EXPECT_LT(worst / largest, 0.03);
+  RecordProperty("solvent_mobility", fmt::format("{:.5g}", mu_s));
+  RecordProperty("polymer_drag_over_solvent_drag", fmt::format("{:.4f}", c_p / c_s));
+  RecordProperty("max_error_over_largest_displacement", fmt::format("{:.4f}", worst / largest));
+  RecordProperty("same_with_nominal_eta_p", fmt::format("{:.4f}", worst_nominal / largest));
+}
