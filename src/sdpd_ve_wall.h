@@ -54,8 +54,11 @@ inline void symmetric_times(const SymmetricMatrix &m, const double *u, double *o
 
 // From Gamma_w (xx yy zz xy xz yz) and flux = sum_f A_fw (v_f - v_w - L_w r_fw): the slip
 // v_w - v_seen = -s_w = -Gamma^+ flux, and, given three numbers xi of zero mean and unit variance,
-// the noise velocity y = sqrt(2 kB T / dt) Gamma^(+1/2) xi (covariance (2 kB T / dt) Gamma^+).
-// Gamma^+ is the pseudo-inverse: directions in which no fluid neighbour exerts friction (eigenvalues
+// the noise velocity y = sqrt(2 kB T / dt) (Gamma^+)^(1/2) xi (covariance (2 kB T / dt) Gamma^+),
+// with the symmetric square root sum_k q_k q_k^T / sqrt(lambda_k): it does not depend on the signs
+// or the basis the eigensolver picks for the eigenvectors, which round-off can flip (Gamma is
+// summed in a different order with newton on and off, or on other ranks), so that the noise is a
+// function of the numbers xi alone. Gamma^+ is the pseudo-inverse: directions in which no fluid neighbour exerts friction (eigenvalues
 // below 1e-12 of the largest, e.g. z in 2D, or a single central pair) get neither.
 inline void wall_slip_and_noise(const double *gamma, const double *flux, double two_kT_over_dt,
                                 const double *xi, double *slip, double *noise)
@@ -74,7 +77,7 @@ inline void wall_slip_and_noise(const double *gamma, const double *flux, double 
   for (int k = 0; k < 3; k++) {
     if (!(lambda[k] > floor)) continue;
     s += q.col(k) * (q.col(k).dot(fl) / lambda[k]);
-    if (xi) y += q.col(k) * (std::sqrt(two_kT_over_dt / lambda[k]) * xi[k]);
+    if (xi) y += q.col(k) * (std::sqrt(two_kT_over_dt / lambda[k]) * (q(0, k) * xi[0] + q(1, k) * xi[1] + q(2, k) * xi[2]));
   }
   for (int c = 0; c < 3; c++) {
     slip[c] = -s[c];

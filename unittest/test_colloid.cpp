@@ -71,9 +71,10 @@ TEST_F(ColloidTest, BrownianSphereEquipartition)
   // Mach number 0.15, friction central, dt half the sound/viscous limits, 200 time units (about
   // 2000 velocity relaxation times M/zeta). Equipartition with the box's momentum held at zero
   // (Howto_sdpd_ve §6.7): <M V_mu^2> = kB T (1 - M/M_total), <L_mu w_mu> = kB T (equal principal
-  // moments). Measured: translation 1.004, rotation 0.991 (means of the three components), one
-  // standard error 1.3% from 10 block means; bound 4% (three standard errors). The fluid's own
-  // temperature at this time step: within 0.5% of kB T.
+  // moments). Measured: translation 1.007 +- 1.1%, rotation 0.983 +- 0.5% (means of the three
+  // components, one standard error from 10 block means, which scatter between realisations: 1.4%
+  // with other noise numbers); bound 4% (about three standard errors). Over 2000 time units
+  // (examples/colloid/run_brownian.sh): within 0.5% and 1%.
   const std::string file = "brownian_equipartition.dat";
   for (const auto &kv : std::vector<std::pair<std::string, std::string>>{
            {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"trun", "200"}, {"nout", "2"},
@@ -253,4 +254,101 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   RecordProperty("polymer_drag_over_solvent_drag", fmt::format("{:.4f}", c_p / c_s));
   RecordProperty("max_error_over_largest_displacement", fmt::format("{:.4f}", worst / largest));
   RecordProperty("same_with_nominal_eta_p", fmt::format("{:.4f}", worst_nominal / largest));
+}
+
+TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
+{
+  // The 3D counterpart of WallTest.DiskAcrossLeesEdwardsBoundary: Lees-Edwards shear (fix deform
+  // xy erate, remap v), gamma_dot = 0.01, Newtonian Tait fluid with friction central, 12 across
+  // the unit box, h = dr; a rigid sphere (the 56 lattice sites within 0.2 of its centre, fix
+  // rigid/small/le ... reinit no) straddling the sheared boundary y = 0. The sphere is centred
+  // on a lattice site (x = z = 0.5 between sites, y = dr/2), so that the body is symmetric (a
+  // body of lattice particles centred elsewhere is lumpy at this size and turns differently: the
+  // same sphere centred 0.14 dr off a site, 16 across, spins at 0.927, straddling or not).
+  // (1) Torque- and force-free, it must spin at -gamma_dot/2 about z and drift with the fluid at
+  // its centre (gamma_dot y_c + U0, U0 the offset of the fluid's profile), exactly as the same
+  // body away from the boundary (centred half a box higher, the same lattice offset). Measured:
+  // spin 1.0200 straddling and 1.0201 away (the discretised body's own error at a = 2.4 dr; a
+  // sphere centred between sites spins at 1.000), drift 1.0003 and 1.0000. (2) Pushed down
+  // across the boundary (a force on it, minus the same spread over the fluid): no jump in its
+  // spin when its atoms and then its centre cross; it changes smoothly as the body moves
+  // relative to the fluid particles (1.014 to 0.963 over 0.66 dr; largest change between
+  // samples 0.45%, near and after the crossing, against 0.11% for the same push away from the
+  // boundary: not explained). Checked: (1) straddling equal to away within 0.2%, spin within 3%
+  // and drift within 1%; (2) mean within 3%, consecutive samples (10 steps apart) within 1%, the
+  // centre crossing y = 0.
+  const int n = 12;
+  const double dr = 1.0 / n, h = dr, eta = 0.1, rate = 0.01, radius = 0.2;
+  const double dt = 0.1 * h * h / eta;
+  auto setup = [&](double yc0, double push) {
+    cmds({"units lj", "dimension 3", "atom_style sdpd/ve", "atom_modify map array",
+          fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + dr),
+          fmt::format("lattice sc {} origin 0.5 0.5 0.5", 1.0 / (dr * dr * dr)),
+          "region box prism 0 1 0 1 0 1 0 0 0 units box", "create_box 2 box",
+          fmt::format("region s1 sphere 0.5 {} 0.5 {} units box", yc0, radius),
+          fmt::format("region s2 sphere 0.5 {} 0.5 {} units box", yc0 + 1.0, radius),
+          "region body union 2 s1 s2", "create_atoms 2 region body",
+          fmt::format("region o1 sphere 0.5 {} 0.5 {} side out units box", yc0, radius),
+          fmt::format("region o2 sphere 0.5 {} 0.5 {} side out units box", yc0 + 1.0, radius),
+          "region fluid intersect 2 o1 o2", "create_atoms 1 region fluid", "group fluid type 1",
+          "group sphere type 2", fmt::format("mass * {}", dr * dr * dr),
+          "pair_style sdpd/ve temperature 1.0 friction central",
+          fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 {} 7.0", h, eta, 2.0 * eta / h),
+          fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.3 * dr),
+          fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", rate),
+          "fix bprop all property/atom i_body", "set group sphere i_body 1",
+          // the sphere's atoms above the middle are its periodic image: unwrapped below y = 0
+          "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
+          "group spheretop intersect sphere upper", yc0 < 0.25 ? "set group spheretop image NULL -1 NULL" : "print straddle-free",
+          "fix integrate fluid sdpd/ve", "fix rig sphere rigid/small/le custom i_body reinit no",
+          "compute fl fluid reduce ave vx y",
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate),
+          fmt::format("variable fd equal {}", push), "variable ns equal count(sphere)",
+          "variable nf equal count(fluid)", "variable fs atom -v_fd/v_ns", "variable ff atom v_fd/v_nf",
+          "fix push sphere addforce 0 v_fs 0", "fix back fluid addforce 0 v_ff 0",
+          fmt::format("timestep {}", dt), "compute rl all rigid/local rig omegax omegay omegaz y vx",
+          "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] c_rl[4] c_rl[5] inputs local",
+          "thermo_style custom step c_b[3] c_b[4]", "thermo 100",
+          fmt::format("run {}", static_cast<int>(1.0 / dt))});
+  };
+  // (1) free, straddling and away; spin, drift
+  auto free_body = [&](double yc0) {
+    setup(yc0, 0.0);
+    cmd("run 300");
+    // the fluid's streaming velocity at the centre, gamma_dot y + U0, with U0 from the fluid's
+    // mean velocity and height (the sphere starting at rest shifts the profile by its momentum)
+    const double u0 = value("c_fl[1]") - rate * value("c_fl[2]");
+    const double spin = -value("c_b[3]") / (0.5 * rate);
+    const double drift = (value("c_b[5]") - u0) / (rate * value("c_b[4]"));
+    EXPECT_LT(std::hypot(value("c_b[1]"), value("c_b[2]")) / (0.5 * rate), 0.01);
+    restart_instance();
+    return std::make_pair(spin, drift);
+  };
+  const auto [spin_free, drift] = free_body(0.5 * dr);
+  const auto [spin_away, drift_away] = free_body(0.5 + 0.5 * dr);
+  EXPECT_NEAR(spin_free, spin_away, 0.002);
+  EXPECT_NEAR(drift, drift_away, 0.002);
+  EXPECT_NEAR(spin_free, 1.0, 0.03);
+  EXPECT_NEAR(drift, 1.0, 0.01);
+  // (2) pushed across
+  setup(0.5 * dr, 0.01);
+  std::vector<double> spin;
+  double ymin = 1.0, ymax = 0.0;
+  for (int k = 0; k < 60; k++) {
+    cmd("run 10");
+    spin.push_back(-value("c_b[3]") / (0.5 * rate));
+    const double yc = value("c_b[4]");
+    ymin = std::min(ymin, yc);
+    ymax = std::max(ymax, yc);
+  }
+  double mean = 0.0, jump = 0.0;
+  for (double w : spin) mean += w / spin.size();
+  for (size_t k = 1; k < spin.size(); k++) jump = std::max(jump, std::fabs(spin[k] - spin[k - 1]));
+  EXPECT_GT(ymax - ymin, 0.5) << "the centre must cross y = 0";
+  EXPECT_NEAR(mean, 1.0, 0.03);
+  EXPECT_LT(jump, 0.01);
+  RecordProperty("free_spin", fmt::format("{:.4f} (away {:.4f})", spin_free, spin_away));
+  RecordProperty("free_drift", fmt::format("{:.4f} (away {:.4f})", drift, drift_away));
+  RecordProperty("pushed_spin_mean", fmt::format("{:.4f}", mean));
+  RecordProperty("pushed_largest_step", fmt::format("{:.4f}", jump));
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 using namespace SDPDVETest;
@@ -388,23 +389,68 @@ std::vector<std::string> wall_commands(const std::string &newton)
   return c;
 }
 
-TEST(WallDeterminism, NewtonOnOffAndRankCountAgree)
+// 40 steps of the set-up made by commands(newton): newton off and, on rank 0 alone, one rank
+// must give the state of newton on over all ranks, to round-off
+void expect_newton_and_rank_count_agree(
+    const std::function<std::vector<std::string>(const std::string &)> &commands)
 {
   auto reference = make_lammps(MPI_COMM_WORLD);
-  run_commands(reference, wall_commands("on"));
+  run_commands(reference, commands("on"));
   run_commands(reference, {"run 40"});
   const auto s_ref = gather_state(reference, MPI_COMM_WORLD);
   delete reference;
   auto off = make_lammps(MPI_COMM_WORLD);
-  run_commands(off, wall_commands("off"));
+  run_commands(off, commands("off"));
   run_commands(off, {"run 40"});
   EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
   delete off;
   on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm single) {
-    run_commands(one, wall_commands("on"));
+    run_commands(one, commands("on"));
     run_commands(one, {"run 40"});
     EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
   });
+}
+
+TEST(WallDeterminism, NewtonOnOffAndRankCountAgree)
+{
+  expect_newton_and_rank_count_agree(wall_commands);
+}
+
+// A Brownian rigid disk (fix rigid/small) in a thermal 2D fluid, straddling the boundary between
+// two ranks side by side: the body's force and torque are summed across ranks, and the fluid-solid
+// pairs with the mirror's noise (Howto_sdpd_ve §14) cross the rank boundary.
+std::vector<std::string> body_commands(const std::string &newton)
+{
+  const int n = 12;
+  const double dr = 1.0 / n, radius = 0.2;
+  std::vector<std::string> c = {"units lj", "dimension 2", "atom_style sdpd/ve",
+                                "atom_modify map array",
+                                fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + dr),
+                                "newton " + newton, "processors * 1 1",
+                                fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
+                                fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
+                                "create_box 2 box"};
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      const double x = (i + 0.5) * dr, y = (j + 0.5) * dr;
+      const bool solid = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) < radius * radius;
+      c.push_back(fmt::format("create_atoms {} single {} {} 0 units box", solid ? 2 : 1, x, y));
+    }
+  c.insert(c.end(), {"group fluid type 1", "group disk type 2", fmt::format("mass * {}", dr * dr),
+                     "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024 friction central",
+                     fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos tait 1.0 1.0 7.0", 1.5 * dr),
+                     fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+                     fmt::format("neighbor {} bin", 0.3 * dr),
+                     "velocity all create 1.0e-4 87287 loop geom", "fix bprop all property/atom i_body",
+                     "set group disk i_body 1", "fix integrate fluid sdpd/ve",
+                     "fix rig disk rigid/small custom i_body", "fix plane all enforce2d",
+                     "timestep 0.001"});
+  return c;
+}
+
+TEST(BodyDeterminism, NewtonOnOffAndRankCountAgree)
+{
+  expect_newton_and_rank_count_agree(body_commands);
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, Determinism,

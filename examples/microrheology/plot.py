@@ -2,9 +2,11 @@
 """The figure of examples/microrheology: G'/G and G''/G against omega tau from oscillatory shear
 (tools/rheology/saos.py output) and Green-Kubo (tools/rheology/greenkubo.py --moduli output),
 over the closed forms of Oldroyd-B, G' = (wt)^2/(1+(wt)^2), G'' = beta/(1-beta) wt + wt/(1+(wt)^2)
-in units of G (Howto_sdpd_ve §6.5). Writes OUT.png and OUT.pdf.
+in units of G (Howto_sdpd_ve §6.5); with --gser also passive microrheology (tools/rheology/
+brownian.py --gser output), in units of its own G and tau, over its own Oldroyd-B curves (its
+fluid has another beta: dashed). Writes OUT.png and OUT.pdf.
 
-    plot.py saos3d.txt greenkubo.txt --beta 0.0909 --tau-gk 0.25 --tau-saos 1 --out fig_moduli
+    plot.py saos3d.txt greenkubo.txt --beta 0.0909 --tau-gk 0.25 --tau-saos 1 [--gser gser.txt] --out fig_moduli
 """
 import argparse
 
@@ -41,6 +43,7 @@ def main():
     ap.add_argument("--tau-saos", type=float, default=1.0)
     ap.add_argument("--tau-gk", type=float, default=1.0)
     ap.add_argument("--modulus", type=float, default=1.0, help="G")
+    ap.add_argument("--gser", default=None, help="passive microrheology: brownian.py --gser output")
     ap.add_argument("--out", default="fig_moduli")
     a = ap.parse_args()
     s = table(a.saos)
@@ -54,6 +57,16 @@ def main():
     ax.loglog(s[:, 0] * a.tau_saos, s[:, 2] / a.modulus, "C1o", mfc="none")
     ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 1] / a.modulus, "C0^", label="Green-Kubo")
     ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 2] / a.modulus, "C1^")
+    if a.gser:
+        words = open(a.gser).readline().replace(",", " ").split()
+        eta_s, g, tau = (float(words[words.index(k) + 1]) for k in ("eta_s", "G", "tau"))
+        p = np.loadtxt(a.gser)
+        ratio_p = eta_s / (g * tau)
+        ax.loglog(wt, wt**2 / (1 + wt**2), "C0--", lw=0.8)
+        ax.loglog(wt, ratio_p * wt + wt / (1 + wt**2), "C1--", lw=0.8,
+                  label=rf"Oldroyd-B, $\beta$ = {ratio_p / (1 + ratio_p):.2f}")
+        ax.loglog(p[:, 0] * tau, p[:, 1] / g, "C0s", ms=4, label="passive (GSER)")
+        ax.loglog(p[:, 0] * tau, p[:, 2] / g, "C1s", ms=4)
     ax.set_xlabel(r"$\omega\tau$")
     ax.set_ylabel(r"$G'/G$, $G''/G$")
     ax.set_title(rf"Oldroyd-B, 3D, $\beta = \eta_s/\eta_0$ = {a.beta:.3g}", fontsize=10)

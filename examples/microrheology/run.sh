@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # G'(omega) and G''(omega) of an Oldroyd-B fluid (beta = eta_s / eta0 = 1/11) two ways:
 # oscillatory shear (in.saos, 3D, a sweep of omega tau from 0.1 to 10) and Green-Kubo at rest
-# (in.greenkubo, 3D, tensor conformation noise), over the closed forms; then fig_moduli.png/.pdf.
+# (in.greenkubo, 3D, tensor conformation noise), and passive microrheology of a Brownian sphere
+# (examples/colloid/run_brownian.sh: GSER from its MSD), over the closed forms; then
+# fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
-# About 25 minutes on one core at the defaults.
+# About 50 minutes on one core at the defaults (half of it the Brownian sphere).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -24,4 +26,7 @@ if [[ ! -s gk_tensor.dat ]]; then
     -var eta 0.025 -var trun "$tgk" -var tcorr 1.5 -log log.greenkubo -screen none
 fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
-/usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 --out fig_moduli
+# passive microrheology: the Brownian sphere in Oldroyd-B (and its Newtonian runs), same directory
+OUT="$out" LMP="$lmp" "$here/../colloid/run_brownian.sh"
+/usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 \
+  --gser gser.txt --out fig_moduli

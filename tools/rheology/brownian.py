@@ -24,14 +24,14 @@ prints the closed-form MSD of a bead in Oldroyd-B (section 6.12, with the bead's
 inertia neglected) and its ratio to the measured one, using the drag coefficients
 zeta = eta / (eta_mobility mu) (the correspondence principle: the box's mobility scales with the
 viscosity). --gser FILE writes G'(w), G''(w) from the measured MSD by Mason's local power-law form
-of the generalized Stokes-Einstein relation,
-
-    |G*(w)| = kT / (pi a <dr^2(1/w)> Gamma(1 + alpha)),  G' = |G*| cos(pi alpha/2),  G'' = |G*| sin(pi alpha/2)
-
-with <dr^2> = 3 <dx^2> the 3D MSD, alpha = dln<dr^2>/dln t at t = 1/w and a = 1/(6 pi eta_mobility mu)
-the hydrodynamic radius of the box (finite-box mobility included); the same transform of the
-closed-form MSD is written beside it, so that the error of the approximation is seen apart from
-that of the simulation.
+of the generalized Stokes-Einstein relation, G*(w) = kT / (pi a i w <dr^2>^(w)), with
+<dr^2> = 3 <dx^2> the 3D MSD, <dr^2>^ its one-sided Fourier transform by the piecewise-linear
+method of Evans et al. (2009; the fitted long-time slope continues it beyond the last lag) and
+a = 1/(6 pi eta_mobility mu) the hydrodynamic radius of the box (finite-box mobility included).
+Beside it: Mason's local power-law form, |G*(w)| = kT / (pi a <dr^2(1/w)> Gamma(1 + alpha)),
+G' = |G*| cos(pi alpha/2), G'' = |G*| sin(pi alpha/2), alpha = dln<dr^2>/dln t at t = 1/w; the
+direct transform of the closed-form MSD (so that the error of GSER itself, bead inertia
+included, is seen apart from that of the simulation); and Oldroyd-B.
 
 At finite resolution the polymer stress exerts less drag on a body than a solvent of the same
 viscosity (it acts through a wider stencil; Howto section 15): --mobility0 (the steady mobility
@@ -160,6 +160,34 @@ def creep_recoil(t, f_mu_eta, eta_s, eta0, tau, trelease=1e300):
     return f_mu_eta * (J(t) - J(t - trelease))
 
 
+def fourier_of_growing(t, f, slope_inf):
+    """One-sided Fourier transform f^(w) = int_0^inf f(t) e^(-iwt) dt of a function with f(0) = 0
+    sampled at t[1:] (t[0] = 0) and growing with slope slope_inf beyond the last sample, by the
+    piecewise-linear interpolation of Evans, Tassieri, Auhl and Waigh (PRE 80, 012501, 2009):
+    -w^2 f^ = (1 - e^(-iw t1)) f1/t1 + slope_inf e^(-iw tN) + sum_k (df/dt)_k (e^(-iw t_(k-1)) - e^(-iw t_k))."""
+    t, f = np.asarray(t, dtype=float), np.asarray(f, dtype=float)
+
+    def at(w):
+        e = np.exp(-1j * w * t)
+        slopes = np.diff(f) / np.diff(t)
+        # the first interval (from f(0) = 0) is the k = 1 term of the sum
+        total = np.sum(slopes * (e[:-1] - e[1:])) + slope_inf * e[-1]
+        return total / (-w * w)
+
+    return at
+
+
+def direct_gser(lags, msd3, kT, a, omegas, slope_inf):
+    """G*(w) = kB T / (pi a i w <dr^2>^(w)) (the generalized Stokes-Einstein relation at s = i w, 3D
+    MSD), with the Fourier transform of the MSD by fourier_of_growing: no power-law assumption."""
+    transform = fourier_of_growing(lags, msd3, slope_inf)
+    out = []
+    for w in omegas:
+        g = kT / (math.pi * a * 1j * w * transform(w))
+        out.append((w, g.real, g.imag))
+    return out
+
+
 def mason_gser(lags, msd3, kT, a, omegas):
     """Mason's local power-law GSER: G', G'' at each omega from the 3D MSD on a lag grid."""
     good = (lags > 0) & (msd3 > 0)
@@ -253,13 +281,29 @@ def main():
         eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
         a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
         omegas = np.logspace(-1, 1, 9) / header.get("tau", 1.0)
-        measured = mason_gser(lags, 3.0 * m.mean(axis=0), kT, a, omegas)
-        exact = mason_gser(lags, 3.0 * closed, kT, a, omegas)
+        msd3, closed3 = 3.0 * m.mean(axis=0), 3.0 * closed
+        tail = lags >= 0.5 * lags[-1]
+        slope = np.polyfit(lags[tail], msd3[tail], 1)[0]
+        slope_closed = np.polyfit(lags[tail], closed3[tail], 1)[0]
+        direct = direct_gser(lags, msd3, kT, a, omegas, slope)
+        direct_closed = direct_gser(lags, closed3, kT, a, omegas, slope_closed)
+        mason = mason_gser(lags, msd3, kT, a, omegas)
+        tau = header.get("tau", 1.0)
+        g_eff = (header["eta0"] - header["eta"]) / tau    # effective with --mobility0
         with open(args.gser, "w") as f:
-            f.write(f"# GSER (Mason) from {args.file}: a {a:.6g} (hydrodynamic, from the mobility)\n")
-            f.write("# omega G'_msd G''_msd alpha_msd G'_closed_form_msd G''_closed_form_msd\n")
-            for (w, g1, g2, al), (_, c1, c2, _) in zip(measured, exact):
-                f.write(f"{w:.6g} {g1:.6g} {g2:.6g} {al:.4f} {c1:.6g} {c2:.6g}\n")
+            f.write(f"# GSER from {args.file}: a {a:.6g} (hydrodynamic, from the mobility); "
+                    f"Oldroyd-B of eta_s {header['eta']:.6g}, G {g_eff:.6g}, tau {tau:.6g}\n")
+            f.write("# omega G'_direct G''_direct (the measured MSD, Fourier transform) G'_mason G''_mason "
+                    "G'_direct_closed_form_msd G''_direct_closed_form_msd G'_oldroyd_b G''_oldroyd_b\n")
+            worst = 0.0
+            for (w, g1, g2), (_, m1, m2, _), (_, c1, c2) in zip(direct, mason, direct_closed):
+                wt = w * tau
+                o1 = g_eff * wt * wt / (1 + wt * wt)
+                o2 = header["eta"] * w + g_eff * wt / (1 + wt * wt)
+                f.write(f"{w:.6g} {g1:.6g} {g2:.6g} {m1:.6g} {m2:.6g} {c1:.6g} {c2:.6g} {o1:.6g} {o2:.6g}\n")
+                if wt <= 1.0 + 1e-9:
+                    worst = max(worst, abs(g1 / o1 - 1), abs(g2 / o2 - 1))
+        print(f"GSER against Oldroyd-B (G = {g_eff:.4g}) for omega tau <= 1: largest deviation {worst:.3f}")
         print(f"wrote {args.gser}")
 
 
