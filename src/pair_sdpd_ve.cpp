@@ -39,7 +39,7 @@ using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
 // what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
-// sums (reverse) and its results (forward: Pi/d^2 and v - v_extrapolated of solid atoms)
+// sums (reverse) and its results (forward: Pi/d^2, v - v_mirror and the mirror's noise of solid atoms)
 enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
 constexpr int WALL_SUMS = 16;      // Shepard weight, Pi (6), friction flux (3), Gamma (6)
 constexpr int WALL_FORWARD = 12;   // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)

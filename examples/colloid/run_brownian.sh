@@ -35,9 +35,10 @@ echo "mobility: solvent $mu, Oldroyd-B (steady) $mu0" | tee mobility.txt
 run brownian_newtonian.dat -var trun "$tn" -var nout 2
 /usr/bin/python3 "$tools/brownian.py" brownian_newtonian.dat --fit 1 3 --mobility "$mu" \
   --msd-out msd_newtonian.txt | tee brownian.txt
-# 3. the Brownian sphere in Oldroyd-B (tensor conformation noise, Np = 100)
+# 3. the Brownian sphere in Oldroyd-B (tensor conformation noise, Np = 10000: the thermal velocity
+#    gradient over a particle times tau, tau sqrt(G/(rho Np))/h, is then 0.1; at Np = 100 it is 1)
 run brownian_oldroydb.dat -var trun "$tob" -var nout 10 -var tequil 12 -var model oldroydb \
-  -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau -var Np 100
+  -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau -var Np 10000
 /usr/bin/python3 "$tools/brownian.py" brownian_oldroydb.dat --fit 15 30 --mobility "$mu" \
   --eta-mobility $eta --mobility0 "$mu0" --msd-out msd_oldroydb.txt --gser gser.txt | tee brownian_ob.txt
 # 4. creep for 2 tau and recoil for 2 tau (noise off)

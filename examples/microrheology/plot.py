@@ -64,8 +64,8 @@ def main():
         ratio_p = eta_s / (g * tau)
         ax.loglog(wt, wt**2 / (1 + wt**2), "C0--", lw=0.8)
         ax.loglog(wt, ratio_p * wt + wt / (1 + wt**2), "C1--", lw=0.8,
-                  label=rf"Oldroyd-B, $\beta$ = {ratio_p / (1 + ratio_p):.2f}")
-        ax.loglog(p[:, 0] * tau, p[:, 1] / g, "C0s", ms=4, label="passive (GSER)")
+                  label=rf"Oldroyd-B, $\beta$ = {ratio_p / (1 + ratio_p):.2f} (passive)")
+        ax.loglog(p[:, 0] * tau, p[:, 1] / g, "C0s", ms=4, label="passive microrheology (GSER)")
         ax.loglog(p[:, 0] * tau, p[:, 2] / g, "C1s", ms=4)
     ax.set_xlabel(r"$\omega\tau$")
     ax.set_ylabel(r"$G'/G$, $G''/G$")
