@@ -18,11 +18,14 @@ bugs=(
   "4|src/pair_sdpd_ve.cpp|s/s\[k\] += g \* (f \* c\[k\] - 1.0);/s[k] += g * f * c[k];/|test_stress"
   "5|src/sdpd_ve_friction.h|s/return {std::sqrt(4.0 \* fr.a), std::sqrt(4.0 \* /return {std::sqrt(4.16 * fr.a), std::sqrt(4.16 * /|test_fluctuations"
   "6|src/pair_sdpd_ve.cpp|s/const double g = -pp.n_polymers \* t \/ d;/const double g = pp.n_polymers * t \/ d;/|test_stress"
+  "7|src/sdpd_ve_wall.h|s/    if (xi) y += /    if (false \&\& xi) y += /|test_noise|test_colloid"
+  "8|src/sdpd_ve_wall.h|s/(q(0, k) \* xi\[0\] + q(1, k) \* xi\[1\] + q(2, k) \* xi\[2\])/xi[k]/|test_determinism_np1"
 )
 describe=(
   "" "friction b without the (D+2) factor on zeta" "friction a x 1.02 (the noise follows)"
   "FENE-P Peterlin factor 1 in the pair force" "the -1 of f c - 1 dropped (an extra pressure)"
   "pair noise variance x 1.04" "polymer stress sign flipped"
+  "the wall mirror's noise left out" "mirror noise by eigenvectors (sign-dependent)"
 )
 selected=("$@")
 
