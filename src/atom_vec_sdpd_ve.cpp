@@ -20,19 +20,29 @@ using namespace LAMMPS_NS;
 namespace {
 // property/atom keywords, in index order
 const char *const PROPERTY_NAMES[] = {
-    "density", "energy", "cxx", "cyy", "czz", "cxy", "cxz", "cyz", "lambda1", "lambda2", "lambda3",
-    "u1x", "u1y", "u1z", "u2x", "u2y", "u2z", "u3x", "u3y", "u3z",
-    "kxx", "kxy", "kxz", "kyx", "kyy", "kyz", "kzx", "kzy", "kzz"};
+    "density", "energy", "cxx", "cyy", "czz", "cxy", "cxz", "cyz", "lambda1", "lambda2",
+    "lambda3", "u1x",    "u1y", "u1z", "u2x", "u2y", "u2z", "u3x", "u3y",     "u3z",
+    "kxx",     "kxy",    "kxz", "kyx", "kyy", "kyz", "kzx", "kzy", "kzz"};
 constexpr int NPROPERTY = sizeof(PROPERTY_NAMES) / sizeof(PROPERTY_NAMES[0]);
-enum { P_DENSITY, P_ENERGY, P_CXX, P_CYY, P_CZZ, P_CXY, P_CXZ, P_CYZ, P_LAMBDA1, P_U1X = 11,
-       P_KXX = 20 };
+enum {
+  P_DENSITY,
+  P_ENERGY,
+  P_CXX,
+  P_CYY,
+  P_CZZ,
+  P_CXY,
+  P_CXZ,
+  P_CYZ,
+  P_LAMBDA1,
+  P_U1X = 11,
+  P_KXX = 20
+};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
-    AtomVec(lmp), density(nullptr), energy(nullptr), lambda(nullptr), evec(nullptr),
-    kappa(nullptr)
+    AtomVec(lmp), density(nullptr), energy(nullptr), lambda(nullptr), evec(nullptr), kappa(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   molecular = Atom::ATOMIC;
@@ -46,8 +56,7 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
 
   // The conformation and energy move with the positions every step (the pair needs them on
   // ghosts); the density is forward-communicated by the pair style once it has computed it.
-  fields_grow = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec",
-                 "sdpdve_kappa"};
+  fields_grow = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec", "sdpdve_kappa"};
   fields_copy = fields_grow;
   fields_comm = {"sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
   fields_comm_vel = fields_comm;
@@ -72,8 +81,10 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
 
 void AtomVecSDPDVE::register_peratom(const char *name, void *address, int cols)
 {
-  auto match = std::find_if(atom->peratom.begin(), atom->peratom.end(),
-                            [name](const Atom::PerAtom &p) { return p.name == name; });
+  auto match =
+      std::find_if(atom->peratom.begin(), atom->peratom.end(), [name](const Atom::PerAtom &p) {
+        return p.name == name;
+      });
   if (match == atom->peratom.end())
     atom->add_peratom(name, address, Atom::DOUBLE, cols);
   else
@@ -120,8 +131,7 @@ std::string AtomVecSDPDVE::eigenvalue_problem(int i) const
     if (!(lambda[i][a] > 0.0) || !std::isfinite(lambda[i][a]))
       return fmt::format("eigenvalue lambda{} = {} (must be > 0)", a + 1, lambda[i][a]);
   if (domain->dimension == 2 && lambda[i][2] != 1.0)
-    return fmt::format("lambda3 = {} in 2D (the out-of-plane eigenvalue must be 1)",
-                       lambda[i][2]);
+    return fmt::format("lambda3 = {} in 2D (the out-of-plane eigenvalue must be 1)", lambda[i][2]);
   return {};
 }
 
@@ -130,12 +140,14 @@ std::string AtomVecSDPDVE::eigenvector_problem(int i) const
   const double ortho = SDPDVE::orthonormality_error(evec[i]);
   if (!(ortho <= SDPDVE::ORTHONORMAL_TOLERANCE))
     return fmt::format("eigenvectors u1, u2 that are not orthonormal (max |u_a.u_b - delta_ab| = "
-                       "{:.3g} > {:.1g})", ortho, SDPDVE::ORTHONORMAL_TOLERANCE);
+                       "{:.3g} > {:.1g})",
+                       ortho, SDPDVE::ORTHONORMAL_TOLERANCE);
   if (domain->dimension == 2) {
     const double off = SDPDVE::out_of_plane_error(lambda[i], evec[i]);
     if (!(off <= SDPDVE::ORTHONORMAL_TOLERANCE))
       return fmt::format("out-of-plane conformation components in 2D (u1z, u2z up to {:.3g}; in "
-                         "2D u1 and u2 must lie in the xy plane)", off);
+                         "2D u1 and u2 must lie in the xy plane)",
+                         off);
   }
   return {};
 }
@@ -167,13 +179,15 @@ void AtomVecSDPDVE::write_data(FILE *fp, int n, double **buf)
 
 void AtomVecSDPDVE::read_data_general_to_restricted(int, int)
 {
-  error->all(FLERR, "Atom style sdpd/ve does not support general triclinic data files: the "
+  error->all(FLERR,
+             "Atom style sdpd/ve does not support general triclinic data files: the "
              "conformation tensor is not rotated");
 }
 
 void AtomVecSDPDVE::write_data_restricted_to_general()
 {
-  error->all(FLERR, "Atom style sdpd/ve does not support write_data with the triclinic/general "
+  error->all(FLERR,
+             "Atom style sdpd/ve does not support write_data with the triclinic/general "
              "keyword: the conformation tensor is not rotated");
 }
 
@@ -215,8 +229,7 @@ void AtomVecSDPDVE::pack_property_atom(int index, double *buf, int nvalues, int 
       double u2[3];
       SDPDVE::third_eigenvector(evec[i], u2);
       buf[n] = u2[index - P_U1X - SDPDVE::NEVEC];
-    }
-    else
+    } else
       buf[n] = kappa[i][index - P_KXX];
   }
 }

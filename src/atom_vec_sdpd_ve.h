@@ -36,11 +36,11 @@ class AtomVecSDPDVE : virtual public AtomVec {
   std::string eigenvalue_problem(int i) const;
   std::string eigenvector_problem(int i) const;
 
-  double *density;      // number density d_i = sum_j W(r_ij), self term included
-  double *energy;       // internal energy E_i
-  double **lambda;      // conformation eigenvalues
-  double **evec;        // eigenvectors u_0, u_1 (evec[i][3*a+k] = u_a,k); u_2 = u_0 x u_1
-  double **kappa;       // velocity gradient kappa[i][3*mu+nu] = dv^mu/dx^nu
+  double *density;    // number density d_i = sum_j W(r_ij), self term included
+  double *energy;     // internal energy E_i
+  double **lambda;    // conformation eigenvalues
+  double **evec;      // eigenvectors u_0, u_1 (evec[i][3*a+k] = u_a,k); u_2 = u_0 x u_1
+  double **kappa;     // velocity gradient kappa[i][3*mu+nu] = dv^mu/dx^nu
   // set once compute property/atom asks for a component of kappa: the pair style then computes
   // kappa even where the fluid does not need it (Newtonian, isothermal)
   bool kappa_requested = false;

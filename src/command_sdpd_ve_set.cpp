@@ -48,15 +48,15 @@ void SDPDVESet::command(int narg, char **arg)
       // 3D: cxx cyy czz cxy cxz cyz; 2D: cxx cyy cxy
       const int ncomp = (dimension == 3) ? 6 : 3;
       if (iarg + 1 + ncomp > narg)
-        error->all(FLERR, "Sdpd/ve/set conformation needs {} values in {}D ({})", ncomp,
-                   dimension, dimension == 3 ? "cxx cyy czz cxy cxz cyz" : "cxx cyy cxy");
+        error->all(FLERR, "Sdpd/ve/set conformation needs {} values in {}D ({})", ncomp, dimension,
+                   dimension == 3 ? "cxx cyy czz cxy cxz cyz" : "cxx cyy cxy");
       static const char *names3[] = {"cxx", "cyy", "czz", "cxy", "cxz", "cyz"};
       static const char *names2[] = {"cxx", "cyy", "cxy"};
       std::vector<std::vector<double>> comp(ncomp);
       for (int n = 0; n < ncomp; ++n)
-        comp[n] = per_atom_values(std::string("conformation ") +
-                                      (dimension == 3 ? names3[n] : names2[n]),
-                                  arg[iarg + 1 + n], igroup);
+        comp[n] =
+            per_atom_values(std::string("conformation ") + (dimension == 3 ? names3[n] : names2[n]),
+                            arg[iarg + 1 + n], igroup);
       for (int i = 0; i < nlocal; i++) {
         if (!(mask[i] & groupbit)) continue;
         SDPDVE::Mat3 c = SDPDVE::Mat3::Identity();
@@ -68,16 +68,17 @@ void SDPDVESet::command(int narg, char **arg)
           c(1, 1) = comp[1][i];
           c(0, 1) = c(1, 0) = comp[2][i];
         }
-        const double lmin = SDPDVE::eigenpairs_from_tensor(c, dimension, avec->lambda[i],
-                                                           avec->evec[i]);
+        const double lmin =
+            SDPDVE::eigenpairs_from_tensor(c, dimension, avec->lambda[i], avec->evec[i]);
         if (!(lmin > 0.0))
-          error->one(FLERR, "Sdpd/ve/set conformation: tensor of atom {} is not positive "
-                     "definite (smallest eigenvalue {})", atom->tag[i], lmin);
+          error->one(FLERR,
+                     "Sdpd/ve/set conformation: tensor of atom {} is not positive "
+                     "definite (smallest eigenvalue {})",
+                     atom->tag[i], lmin);
       }
       iarg += 1 + ncomp;
     } else
-      error->all(FLERR, "Sdpd/ve/set: unknown keyword {} (allowed: energy, conformation)",
-                 keyword);
+      error->all(FLERR, "Sdpd/ve/set: unknown keyword {} (allowed: energy, conformation)", keyword);
   }
 }
 
@@ -90,8 +91,7 @@ std::vector<double> SDPDVESet::per_atom_values(const std::string &keyword, const
   std::vector<double> values(nlocal > 0 ? nlocal : 1);
   if (strncmp(arg, "v_", 2) == 0) {
     const int ivar = input->variable->find(arg + 2);
-    if (ivar < 0)
-      error->all(FLERR, "Sdpd/ve/set {}: variable {} does not exist", keyword, arg + 2);
+    if (ivar < 0) error->all(FLERR, "Sdpd/ve/set {}: variable {} does not exist", keyword, arg + 2);
     if (!input->variable->atomstyle(ivar))
       error->all(FLERR, "Sdpd/ve/set {}: variable {} is not atom-style", keyword, arg + 2);
     input->variable->compute_atom(ivar, igroup, values.data(), 1, 0);

@@ -63,8 +63,8 @@ void box_matrix_times(const double *h, const double *n, double *out)
 
 FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), rotation(Rotation::JACOBI), noise_model(SDPDVE::ConformationNoise::NONE),
-    seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0), nrepairs_reported(0.0), pair(nullptr), avec(nullptr),
-    force_time_state(nullptr)
+    seed(0), dtv(0.0), dtf(0.0), nrepairs(0.0), nrepairs_reported(0.0), pair(nullptr),
+    avec(nullptr), force_time_state(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   time_integrate = 1;
@@ -166,10 +166,13 @@ void FixSDPDVE::init()
   deform_fix = nullptr;
   if (domain->deform_vremap) {
     const auto deforms = modify->get_fix_by_style("^deform");
-    if (deforms.size() == 1) deform_fix = deforms[0];
+    if (deforms.size() == 1)
+      deform_fix = deforms[0];
     else if (comm->me == 0)
-      error->warning(FLERR, "Fix sdpd/ve: {} fix deform commands: the periodic images under "
-                     "remap v lag the atoms by one step", deforms.size());
+      error->warning(FLERR,
+                     "Fix sdpd/ve: {} fix deform commands: the periodic images under "
+                     "remap v lag the atoms by one step",
+                     deforms.size());
   }
   if (noise_model == SDPDVE::ConformationNoise::TENSOR)
     for (int t = 1; t <= atom->ntypes; t++) {

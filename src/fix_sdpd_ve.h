@@ -84,11 +84,18 @@ class FixSDPDVE : public Fix {
   // SDPDVE::NEVEC, checked in the .cpp), then the image flags (3) at that step: an atom
   // wrapped across a boundary under fix deform remap v since then had its velocity shifted by
   // the box rate, and the kept velocity gets the same shift
-  enum { STATE_STEP, STATE_V, STATE_ENERGY = STATE_V + 3, STATE_LAMBDA, STATE_EVEC = STATE_LAMBDA + 3,
-         STATE_IMAGE = STATE_EVEC + 6, STATE_SIZE = STATE_IMAGE + 3 };
+  enum {
+    STATE_STEP,
+    STATE_V,
+    STATE_ENERGY = STATE_V + 3,
+    STATE_LAMBDA,
+    STATE_EVEC = STATE_LAMBDA + 3,
+    STATE_IMAGE = STATE_EVEC + 6,
+    STATE_SIZE = STATE_IMAGE + 3
+  };
   static constexpr int SWAPPED = STATE_IMAGE - 1;    // values swap_state exchanges
   double **force_time_state;
-  std::vector<int> swapped_atoms;        // local atoms whose state setup_pre_force swapped
+  std::vector<int> swapped_atoms;         // local atoms whose state setup_pre_force swapped
   std::vector<double> full_step_state;    // their full-step values, put back by setup
   std::vector<double> position_shift;     // what setup_pre_force added to their x
   bool swapped_any = false;               // on some rank: ghosts to refresh after the setup
@@ -98,8 +105,15 @@ class FixSDPDVE : public Fix {
   // Also the box rate and whether fix deform remap v was on at that step: atoms outside the
   // periodic box at write_restart are wrapped by read_restart without the Lees-Edwards velocity
   // shift (LAMMPS 4Feb2025); unpack_restart adds it with this rate.
-  enum { BOX_STEP, BOX_LO, BOX_HI = BOX_LO + 3, BOX_TILT = BOX_HI + 3, BOX_RATE = BOX_TILT + 3,
-         BOX_VREMAP = BOX_RATE + 6, BOX_SIZE };
+  enum {
+    BOX_STEP,
+    BOX_LO,
+    BOX_HI = BOX_LO + 3,
+    BOX_TILT = BOX_HI + 3,
+    BOX_RATE = BOX_TILT + 3,
+    BOX_VREMAP = BOX_RATE + 6,
+    BOX_SIZE
+  };
   double force_time_box[BOX_SIZE];
   // Lees-Edwards at the time of the positions: with a single fix deform remap v, its box update
   // is brought forward from the end of the step to post_integrate (post_integrate above)

@@ -5,16 +5,16 @@
 #include "pair_sdpd_ve.h"
 
 #include "atom.h"
-#include "citeme.h"
 #include "atom_vec_sdpd_ve.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
-#include "fix.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sdpd_ve_rows.h"
@@ -41,22 +41,22 @@ namespace {
 // what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
 // sums (reverse) and its results (forward: Pi/d^2, v - v_mirror and the mirror's noise of solid atoms)
 enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
-constexpr int WALL_SUMS = 16;      // Shepard weight, Pi (6), friction flux (3), Gamma (6)
-constexpr int WALL_FORWARD = 12;   // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
-constexpr int RIGID_SUMS = 18;     // A and B of the rigid velocity gradient (9 each)
-constexpr int RIGID_FORWARD = 9;   // the rigid velocity gradient L
-}
+constexpr int WALL_SUMS = 16;       // Shepard weight, Pi (6), friction flux (3), Gamma (6)
+constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
+constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
+constexpr int RIGID_FORWARD = 9;    // the rigid velocity gradient L
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
-    eta(nullptr),
-    zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), kappa_flag(true), central_friction(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
-    stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
-    wall_sums(nullptr), wall_slip(nullptr), wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr),
-    rigid_gradient(nullptr), any_solid(false), avec(nullptr)
+    eta(nullptr), zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
+    thermal_flag(false), kappa_flag(true), central_friction(false), momentum_flux_virial(false),
+    seed(0), comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr), temperature_(nullptr),
+    energy_rate_(nullptr), entropy_rate_(nullptr), wall_sums(nullptr), wall_slip(nullptr),
+    wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr), rigid_gradient(nullptr),
+    any_solid(false), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
@@ -148,35 +148,51 @@ void PairSDPDVE::settings(int narg, char **arg)
       have_temperature = true;
     } else if (key == "kernel") {
       const std::string k = arg[iarg + 1];
-      if (k == "quintic") kernel_type = SDPDVE::KernelType::QUINTIC;
-      else if (k == "wendland") kernel_type = SDPDVE::KernelType::WENDLAND_C2;
-      else error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
+      if (k == "quintic")
+        kernel_type = SDPDVE::KernelType::QUINTIC;
+      else if (k == "wendland")
+        kernel_type = SDPDVE::KernelType::WENDLAND_C2;
+      else
+        error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
     } else if (key == "noise") {
       noise_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "friction") {
       const std::string fr = arg[iarg + 1];
-      if (fr == "full") central_friction = false;
-      else if (fr == "central") central_friction = true;
-      else error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
+      if (fr == "full")
+        central_friction = false;
+      else if (fr == "central")
+        central_friction = true;
+      else
+        error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
     } else if (key == "stress") {
       const std::string st = arg[iarg + 1];
-      if (st == "symmetric") momentum_flux_virial = false;
-      else if (st == "flux") momentum_flux_virial = true;
-      else error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
+      if (st == "symmetric")
+        momentum_flux_virial = false;
+      else if (st == "flux")
+        momentum_flux_virial = true;
+      else
+        error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
     } else if (key == "thermal") {
       thermal_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "distribution") {
       const std::string d = arg[iarg + 1];
-      if (d == "uniform") gaussian_noise = false;
-      else if (d == "gaussian") gaussian_noise = true;
-      else error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})", d);
+      if (d == "uniform")
+        gaussian_noise = false;
+      else if (d == "gaussian")
+        gaussian_noise = true;
+      else
+        error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})",
+                   d);
     } else if (key == "seed") {
       seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (seed <= 0) error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
+      if (seed <= 0)
+        error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
       have_seed = true;
     } else
-      error->all(FLERR, "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution, thermal, friction, stress)", key);
+      error->all(FLERR,
+                 "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
+                 "noise, seed, distribution, thermal, friction, stress)",
+                 key);
     iarg += 2;
   }
   if (!have_temperature)
@@ -285,23 +301,27 @@ void PairSDPDVE::coeff(int narg, char **arg)
         if (fene) polymer_one.b = positive("polymer fenep extensibility b", arg[iarg + 4]);
         iarg += fene ? 5 : 4;
       } else
-        error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})",
-                   m);
+        error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})", m);
     } else if (key == "file")
-      error->all(FLERR, "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
+      error->all(FLERR,
+                 "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
                  "appear in a fluid entry)");
     else
-      error->all(FLERR, "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer, heat_capacity, conductivity, solid, file)", key);
+      error->all(FLERR,
+                 "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
+                 "polymer, heat_capacity, conductivity, solid, file)",
+                 key);
   }
   if (solid_one) {
     // pair_coeff I I h solid: a solid type (Howto_sdpd_ve §14); its pairs with a fluid take the
     // fluid's viscosity unless pair_coeff I J sets them
     if (ilo != jlo || ihi != jhi)
-      error->all(FLERR, "Pair_coeff sdpd/ve: keyword solid is a per-type property: give it with "
+      error->all(FLERR,
+                 "Pair_coeff sdpd/ve: keyword solid is a per-type property: give it with "
                  "pair_coeff I I h solid");
     if (solvent_one.set || have_polymer || heat_capacity_one > 0.0 || eta_one >= 0.0)
-      error->all(FLERR, "Pair_coeff sdpd/ve: a solid type takes no other keyword (its pressure, "
+      error->all(FLERR,
+                 "Pair_coeff sdpd/ve: a solid type takes no other keyword (its pressure, "
                  "stress and velocity seen by the fluid are extrapolated from the fluid)");
     for (int i = ilo; i <= ihi; i++) {
       solid_[i] = 1;
@@ -334,8 +354,10 @@ void PairSDPDVE::coeff(int narg, char **arg)
   }
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
   if ((solvent_one.set || have_polymer || heat_capacity_one > 0.0) && ndiagonal == 0)
-    error->all(FLERR, "Pair_coeff sdpd/ve: eos, polymer and heat_capacity are per-type properties; give them "
-               "with pair_coeff I I (or a wildcard range that includes I I)");
+    error->all(
+        FLERR,
+        "Pair_coeff sdpd/ve: eos, polymer and heat_capacity are per-type properties; give them "
+        "with pair_coeff I I (or a wildcard range that includes I I)");
 }
 
 /* ----------------------------------------------------------------------
@@ -422,10 +444,12 @@ void PairSDPDVE::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
-    error->all(FLERR, "Pair style sdpd/ve requires atom IDs (atom_modify id yes): the noise and "
+    error->all(FLERR,
+               "Pair style sdpd/ve requires atom IDs (atom_modify id yes): the noise and "
                "its reproducibility are keyed on them");
   if (force->ftm2v != 1.0 || force->mvv2e != 1.0)
-    error->all(FLERR, "Pair style sdpd/ve requires units lj, si, cgs, micro or nano (mass, "
+    error->all(FLERR,
+               "Pair style sdpd/ve requires units lj, si, cgs, micro or nano (mass, "
                "velocity, force and energy consistent without conversion factors), not units {}",
                update->unit_style);
   any_solid = false;
@@ -439,13 +463,16 @@ void PairSDPDVE::init_style()
       for (int j = 1; j <= atom->ntypes; j++)
         any_coeff = any_coeff || setflag[std::min(i, j)][std::max(i, j)];
       if (!any_coeff && force->pair != this)
-        error->all(FLERR, "Pair style sdpd/ve: atom type {} has no sdpd/ve coefficients. Under "
-                   "pair_style hybrid, sdpd/ve must see every type its particles touch (the "
-                   "densities count all neighbours): make type {} a fluid (pair_coeff {} {} "
-                   "sdpd/ve h viscosity ... eos ...) or a solid (pair_coeff {} {} sdpd/ve h solid), "
-                   "and add other potentials between solid types with pair_style hybrid/overlay",
-                   i, i, i, i, i, i);
-      error->all(FLERR, "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
+        error->all(
+            FLERR,
+            "Pair style sdpd/ve: atom type {} has no sdpd/ve coefficients. Under "
+            "pair_style hybrid, sdpd/ve must see every type its particles touch (the "
+            "densities count all neighbours): make type {} a fluid (pair_coeff {} {} "
+            "sdpd/ve h viscosity ... eos ...) or a solid (pair_coeff {} {} sdpd/ve h solid), "
+            "and add other potentials between solid types with pair_style hybrid/overlay",
+            i, i, i, i, i, i);
+      error->all(FLERR,
+                 "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
                  "{} {} ... eos ideal|tait ..., or pair_coeff {} {} h solid for a solid type)",
                  i, i, i, i, i);
     }
@@ -456,18 +483,23 @@ void PairSDPDVE::init_style()
   // particles); the pair style itself skips solid-solid pairs in the forces
   // (Neighbor::exclude is set only later, by Neighbor::init: read the lists themselves)
   if (neighbor->nex_type || neighbor->nex_group || neighbor->nex_mol)
-    error->all(FLERR, "Pair style sdpd/ve: neigh_modify exclude would remove pairs from the "
+    error->all(FLERR,
+               "Pair style sdpd/ve: neigh_modify exclude would remove pairs from the "
                "density sums and change the fluid's density; pairs of solid particles are "
                "skipped by the pair style itself, so no exclusion is needed");
   if (thermal_flag)
     for (int i = 1; i <= atom->ntypes; i++) {
       if (solid_[i]) continue;
       if (!(heat_capacity_[i] > 0.0))
-        error->all(FLERR, "Pair style sdpd/ve: thermal yes needs heat_capacity > 0 for atom type "
-                   "{} (pair_coeff {} {} ... heat_capacity Cv)", i, i, i);
+        error->all(FLERR,
+                   "Pair style sdpd/ve: thermal yes needs heat_capacity > 0 for atom type "
+                   "{} (pair_coeff {} {} ... heat_capacity Cv)",
+                   i, i, i);
       if (solvent[i].eos != EOS::IDEAL)
-        error->all(FLERR, "Pair style sdpd/ve: thermal yes needs eos ideal for atom type {} (the "
-                   "Tait solvent has no temperature dependence)", i);
+        error->all(FLERR,
+                   "Pair style sdpd/ve: thermal yes needs eos ideal for atom type {} (the "
+                   "Tait solvent has no temperature dependence)",
+                   i);
     }
   // the velocity gradient: for the conformation (any type with a polymer), the reversible work
   // of the thermal model, and output (compute property/atom asked the atom style for it);
@@ -509,11 +541,14 @@ void PairSDPDVE::setup()
   if (domain->deform_vremap && any_solid)
     for (const auto &fix : modify->get_fix_list())
       if (utils::strmatch(fix->style, "^rigid") && strcmp(fix->style, "rigid/small/le") != 0)
-        error->all(FLERR, "Pair style sdpd/ve: fix {} ({}) is not correct under fix deform remap "
+        error->all(FLERR,
+                   "Pair style sdpd/ve: fix {} ({}) is not correct under fix deform remap "
                    "v (bodies crossing the sheared boundary keep the wrong velocity): use fix "
-                   "rigid/small/le, which takes the same arguments", fix->id, fix->style);
+                   "rigid/small/le, which takes the same arguments",
+                   fix->id, fix->style);
   if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
-    error->all(FLERR, "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
+    error->all(FLERR,
+               "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
                "shifts ghost velocities correctly only then)");
 }
 
@@ -532,10 +567,12 @@ void PairSDPDVE::check_conformation_integrated()
     if (polymer_[atom->type[i]].active() && !(atom->mask[i] & groupbits)) local++;
   MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (count && comm->me == 0)
-    error->warning(FLERR, "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
+    error->warning(FLERR,
+                   "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
                    "group: their conformation does not evolve (fix nve moves them as a "
                    "Newtonian fluid with a frozen polymer stress); integrate them with fix "
-                   "sdpd/ve", count);
+                   "sdpd/ve",
+                   count);
 }
 
 /* ----------------------------------------------------------------------
@@ -561,8 +598,10 @@ void PairSDPDVE::check_unique_ids()
     MPI_Allreduce(mine.data(), all.data(), n, MPI_UNSIGNED_CHAR, MPI_SUM, world);
     for (int k = 0; k < n; k++)
       if (all[k] > 1)
-        error->all(FLERR, "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
-                   "noise and the reproducibility are keyed on unique IDs)", lo + k);
+        error->all(FLERR,
+                   "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
+                   "noise and the reproducibility are keyed on unique IDs)",
+                   lo + k);
   }
 }
 
@@ -594,7 +633,8 @@ void PairSDPDVE::check_noise_images()
         }
       }
   if (shortest >= 0.0 && !(shortest > 2.0 * cutforce))
-    error->all(FLERR, "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
+    error->all(FLERR,
+               "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
                "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
                "keyed on its atom IDs, so a pair must not interact through two images",
                vec[0], vec[1], vec[2], shortest, 2.0 * cutforce);
@@ -629,14 +669,18 @@ double PairSDPDVE::init_one(int i, int j)
   // friction central: the angular-momentum-conserving central form of the same shear viscosity
   // (Howto_sdpd_ve §4, §14); its bulk viscosity is fixed at (D+2) eta / D
   if (central_friction && zeta[i][j] != 0.0)
-    error->all(FLERR, "Pair sdpd/ve: friction central fixes the bulk viscosity at (D+2) eta/D; "
-               "remove keyword bulk (types {} {} have bulk {})", i, j, zeta[i][j]);
+    error->all(FLERR,
+               "Pair sdpd/ve: friction central fixes the bulk viscosity at (D+2) eta/D; "
+               "remove keyword bulk (types {} {} have bulk {})",
+               i, j, zeta[i][j]);
   const SDPDVE::Friction fr = central_friction
       ? SDPDVE::central_friction_coefficients(dimension, eta[i][j])
       : SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
   if (fr.a < 0.0)
-    error->all(FLERR, "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
-               "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)", zeta[i][j], eta[i][j], i, j);
+    error->all(FLERR,
+               "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
+               "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)",
+               zeta[i][j], eta[i][j], i, j);
   const SDPDVE::Friction amp = SDPDVE::noise_amplitudes(dimension, fr);
   kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
   cut[i][j] = cut[j][i] = kernel[i][j].cutoff();
@@ -664,8 +708,6 @@ double PairSDPDVE::pressure(int type, double rho) const
 {
   return solvent[type].pressure(rho);
 }
-
-
 
 /* ----------------------------------------------------------------------
    stage 1: d_i = sum_j W(r_ij), self term included (Eq. 11); keeps the in-range neighbours of
@@ -790,7 +832,8 @@ void PairSDPDVE::compute_stress_over_density()
     if (thermal_flag) {
       t = energy[i] / heat_capacity_[itype];
       if (!(t > 0.0) && i < atom->nlocal)
-        error->one(FLERR, "Pair sdpd/ve: internal energy of atom {} is {} at step {}: the "
+        error->one(FLERR,
+                   "Pair sdpd/ve: internal energy of atom {} is {} at step {}: the "
                    "temperature must stay > 0 (timestep too large for the heating rate?)",
                    atom->tag[i], energy[i], update->ntimestep);
     }
@@ -805,9 +848,10 @@ void PairSDPDVE::compute_stress_over_density()
     const double *l = lambda[i];
     const double trace = l[0] + l[1] + (dimension == 3 ? l[2] : 0.0);
     if (pp.overextended(trace, dimension) && i < atom->nlocal)
-      error->one(FLERR, "Pair sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
-                 "(tr c = {} >= b + D = {})", atom->tag[i], update->ntimestep, trace,
-                 pp.b + dimension);
+      error->one(FLERR,
+                 "Pair sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
+                 "(tr c = {} >= b + D = {})",
+                 atom->tag[i], update->ntimestep, trace, pp.b + dimension);
     const double f = pp.peterlin(trace, dimension);
     // polymer part over d^2: -Np kB T_i (f c - 1) / d, with c = sum_a lambda_a u_a u_a^T
     const double g = -pp.n_polymers * t / d;
@@ -839,13 +883,13 @@ void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (domain->box_change) check_noise_images();
-  compute_density();                 // 1: d_i, reverse and forward comm
-  compute_stress_over_density();     // 2: Pi_i / d_i^2 on owned and ghost atoms
-  compute_rigid_gradient();          //    solid atoms: the rigid motion of their body
-  compute_wall_extrapolation();      //    solid atoms: Pi and velocity seen by the fluid
-  compute_forces();                  // 3: forces, kappa and thermal sums, virial
-  apply_wall_noise();                //    fluid-solid pairs: the noise of the mirror velocity
-  finish_pair_sums();                //    reverse comm, kappa_i /= d_i, reversible work
+  compute_density();                // 1: d_i, reverse and forward comm
+  compute_stress_over_density();    // 2: Pi_i / d_i^2 on owned and ghost atoms
+  compute_rigid_gradient();         //    solid atoms: the rigid motion of their body
+  compute_wall_extrapolation();     //    solid atoms: Pi and velocity seen by the fluid
+  compute_forces();                 // 3: forces, kappa and thermal sums, virial
+  apply_wall_noise();               //    fluid-solid pairs: the noise of the mirror velocity
+  finish_pair_sums();               //    reverse comm, kappa_i /= d_i, reversible work
 }
 
 /* ----------------------------------------------------------------------
@@ -915,8 +959,7 @@ void PairSDPDVE::compute_rigid_gradient()
         B(m, n) = sum[9 + 3 * m + n];
       }
     Eigen::LDLT<Eigen::Matrix3d> ldlt(B);
-    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * B.trace()))
-      continue;
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * B.trace())) continue;
     const Eigen::Matrix3d L = ldlt.solve(A.transpose()).transpose();    // A B^-1, B symmetric
     for (int m = 0; m < 3; m++)
       for (int n = 0; n < 3; n++) rigid_gradient[i][3 * m + n] = L(m, n);
@@ -989,7 +1032,8 @@ void PairSDPDVE::compute_wall_extrapolation()
       const double *L = rigid_gradient[wall];
       double rel[3], flux[3];
       for (int c = 0; c < 3; c++)
-        rel[c] = v[fluid][c] - v[wall][c] - (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
+        rel[c] = v[fluid][c] - v[wall][c] -
+            (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
       SDPDVE::symmetric_times(a, rel, flux);
       for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
       const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
@@ -1107,8 +1151,8 @@ void PairSDPDVE::compute_forces()
   in.tag_all = tag;
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
-  const ForceRowFn row = force_row_for(kernel_type, dimension, noise_flag, thermal_flag,
-                                       kappa_flag, vflag_either != 0);
+  const ForceRowFn row = force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
+                                       vflag_either != 0);
   const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
   for (int ii = 0; ii < inum; ii++) {
@@ -1158,7 +1202,6 @@ void PairSDPDVE::compute_forces()
       }
     }
   }
-
 }
 
 /* ----------------------------------------------------------------------
@@ -1184,12 +1227,11 @@ void PairSDPDVE::finish_pair_sums()
     for (int i = 0; i < nlocal; i++) {
       const double *s = stress_d2[i];
       const double *k = kappa[i];
-      const double contraction = s[0] * k[0] + s[1] * k[4] + s[2] * k[8] +
-          s[3] * (k[1] + k[3]) + s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
+      const double contraction = s[0] * k[0] + s[1] * k[4] + s[2] * k[8] + s[3] * (k[1] + k[3]) +
+          s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
       energy_rate_[i] -= density[i] * contraction;
     }
 }
-
 
 /* ----------------------------------------------------------------------
    the virial of the pairs of atom i in the chunk jc[0..n) just computed by the force row:
@@ -1321,9 +1363,10 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[7] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0,     seed,
-                       gaussian_noise ? 1 : 0,          thermal_flag ? 1 : 0, central_friction ? 1 : 0,
-                       momentum_flux_virial ? 1 : 0};
+  const int ints[7] = {
+      static_cast<int>(kernel_type), noise_flag ? 1 : 0,   seed,
+      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0, central_friction ? 1 : 0,
+      momentum_flux_virial ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), 7, fp);
 }
@@ -1352,9 +1395,10 @@ void PairSDPDVE::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     const Solvent &s = solvent[i];
     const SDPDVE::PolymerParams &p = polymer_[i];
-    const double per_type[11] = {static_cast<double>(s.eos), s.sound_speed, s.rho0, s.gamma,
-                                 s.set ? 1.0 : 0.0, static_cast<double>(p.model), p.n_polymers,
-                                 p.tau, p.b, heat_capacity_[i], solid_[i] ? 1.0 : 0.0};
+    const double per_type[11] = {
+        static_cast<double>(s.eos),   s.sound_speed, s.rho0, s.gamma, s.set ? 1.0 : 0.0,
+        static_cast<double>(p.model), p.n_polymers,  p.tau,  p.b,     heat_capacity_[i],
+        solid_[i] ? 1.0 : 0.0};
     fwrite(per_type, sizeof(double), 11, fp);
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);

@@ -76,28 +76,28 @@ class PairSDPDVE : public Pair {
   bool solid(int type) const { return solid_[type] != 0; }
 
  protected:
-  double kT;                          // kB T, energy units (isothermal)
+  double kT;    // kB T, energy units (isothermal)
   SDPDVE::KernelType kernel_type;
-  std::vector<Solvent> solvent;           // per type
+  std::vector<Solvent> solvent;                   // per type
   std::vector<SDPDVE::PolymerParams> polymer_;    // per type
-  std::vector<double> heat_capacity_;     // per type, C_v per particle (kB = 1), thermal model
-  std::vector<int> solid_;                // per type: 1 for a solid type
-  double **cut;                       // per type pair cutoff = kernel support
-  double **h, **eta, **zeta;          // per type pair: smoothing length, shear, bulk viscosity
-  double **conductivity;              // per type pair: thermal conductivity kappa_T
-  bool noise_flag;                    // momentum noise on
-  bool gaussian_noise;                // normal rather than variance-matched uniform numbers
-  bool thermal_flag;                  // energies evolve (non-isothermal model)
-  bool kappa_flag;                    // compute the velocity gradient (init_style decides)
-  bool central_friction;              // friction central: b e (e . v_ij) only
-  bool momentum_flux_virial;          // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
-  int seed;                           // of the counter-based generator (sdpd_ve_noise.h)
+  std::vector<double> heat_capacity_;    // per type, C_v per particle (kB = 1), thermal model
+  std::vector<int> solid_;               // per type: 1 for a solid type
+  double **cut;                          // per type pair cutoff = kernel support
+  double **h, **eta, **zeta;             // per type pair: smoothing length, shear, bulk viscosity
+  double **conductivity;                 // per type pair: thermal conductivity kappa_T
+  bool noise_flag;                       // momentum noise on
+  bool gaussian_noise;                   // normal rather than variance-matched uniform numbers
+  bool thermal_flag;                     // energies evolve (non-isothermal model)
+  bool kappa_flag;                       // compute the velocity gradient (init_style decides)
+  bool central_friction;                 // friction central: b e (e . v_ij) only
+  bool momentum_flux_virial;             // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
+  int seed;                              // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
 
-  int comm_stage;                     // which array the comm calls pack
+  int comm_stage;    // which array the comm calls pack
   int nmax;
-  double **stress_d2;                 // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
-  double *temperature_;               // T_i, owned and ghost
+  double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
+  double *temperature_;                    // T_i, owned and ghost
   double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
   // solid atoms (compute_wall_extrapolation, sdpd_ve_wall.h): the sums over fluid neighbours,
   // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
@@ -105,8 +105,8 @@ class PairSDPDVE : public Pair {
   double **wall_sums, **wall_slip, **wall_noise, **v_eff;
   // the fluid-solid pairs of this step and their friction tensors, for the mirror's noise
   struct WallPair {
-    int i, j;          // as in the neighbour list
-    double a[6];       // A_fw (xx yy zz xy xz yz)
+    int i, j;       // as in the neighbour list
+    double a[6];    // A_fw (xx yy zz xy xz yz)
   };
   std::vector<WallPair> wall_pairs_;
   // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid

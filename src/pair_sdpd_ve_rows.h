@@ -27,9 +27,11 @@ namespace SDPDVERows {
 
   // columns of the per-neighbour scratch of one chunk, each ROW_CHUNK long
   enum Column {
-    COL_FX, COL_FY, COL_FZ,    // force on i from j
-    COL_VW,                    // 9: v_ij (x) omega_ij, added to kappa of i and j
-    COL_DEJ = COL_VW + 9,      // dE_j/dt and its irreversible part over T_j (thermal)
+    COL_FX,
+    COL_FY,
+    COL_FZ,                  // force on i from j
+    COL_VW,                  // 9: v_ij (x) omega_ij, added to kappa of i and j
+    COL_DEJ = COL_VW + 9,    // dE_j/dt and its irreversible part over T_j (thermal)
     COL_DSJ,
     COL_DRAW,                  // 8: the pair's noise numbers: D(D+1)/2 for dW, then one for dV
     COL_REV = COL_DRAW + 8,    // 3: the reversible part of the force on i from j (virial)
@@ -74,9 +76,8 @@ namespace SDPDVERows {
 
   // Adds a chunk's columns to the neighbours j < nlimit: force, velocity-gradient sums and
   // thermal rates
-  using ScatterRowFn = void (*)(const int *jc, int n, int nlimit, const double *columns,
-                                double *f, double *kappa, double *energy_rate,
-                                double *entropy_rate);
+  using ScatterRowFn = void (*)(const int *jc, int n, int nlimit, const double *columns, double *f,
+                                double *kappa, double *energy_rate, double *entropy_rate);
   ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension);
 
   // The momentum-noise numbers of a chunk into the COL_DRAW columns: for each pair its

@@ -73,8 +73,8 @@ inline Mat3 wishart_identity(int dimension, double n, CounterRandom &rng)
 }
 
 // eigen model: the exact noise sub-step of each eigenvalue over dt
-inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParams &p,
-                                   int dimension, CounterRandom &rng)
+inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParams &p, int dimension,
+                                   CounterRandom &rng)
 {
   const double s = std::sqrt(dt / (p.tau * p.n_polymers));
   StepStatus status = StepStatus::OK;
@@ -108,8 +108,8 @@ inline Mat3 tensor_noise_matrix(const double *lambda, double dt, const PolymerPa
   return m;
 }
 
-inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt,
-                                    const PolymerParams &p, int dimension, CounterRandom &rng)
+inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt, const PolymerParams &p,
+                                    int dimension, CounterRandom &rng)
 {
   const Mat3 m = tensor_noise_matrix(lambda, dt, p, dimension, rng);
   return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));

@@ -71,13 +71,20 @@ inline SymmetricMatrix noise_matrix(double amp_a, double amp_b, double x0, doubl
   constexpr double inv_sqrt2 = 0.70710678118654752440;
   if constexpr (D == 3) {
     const double mean = (x0 + x1 + x2) * (1.0 / 3.0);    // tr W / D
-    return {amp_a * (x0 - mean) + amp_b * mean, amp_a * (x1 - mean) + amp_b * mean,
-            amp_a * (x2 - mean) + amp_b * mean, amp_a * inv_sqrt2 * x3,
-            amp_a * inv_sqrt2 * x4, amp_a * inv_sqrt2 * x5};
+    return {amp_a * (x0 - mean) + amp_b * mean,
+            amp_a * (x1 - mean) + amp_b * mean,
+            amp_a * (x2 - mean) + amp_b * mean,
+            amp_a * inv_sqrt2 * x3,
+            amp_a * inv_sqrt2 * x4,
+            amp_a * inv_sqrt2 * x5};
   } else {
     const double mean = 0.5 * (x0 + x1);
-    return {amp_a * (x0 - mean) + amp_b * mean, amp_a * (x1 - mean) + amp_b * mean, 0.0,
-            amp_a * inv_sqrt2 * x2, 0.0, 0.0};
+    return {amp_a * (x0 - mean) + amp_b * mean,
+            amp_a * (x1 - mean) + amp_b * mean,
+            0.0,
+            amp_a * inv_sqrt2 * x2,
+            0.0,
+            0.0};
   }
 }
 

@@ -27,9 +27,18 @@ inline double kernel_support(KernelType type)
 namespace kernel_detail {
   // max(x, 0) without a branch (exact: x + |x| is 2x or 0): a piece beyond its support adds
   // exactly 0, and the distances of a neighbour list would mispredict a branch
-  inline double ramp(double x) { return 0.5 * (x + std::fabs(x)); }
-  inline double pow4(double x) { return (x * x) * (x * x); }
-  inline double pow5(double x) { return pow4(x) * x; }
+  inline double ramp(double x)
+  {
+    return 0.5 * (x + std::fabs(x));
+  }
+  inline double pow4(double x)
+  {
+    return (x * x) * (x * x);
+  }
+  inline double pow5(double x)
+  {
+    return pow4(x) * x;
+  }
 }    // namespace kernel_detail
 
 template <KernelType K> inline double kernel_shape(double s)
@@ -61,15 +70,21 @@ class Kernel {
     if (type == KernelType::QUINTIC) {
       // Eq. (13) with the normalisation of Howto_sdpd_ve §1 (checked by quadrature in tests):
       // 1D 1/(120 h), 2D 7/(478 pi h^2), 3D 1/(120 pi h^3)
-      if (dimension == 1) w0_ = 1.0 / (120.0 * h);
-      else if (dimension == 2) w0_ = 7.0 / (478.0 * pi * h * h);
-      else w0_ = 1.0 / (120.0 * pi * h * h * h);
+      if (dimension == 1)
+        w0_ = 1.0 / (120.0 * h);
+      else if (dimension == 2)
+        w0_ = 7.0 / (478.0 * pi * h * h);
+      else
+        w0_ = 1.0 / (120.0 * pi * h * h * h);
     } else {
       // Wendland C2 on support 2h, W = w0 (1 - q/2)^4 (1 + 2q), q = r/h (the 2D/3D form; in 1D
       // the same polynomial is normalised but is not positive definite, which SDPD does not need)
-      if (dimension == 1) w0_ = 3.0 / (4.0 * h);
-      else if (dimension == 2) w0_ = 7.0 / (4.0 * pi * h * h);
-      else w0_ = 21.0 / (16.0 * pi * h * h * h);
+      if (dimension == 1)
+        w0_ = 3.0 / (4.0 * h);
+      else if (dimension == 2)
+        w0_ = 7.0 / (4.0 * pi * h * h);
+      else
+        w0_ = 21.0 / (16.0 * pi * h * h * h);
     }
   }
 
@@ -80,8 +95,9 @@ class Kernel {
   double value(double r) const
   {
     const double s = r * inv_h_;
-    return w0_ * (type_ == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
-                                               : kernel_shape<KernelType::WENDLAND_C2>(s));
+    return w0_ *
+        (type_ == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
+                                      : kernel_shape<KernelType::WENDLAND_C2>(s));
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels

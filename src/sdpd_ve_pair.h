@@ -88,9 +88,9 @@ inline PairOutput pair_interaction(const PairInput &p, double vx, double vy, dou
   // pair's own numbers, so that i-j and j-i cancel exactly
   double px = 0.0, py = 0.0, pz = 0.0;
   if constexpr (NOISE) {
-    const SymmetricMatrix m = noise_matrix<D>(p.amp_a, p.amp_b, p.xi[0], p.xi[1], p.xi[2],
-                                              D == 3 ? p.xi[3] : 0.0, D == 3 ? p.xi[4] : 0.0,
-                                              D == 3 ? p.xi[5] : 0.0);
+    const SymmetricMatrix m =
+        noise_matrix<D>(p.amp_a, p.amp_b, p.xi[0], p.xi[1], p.xi[2], D == 3 ? p.xi[3] : 0.0,
+                        D == 3 ? p.xi[4] : 0.0, D == 3 ? p.xi[5] : 0.0);
     const double scale = std::sqrt(tij * fric * p.inv_dt);
     const double ex = p.dx * inv_r, ey = p.dy * inv_r, ez = p.dz * inv_r;
     px = scale * (m.xx * ex + m.xy * ey + m.xz * ez);
@@ -108,8 +108,8 @@ inline PairOutput pair_interaction(const PairInput &p, double vx, double vy, dou
   // i -> j; the irreversible part over T is the entropy production
   out.de_i = out.de_j = out.ds_i = out.ds_j = 0.0;
   if constexpr (THERMAL) {
-    const double heating = 0.5 * wfric *
-        (p.a * (vx * vx + vy * vy + vz * vz) + p.b * vdotr * vdotr * inv_r * inv_r);
+    const double heating =
+        0.5 * wfric * (p.a * (vx * vx + vy * vy + vz * vz) + p.b * vdotr * vdotr * inv_r * inv_r);
     const double kw = 2.0 * p.conductivity * fric;
     const double conduction = kw * (p.ti - p.tj);
     double de_i = heating - conduction, de_j = heating + conduction;

@@ -40,7 +40,8 @@ inline double pair_temperature(double ti, double tj)
 inline double solvent_entropy(double energy, double heat_capacity, double volume, double mass,
                               double sound_speed, double t0)
 {
-  return heat_capacity * std::log(energy) + mass * sound_speed * sound_speed / t0 * std::log(volume);
+  return heat_capacity * std::log(energy) +
+      mass * sound_speed * sound_speed / t0 * std::log(volume);
 }
 
 // Polymer entropy of one particle, (N_p/2)[phi(tr c) + ln det c], kB = 1; phi = D - tr c (Hookean),

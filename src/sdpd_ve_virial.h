@@ -50,9 +50,9 @@ inline SymmetricMatrix pair_virial(int dimension, const double *r, const double 
     return 0.5 * (r[m] * f_rev[n] + r[n] * f_rev[m]) + r[m] * f_diss[n] + r[n] * f_diss[m] +
         q * r[m] * r[n];
   };
-  return {component(0, 0) - iso, component(1, 1) - iso,
-          component(2, 2) - (dimension == 3 ? iso : 0.0),
-          component(0, 1),       component(0, 2),       component(1, 2)};
+  return {
+      component(0, 0) - iso, component(1, 1) - iso, component(2, 2) - (dimension == 3 ? iso : 0.0),
+      component(0, 1),       component(0, 2),       component(1, 2)};
 }
 
 // The momentum flux of a pair (stress flux): f the total force on i from j, r = x_i - x_j;

@@ -77,7 +77,10 @@ inline void wall_slip_and_noise(const double *gamma, const double *flux, double 
   for (int k = 0; k < 3; k++) {
     if (!(lambda[k] > floor)) continue;
     s += q.col(k) * (q.col(k).dot(fl) / lambda[k]);
-    if (xi) y += q.col(k) * (std::sqrt(two_kT_over_dt / lambda[k]) * (q(0, k) * xi[0] + q(1, k) * xi[1] + q(2, k) * xi[2]));
+    if (xi)
+      y += q.col(k) *
+          (std::sqrt(two_kT_over_dt / lambda[k]) *
+           (q(0, k) * xi[0] + q(1, k) * xi[1] + q(2, k) * xi[2]));
   }
   for (int c = 0; c < 3; c++) {
     slip[c] = -s[c];

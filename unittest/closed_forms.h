@@ -12,14 +12,18 @@ inline double quintic_dw(double r, double h, int dim)
 {
   const double s = r / h;
   const double w0 = dim == 2 ? 7.0 / (478.0 * M_PI * h * h) : 1.0 / (120.0 * M_PI * h * h * h);
-  auto t4 = [s](double a) { return s < a ? std::pow(a - s, 4) : 0.0; };
+  auto t4 = [s](double a) {
+    return s < a ? std::pow(a - s, 4) : 0.0;
+  };
   return -5.0 * w0 / h * (t4(3.0) - 6.0 * t4(2.0) + 15.0 * t4(1.0));
 }
 inline double quintic_w(double r, double h, int dim)
 {
   const double s = r / h;
   const double w0 = dim == 2 ? 7.0 / (478.0 * M_PI * h * h) : 1.0 / (120.0 * M_PI * h * h * h);
-  auto t5 = [s](double a) { return s < a ? std::pow(a - s, 5) : 0.0; };
+  auto t5 = [s](double a) {
+    return s < a ? std::pow(a - s, 5) : 0.0;
+  };
   return w0 * (t5(3.0) - 6.0 * t5(2.0) + 15.0 * t5(1.0));
 }
 
@@ -48,7 +52,6 @@ inline std::pair<double, double> lattice_factors(int n, double hfac, int dim)
       }
   return {sq / (k * d), sp / (k * k * d)};
 }
-
 
 // FENE-P steady simple shear at Wi = tau gamma_dot (Howto_sdpd_ve §6.3): c_yy = c_zz = 1/f,
 // c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, with f = 1/(1 - (tr c - D)/b). Written as

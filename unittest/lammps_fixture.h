@@ -29,8 +29,8 @@ class LammpsTest : public ::testing::Test {
 
   void start()
   {
-    const char *args[] = {"sdpd_ve_test", "-log", "none", "-echo", "none", "-screen", "none",
-                          "-nocite"};
+    const char *args[] = {"sdpd_ve_test", "-log",    "none", "-echo",
+                          "none",         "-screen", "none", "-nocite"};
     lmp = new LAMMPS_NS::LAMMPS(8, const_cast<char **>(args), MPI_COMM_WORLD);
   }
   void stop()
@@ -88,9 +88,8 @@ inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz =
 {
   const double dr = 1.0 / n;
   const double lz = nz > 0 ? nz * dr : 1.0;
-  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
-                                "atom_style sdpd/ve", "atom_modify map array",
-                                "comm_modify vel yes"};
+  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim), "atom_style sdpd/ve",
+                                "atom_modify map array", "comm_modify vel yes"};
   if (dim == 2) {
     c.push_back(fmt::format("lattice sq {}", 1.0 / (dr * dr)));
     c.push_back(fmt::format("region box {} 0 1 0 1 {} {} {} units box", prism ? "prism" : "block",
@@ -100,9 +99,9 @@ inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz =
     c.push_back(fmt::format("region box {} 0 1 0 1 0 {} {} units box", prism ? "prism" : "block",
                             lz, prism ? "0 0 0" : ""));
   }
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box",
-                     fmt::format("mass 1 {}", std::pow(dr, dim)),
-                     fmt::format("neighbor {} bin", 0.3 * dr)});
+  c.insert(c.end(),
+           {"create_box 1 box", "create_atoms 1 box", fmt::format("mass 1 {}", std::pow(dr, dim)),
+            fmt::format("neighbor {} bin", 0.3 * dr)});
   if (dim == 2) c.push_back("fix plane all enforce2d");
   return c;
 }
@@ -140,11 +139,11 @@ inline std::string error_of(LAMMPS_NS::LAMMPS *lmp, const std::vector<std::strin
 }    // namespace SDPDVETest
 
 // Asserts that the commands fail with a LAMMPS error whose message matches the regex.
-#define EXPECT_LAMMPS_ERROR(lines, pattern)                                              \
-  do {                                                                                   \
-    const std::string msg_ = SDPDVETest::error_of(lmp, lines);                           \
-    EXPECT_FALSE(msg_.empty()) << "expected an error matching: " << (pattern);           \
-    EXPECT_TRUE(std::regex_search(msg_, std::regex(pattern))) << "error was: " << msg_;  \
+#define EXPECT_LAMMPS_ERROR(lines, pattern)                                             \
+  do {                                                                                  \
+    const std::string msg_ = SDPDVETest::error_of(lmp, lines);                          \
+    EXPECT_FALSE(msg_.empty()) << "expected an error matching: " << (pattern);          \
+    EXPECT_TRUE(std::regex_search(msg_, std::regex(pattern))) << "error was: " << msg_; \
   } while (0)
 
 #endif

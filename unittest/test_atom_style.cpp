@@ -45,11 +45,11 @@ std::vector<std::string> sample_system(int dimension)
     c.push_back("region box block 0 3 0 3 -0.5 0.5");
   c.insert(c.end(),
            {"create_box 2 box", "create_atoms 1 box", "mass * 1.5",
-            "velocity all create 1.0 4928459 loop geom",
-            "variable e atom 1.0+0.1*x+0.01*y*y", "variable a atom 1.0+0.2*sin(x+2*y)",
-            "variable b atom 0.8+0.1*cos(y)", "variable s atom 0.3*sin(x*y+z)",
-            "variable t atom 0.1*cos(x-z)", "variable r atom 0.05*sin(3*z+x)",
-            "group high id > 13", "set group high type 2", "sdpd/ve/set all energy v_e"});
+            "velocity all create 1.0 4928459 loop geom", "variable e atom 1.0+0.1*x+0.01*y*y",
+            "variable a atom 1.0+0.2*sin(x+2*y)", "variable b atom 0.8+0.1*cos(y)",
+            "variable s atom 0.3*sin(x*y+z)", "variable t atom 0.1*cos(x-z)",
+            "variable r atom 0.05*sin(3*z+x)", "group high id > 13", "set group high type 2",
+            "sdpd/ve/set all energy v_e"});
   if (dimension == 3)
     c.push_back("sdpd/ve/set all conformation v_a v_b 1.1 v_s v_t v_r");
   else
@@ -83,8 +83,8 @@ TEST_F(LammpsTest, StyleIsSdpdVe)
 
 TEST_F(LammpsTest, CreateAtomsStartsAtIdentity)
 {
-  cmds({"atom_style sdpd/ve", "lattice sc 1.0", "region box block 0 3 0 3 0 3",
-        "create_box 1 box", "create_atoms 1 box"});
+  cmds({"atom_style sdpd/ve", "lattice sc 1.0", "region box block 0 3 0 3 0 3", "create_box 1 box",
+        "create_atoms 1 box"});
   auto av = avec();
   ASSERT_EQ(lmp->atom->nlocal, 27);
   for (int i = 0; i < lmp->atom->nlocal; ++i) {
@@ -109,9 +109,10 @@ TEST_F(LammpsTest, SetConformationAndPropertyAtom)
   auto av = avec();
   for (int i = 0; i < atom->nlocal; ++i) {
     const double x = atom->x[i][0], y = atom->x[i][1], z = atom->x[i][2];
-    const double expected[] = {1.0 + 0.2 * sin(x + 2 * y), 0.8 + 0.1 * cos(y), 1.1,
-                               0.3 * sin(x * y + z), 0.1 * cos(x - z), 0.05 * sin(3 * z + x),
-                               1.0 + 0.1 * x + 0.01 * y * y};
+    const double expected[] = {
+        1.0 + 0.2 * sin(x + 2 * y),  0.8 + 0.1 * cos(y), 1.1,
+        0.3 * sin(x * y + z),        0.1 * cos(x - z),   0.05 * sin(3 * z + x),
+        1.0 + 0.1 * x + 0.01 * y * y};
     for (int k = 0; k < 7; ++k) EXPECT_NEAR(c->array_atom[i][k], expected[k], 1e-13) << k;
     EXPECT_EQ(c->array_atom[i][7], av->lambda[i][0]);
     EXPECT_EQ(c->array_atom[i][8], av->evec[i][0]);
@@ -142,8 +143,8 @@ TEST_P(DataRoundTrip, WriteDataReadsBackIdentical)
   const std::string file = fmt::format("roundtrip_{}d.data", dim);
   cmd("write_data " + file);
   restart_instance();
-  cmds({"units lj", fmt::format("dimension {}", dim), "atom_style sdpd/ve",
-        "atom_modify map array", "read_data " + file});
+  cmds({"units lj", fmt::format("dimension {}", dim), "atom_style sdpd/ve", "atom_modify map array",
+        "read_data " + file});
   EXPECT_EQ(state_by_tag(lmp), before);    // bit for bit
 }
 
@@ -177,8 +178,9 @@ TEST_F(LammpsTest, AtomStyleRedefinedKeepsOneFieldEntry)
 TEST_F(LammpsTest, DataFileWrongColumnCount)
 {
   write_file("bad_columns.data", one_atom_data("1 1 0.0 1 1 1 0.5 0.5", 3));
-  EXPECT_LAMMPS_ERROR(std::vector<std::string>({"atom_style sdpd/ve", "read_data bad_columns.data"}),
-                      "Incorrect format in Atoms section");
+  EXPECT_LAMMPS_ERROR(
+      std::vector<std::string>({"atom_style sdpd/ve", "read_data bad_columns.data"}),
+      "Incorrect format in Atoms section");
 }
 
 TEST_F(LammpsTest, DataFileNonPositiveEigenvalue)
@@ -190,7 +192,8 @@ TEST_F(LammpsTest, DataFileNonPositiveEigenvalue)
 
 TEST_F(LammpsTest, DataFileEigenvectorsNotOrthonormal)
 {
-  write_file("bad_evec.data", one_atom_data("1 1 0.0 1 1 1 0.5 0.5 0.5", 3, "1 0 0 0 1 0.01 0 0 1 0"));
+  write_file("bad_evec.data",
+             one_atom_data("1 1 0.0 1 1 1 0.5 0.5 0.5", 3, "1 0 0 0 1 0.01 0 0 1 0"));
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"atom_style sdpd/ve", "read_data bad_evec.data"}),
                       "atom 1 in the Velocities section .*not orthonormal .*> 1e-06");
 }
@@ -199,26 +202,28 @@ TEST_F(LammpsTest, DataFile2DOutOfPlane)
 {
   // eigenvectors rotated about x: orthonormal, but u2 and u3 leave the plane
   const double s = std::sqrt(0.5);
-  write_file("bad_2d.data", one_atom_data("1 1 0.0 1 1 1 0.5 0.5 0.0", 2,
-                                          fmt::format("1 0 0 0 1 0 0 0 {} {}", s, s)));
-  EXPECT_LAMMPS_ERROR(std::vector<std::string>({"dimension 2", "atom_style sdpd/ve",
-                                                "read_data bad_2d.data"}),
-                      "atom 1 .*out-of-plane conformation components in 2D");
+  write_file(
+      "bad_2d.data",
+      one_atom_data("1 1 0.0 1 1 1 0.5 0.5 0.0", 2, fmt::format("1 0 0 0 1 0 0 0 {} {}", s, s)));
+  EXPECT_LAMMPS_ERROR(
+      std::vector<std::string>({"dimension 2", "atom_style sdpd/ve", "read_data bad_2d.data"}),
+      "atom 1 .*out-of-plane conformation components in 2D");
 }
 
 TEST_F(LammpsTest, DataFile2DOutOfPlaneEigenvalue)
 {
   write_file("bad_2d_lambda.data", one_atom_data("1 1 0.0 1 1 1.2 0.5 0.5 0.0", 2));
-  EXPECT_LAMMPS_ERROR(std::vector<std::string>({"dimension 2", "atom_style sdpd/ve",
-                                                "read_data bad_2d_lambda.data"}),
+  EXPECT_LAMMPS_ERROR(std::vector<std::string>(
+                          {"dimension 2", "atom_style sdpd/ve", "read_data bad_2d_lambda.data"}),
                       "atom 1 in the Atoms section has lambda3 = 1.2 in 2D");
 }
 
 TEST_F(LammpsTest, DataFile2DInPlaceAccepted)
 {
   const double s = std::sqrt(0.5);
-  write_file("good_2d.data", one_atom_data("1 1 0.0 1.5 0.5 1 0.5 0.5 0.0", 2,
-                                           fmt::format("1 0 0 0 {} {} 0 {} {} 0", s, s, -s, s)));
+  write_file("good_2d.data",
+             one_atom_data("1 1 0.0 1.5 0.5 1 0.5 0.5 0.0", 2,
+                           fmt::format("1 0 0 0 {} {} 0 {} {} 0", s, s, -s, s)));
   EXPECT_EQ(error_of(lmp, {"dimension 2", "atom_style sdpd/ve", "read_data good_2d.data"}), "");
 }
 
@@ -256,10 +261,10 @@ TEST_F(LammpsTest, DumpImageWritesPngAndJpeg)
         "pair_coeff * * 0.1875 viscosity 0.1 eos ideal 1.0 polymer hookean 10 1.0",
         "sdpd/ve/set all conformation 1.2 0.9 0.1", "compute c all property/atom cxy",
         "variable cxy atom c_c", "dump png all image 1 dump_image_test.*.png v_cxy type",
-        "dump jpg all image 1 dump_image_test.*.jpg type type",
-        "run 0"});
+        "dump jpg all image 1 dump_image_test.*.jpg type type", "run 0"});
   const std::pair<const char *, std::string> files[] = {
-      {"dump_image_test.0.png", std::string("\x89PNG", 4)}, {"dump_image_test.0.jpg", "\xff\xd8\xff"}};
+      {"dump_image_test.0.png", std::string("\x89PNG", 4)},
+      {"dump_image_test.0.jpg", "\xff\xd8\xff"}};
   for (const auto &f : files) {
     std::ifstream in(f.first, std::ios::binary);
     ASSERT_TRUE(in.good()) << f.first << " was not written";

@@ -76,9 +76,15 @@ TEST_F(ColloidTest, BrownianSphereEquipartition)
   // with other noise numbers); bound 4% (about three standard errors). Over 2000 time units
   // (examples/colloid/run_brownian.sh): within 0.5% and 1%.
   const std::string file = "brownian_equipartition.dat";
-  for (const auto &kv : std::vector<std::pair<std::string, std::string>>{
-           {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"trun", "200"}, {"nout", "2"},
-           {"model", "newtonian"}, {"noise", "yes"}, {"F", "0.0"}, {"out", file}})
+  for (const auto &kv : std::vector<std::pair<std::string, std::string>>{{"N", "8"},
+                                                                         {"aL", "0.21"},
+                                                                         {"dtfac", "0.5"},
+                                                                         {"trun", "200"},
+                                                                         {"nout", "2"},
+                                                                         {"model", "newtonian"},
+                                                                         {"noise", "yes"},
+                                                                         {"F", "0.0"},
+                                                                         {"out", file}})
     cmd(fmt::format("variable {} index {}", kv.first, kv.second));
   lmp->input->file(SDPD_VE_EXAMPLES_DIR "/colloid/in.brownian");
   const double kT = header_value(file, "kT"), M = header_value(file, "M");
@@ -124,28 +130,44 @@ TEST_F(ColloidTest, FluidAtFixedWallsIsAtTheTemperature)
   const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, rho = 1.0;
   const double cs = 2.0 * eta / (rho * h), kT = dr * dr * std::pow(0.15 * cs, 2);
   const double dt = 0.5 * 0.125 * rho * h * h / eta;
-  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-        "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-        fmt::format("region box block 0 1 {} {} {} {} units box", -layers * dr, 1.0 + layers * dr,
-                    -0.5 * dr, 0.5 * dr),
-        "create_box 2 box", "region fluid block INF INF 0 1 INF INF units box",
-        "create_atoms 1 region fluid",
-        fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
-        fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
-        "create_atoms 2 region top", "create_atoms 2 region bottom", "group fluid type 1",
-        fmt::format("mass * {}", dr * dr),
-        fmt::format("pair_style sdpd/ve temperature {} noise yes seed 2207", kT),
-        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait {} {} 7.0", h, eta, rho, cs),
-        fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.5 * dr),
-        fmt::format("velocity fluid create {} 4411 dist gaussian mom yes", kT),
-        "fix integrate fluid sdpd/ve", "fix plane all enforce2d", fmt::format("timestep {}", dt),
-        fmt::format("region near1 block INF INF 0 {} INF INF units box", 1.5 * dr),
-        fmt::format("region near2 block INF INF {} 1 INF INF units box", 1.0 - 1.5 * dr),
-        "region near union 2 near1 near2",
-        fmt::format("region middle block INF INF {} {} INF INF units box", 1.5 * dr, 1.0 - 1.5 * dr),
-        "compute tnear fluid temp/region near", "compute tmid fluid temp/region middle",
-        "compute_modify tnear extra/dof 0", "compute_modify tmid extra/dof 0",
-        "fix avg all ave/time 4 750 3000 c_tnear c_tmid", "thermo 1000", "run 1000", "run 3000"});
+  cmds(
+      {"units lj",
+       "dimension 2",
+       "atom_style sdpd/ve",
+       "atom_modify map array",
+       "comm_modify vel yes",
+       fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+       fmt::format("region box block 0 1 {} {} {} {} units box", -layers * dr, 1.0 + layers * dr,
+                   -0.5 * dr, 0.5 * dr),
+       "create_box 2 box",
+       "region fluid block INF INF 0 1 INF INF units box",
+       "create_atoms 1 region fluid",
+       fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+       fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+       "create_atoms 2 region top",
+       "create_atoms 2 region bottom",
+       "group fluid type 1",
+       fmt::format("mass * {}", dr * dr),
+       fmt::format("pair_style sdpd/ve temperature {} noise yes seed 2207", kT),
+       fmt::format("pair_coeff 1 1 {} viscosity {} eos tait {} {} 7.0", h, eta, rho, cs),
+       fmt::format("pair_coeff 2 2 {} solid", h),
+       fmt::format("neighbor {} bin", 0.5 * dr),
+       fmt::format("velocity fluid create {} 4411 dist gaussian mom yes", kT),
+       "fix integrate fluid sdpd/ve",
+       "fix plane all enforce2d",
+       fmt::format("timestep {}", dt),
+       fmt::format("region near1 block INF INF 0 {} INF INF units box", 1.5 * dr),
+       fmt::format("region near2 block INF INF {} 1 INF INF units box", 1.0 - 1.5 * dr),
+       "region near union 2 near1 near2",
+       fmt::format("region middle block INF INF {} {} INF INF units box", 1.5 * dr, 1.0 - 1.5 * dr),
+       "compute tnear fluid temp/region near",
+       "compute tmid fluid temp/region middle",
+       "compute_modify tnear extra/dof 0",
+       "compute_modify tmid extra/dof 0",
+       "fix avg all ave/time 4 750 3000 c_tnear c_tmid",
+       "thermo 1000",
+       "run 1000",
+       "run 3000"});
   const double near = value("f_avg[1]") / kT, middle = value("f_avg[2]") / kT;
   EXPECT_NEAR(near, 1.0, 0.015);
   EXPECT_NEAR(middle, 1.0, 0.015);
@@ -205,8 +227,9 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   // viscosities eta_s and eta_p' = (c_p/c_s) eta_p, fluid inertia neglected (a^2/nu = 0.6 against
   // the retardation time 3.7). Measured: max |x - exact| 1.7% of the largest displacement
   // (with eta_p' = eta_p: 16%). Checked: 3%.
-  const std::map<std::string, std::string> common = {
-      {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"noise", "no"}, {"nout", "10"}, {"eta", "0.1"}};
+  const std::map<std::string, std::string> common = {{"N", "8"},       {"aL", "0.21"},
+                                                     {"dtfac", "0.5"}, {"noise", "no"},
+                                                     {"nout", "10"},   {"eta", "0.1"}};
   auto run = [&](std::map<std::string, std::string> vars) {
     for (const auto &kv : common) vars.insert(kv);
     for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
@@ -225,16 +248,26 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   };
   const double F = 0.002, eta = 0.1, eta_p = 0.1, tau = 6.0, t_release = 2.0 * tau;
   const std::string force = fmt::format("{}", F);
-  const double mu_s = mobility(run({{"model", "newtonian"}, {"F", force}, {"trun", "6"},
-                                    {"out", "creep_solvent.dat"}}), F);
-  const double mu_0 = mobility(run({{"model", "oldroydb"}, {"F", force}, {"G", fmt::format("{}", eta_p / 0.1)},
-                                    {"tau", "0.1"}, {"Np", "100"}, {"trun", "6"}, {"tequil", "0"},
-                                    {"out", "creep_fast_polymer.dat"}}), F);
+  const double mu_s = mobility(
+      run({{"model", "newtonian"}, {"F", force}, {"trun", "6"}, {"out", "creep_solvent.dat"}}), F);
+  const double mu_0 = mobility(run({{"model", "oldroydb"},
+                                    {"F", force},
+                                    {"G", fmt::format("{}", eta_p / 0.1)},
+                                    {"tau", "0.1"},
+                                    {"Np", "100"},
+                                    {"trun", "6"},
+                                    {"tequil", "0"},
+                                    {"out", "creep_fast_polymer.dat"}}),
+                               F);
   const double c_s = 1.0 / (eta * mu_s), c_p = (1.0 / mu_0 - c_s * eta) / eta_p;
-  const BodyTrack creep = run({{"model", "oldroydb"}, {"F", force}, {"G", fmt::format("{}", eta_p / tau)},
-                               {"tau", fmt::format("{}", tau)}, {"Np", "100"},
+  const BodyTrack creep = run({{"model", "oldroydb"},
+                               {"F", force},
+                               {"G", fmt::format("{}", eta_p / tau)},
+                               {"tau", fmt::format("{}", tau)},
+                               {"Np", "100"},
                                {"trelease", fmt::format("{}", t_release)},
-                               {"trun", fmt::format("{}", 2.0 * t_release)}, {"tequil", "0"},
+                               {"trun", fmt::format("{}", 2.0 * t_release)},
+                               {"tequil", "0"},
                                {"out", "creep_oldroydb.dat"}});
   ASSERT_GT(creep.t.size(), 100u);
   const double eta_pe = c_p / c_s * eta_p, eta0 = eta + eta_pe;
@@ -244,7 +277,8 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
     const double exact = F / c_s *
         (creep_compliance(t, eta, eta0, tau) - creep_compliance(t - t_release, eta, eta0, tau));
     const double nominal = F / c_s *
-        (creep_compliance(t, eta, eta + eta_p, tau) - creep_compliance(t - t_release, eta, eta + eta_p, tau));
+        (creep_compliance(t, eta, eta + eta_p, tau) -
+         creep_compliance(t - t_release, eta, eta + eta_p, tau));
     worst = std::max(worst, std::fabs(x - exact));
     worst_nominal = std::max(worst_nominal, std::fabs(x - nominal));
     largest = std::max(largest, std::fabs(exact));
@@ -299,14 +333,16 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
           "fix bprop all property/atom i_body", "set group sphere i_body 1",
           // the sphere's atoms above the middle are its periodic image: unwrapped below y = 0
           "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
-          "group spheretop intersect sphere upper", yc0 < 0.25 ? "set group spheretop image NULL -1 NULL" : "print straddle-free",
+          "group spheretop intersect sphere upper",
+          yc0 < 0.25 ? "set group spheretop image NULL -1 NULL" : "print straddle-free",
           "fix integrate fluid sdpd/ve", "fix rig sphere rigid/small/le custom i_body reinit no",
           "compute fl fluid reduce ave vx y",
           fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate),
           fmt::format("variable fd equal {}", push), "variable ns equal count(sphere)",
-          "variable nf equal count(fluid)", "variable fs atom -v_fd/v_ns", "variable ff atom v_fd/v_nf",
-          "fix push sphere addforce 0 v_fs 0", "fix back fluid addforce 0 v_ff 0",
-          fmt::format("timestep {}", dt), "compute rl all rigid/local rig omegax omegay omegaz y vx",
+          "variable nf equal count(fluid)", "variable fs atom -v_fd/v_ns",
+          "variable ff atom v_fd/v_nf", "fix push sphere addforce 0 v_fs 0",
+          "fix back fluid addforce 0 v_ff 0", fmt::format("timestep {}", dt),
+          "compute rl all rigid/local rig omegax omegay omegaz y vx",
           "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] c_rl[4] c_rl[5] inputs local",
           "thermo_style custom step c_b[3] c_b[4]", "thermo 100",
           fmt::format("run {}", static_cast<int>(1.0 / dt))});

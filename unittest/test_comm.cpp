@@ -14,7 +14,6 @@ using LAMMPS_NS::tagint;
 
 namespace {
 
-
 struct Record {
   double x[3], v[3], energy, density, lambda[3], evec[6];
 };
@@ -124,15 +123,14 @@ TEST_F(CommTest, GhostsEqualOwnersUnderLeesEdwards)
         "create_atoms 1 box", "mass 1 1.0", "pair_style zero 1.5", "pair_coeff * *",
         "neighbor 0.3 bin", "timestep 0.01"});
   perturb_owners(0.3);
-  for (int i = 0; i < lmp->atom->nlocal; ++i)
-    avec()->density[i] = 1.0 + 0.01 * lmp->atom->tag[i];
+  for (int i = 0; i < lmp->atom->nlocal; ++i) avec()->density[i] = 1.0 + 0.01 * lmp->atom->tag[i];
   // xy erate 0.05: h_rate[5] = 0.05 * Ly = 0.3 (set when a run of nonzero length is set up)
   cmds({"fix shear all deform 1 xy erate 0.05 remap v", "run 2"});
   ASSERT_NEAR(lmp->domain->h_rate[5], 0.3, 1e-12);
   ASSERT_GT(lmp->atom->nghost, 0);
   EXPECT_GT(check_ghosts(), 0);    // after borders (setup) and the forward comm of each step
 
-  perturb_owners(1.7);              // new owner values reach the ghosts by forward comm alone
+  perturb_owners(1.7);    // new owner values reach the ghosts by forward comm alone
   lmp->comm->forward_comm();
   EXPECT_GT(check_ghosts(), 0);
 }
@@ -141,10 +139,10 @@ TEST_F(CommTest, AtomsMigrateWithTheirState)
 {
   // atoms crossing subdomain boundaries (and the periodic boundary) keep their fields
   cmds({"units lj", "atom_style sdpd/ve", "atom_modify map array", "comm_modify vel yes",
-        "lattice sc 1.0", "region box block 0 6 0 6 0 6", "create_box 1 box",
-        "create_atoms 1 box", "mass 1 1.0", "pair_style zero 1.5", "pair_coeff * *",
-        "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check no", "timestep 0.1",
-        "velocity all set 1.3 0.7 -0.9", "fix move all nve"});
+        "lattice sc 1.0", "region box block 0 6 0 6 0 6", "create_box 1 box", "create_atoms 1 box",
+        "mass 1 1.0", "pair_style zero 1.5", "pair_coeff * *", "neighbor 0.3 bin",
+        "neigh_modify every 1 delay 0 check no", "timestep 0.1", "velocity all set 1.3 0.7 -0.9",
+        "fix move all nve"});
   perturb_owners(0.5);
   for (int i = 0; i < lmp->atom->nlocal; ++i) lmp->atom->v[i][0] = 1.3;
   std::map<tagint, Record> before = gather_owners(lmp);

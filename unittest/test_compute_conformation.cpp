@@ -36,9 +36,8 @@ std::vector<double> vector_of(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int
 std::vector<std::string> lattice(int dim)
 {
   const double dr = 1.0 / PER_SIDE;
-  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim),
-                                "atom_style sdpd/ve", "atom_modify map array",
-                                "comm_modify vel yes"};
+  std::vector<std::string> c = {"units lj", fmt::format("dimension {}", dim), "atom_style sdpd/ve",
+                                "atom_modify map array", "comm_modify vel yes"};
   if (dim == 2) {
     c.push_back(fmt::format("lattice sq {}", std::pow(PER_SIDE, 2)));
     c.push_back(fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr));
@@ -46,9 +45,9 @@ std::vector<std::string> lattice(int dim)
     c.push_back(fmt::format("lattice sc {}", std::pow(PER_SIDE, 3)));
     c.push_back("region box block 0 1 0 1 0 1 units box");
   }
-  c.insert(c.end(), {"create_box 2 box", "create_atoms 1 box",
-                     fmt::format("mass * {}", std::pow(dr, dim)),
-                     fmt::format("pair_style sdpd/ve temperature {}", KT)});
+  c.insert(c.end(),
+           {"create_box 2 box", "create_atoms 1 box", fmt::format("mass * {}", std::pow(dr, dim)),
+            fmt::format("pair_style sdpd/ve temperature {}", KT)});
   return c;
 }
 
@@ -74,8 +73,8 @@ TEST_P(ConformationCompute, HomogeneousStateGivesSetValuesAndClosedFormStress)
 {
   const int dim = GetParam();
   // a positive definite tensor with all components distinct (2D: its xy block)
-  const double c_set[NCOMP] = {1.3, 0.9, dim == 3 ? 1.1 : 1.0, 0.2, dim == 3 ? -0.1 : 0.0,
-                               dim == 3 ? 0.05 : 0.0};
+  const double c_set[NCOMP] = {
+      1.3, 0.9, dim == 3 ? 1.1 : 1.0, 0.2, dim == 3 ? -0.1 : 0.0, dim == 3 ? 0.05 : 0.0};
   const double h = H_OVER_DR / PER_SIDE;
   const double d = lattice_density(dim);
   for (const bool fene : {false, true}) {
@@ -152,8 +151,7 @@ TEST_P(ConformationCompute, Errors)
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"compute conf all sdpd/ve/conformation 1"}),
                       "sdpd/ve/conformation takes no arguments");
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"pair_style lj/cut 0.3", "pair_coeff * * 1 0.1",
-                                                "compute conf all sdpd/ve/conformation",
-                                                "run 0"}),
+                                                "compute conf all sdpd/ve/conformation", "run 0"}),
                       "requires pair style sdpd/ve");
 }
 

@@ -104,10 +104,10 @@ TEST(Conformation, InterleavedRediagonalisationIsTheSameAsOneAtATime)
   // of its own call, for split, nearly degenerate, exactly diagonal and non-finite matrices
   const Mat3 rotated = Eigen::AngleAxisd(0.3, Vec3(1.0, 2.0, -0.5).normalized()).toRotationMatrix();
   Mat3 m[5];
-  m[0] << 2.0, 1e-3, -2e-4, 1e-3, 1.0, 3e-4, -2e-4, 3e-4, 0.5;             // split
-  m[1] << 1.0, 1e-7, 2e-7, 1e-7, 1.0 + 1e-7, -1e-7, 2e-7, -1e-7, 1.0;      // nearly degenerate
-  m[2] = Vec3(1.0, 1.0, 1.0).asDiagonal();                                 // at rest
-  m[3] = rotated * Vec3(3.0, 1.0, 0.2).asDiagonal() * rotated.transpose(); // far from diagonal
+  m[0] << 2.0, 1e-3, -2e-4, 1e-3, 1.0, 3e-4, -2e-4, 3e-4, 0.5;                // split
+  m[1] << 1.0, 1e-7, 2e-7, 1e-7, 1.0 + 1e-7, -1e-7, 2e-7, -1e-7, 1.0;         // nearly degenerate
+  m[2] = Vec3(1.0, 1.0, 1.0).asDiagonal();                                    // at rest
+  m[3] = rotated * Vec3(3.0, 1.0, 0.2).asDiagonal() * rotated.transpose();    // far from diagonal
   m[4] = m[0];
   m[4](0, 1) = m[4](1, 0) = std::nan("");
   for (int dim : {2, 3}) {
@@ -142,8 +142,8 @@ TEST(Conformation, HalfStepsInLanesAreTheSameAsOneAtATime)
   PolymerParams fene = hookean(0.5);
   fene.model = PolymerModel::FENE_P;
   fene.b = 5.0;
-  const PolymerParams polymers[6] = {hookean(1.0), hookean(0.1), fene, hookean(2.0), fene,
-                                     hookean(1.0)};
+  const PolymerParams polymers[6] = {hookean(1.0), hookean(0.1), fene,
+                                     hookean(2.0), fene,         hookean(1.0)};
   double kappa[6][9];
   for (int l = 0; l < 6; ++l) shear_gradient(0.0, kappa[l]);
   shear_gradient(3.0, kappa[1]);

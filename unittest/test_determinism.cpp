@@ -33,9 +33,10 @@ void write_lattice_data()
   if (me == 0) {
     const double dr = 1.0 / N;
     FILE *fp = fopen(DATA_FILE, "w");
-    fmt::print(fp, "square lattice {0}x{0}\n\n{1} atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
-               "{2} {3} zlo zhi\n\nMasses\n\n1 {4}\n\nAtoms # sdpd/ve\n\n", N, N * N,
-               -0.5 * dr, 0.5 * dr, dr * dr);
+    fmt::print(fp,
+               "square lattice {0}x{0}\n\n{1} atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
+               "{2} {3} zlo zhi\n\nMasses\n\n1 {4}\n\nAtoms # sdpd/ve\n\n",
+               N, N * N, -0.5 * dr, 0.5 * dr, dr * dr);
     for (int i = 0; i < N; ++i)
       for (int j = 0; j < N; ++j)
         fmt::print(fp, "{} 1 0.0 1 1 1 {} {} 0\n", 1 + i * N + j, i * dr, j * dr);
@@ -69,14 +70,14 @@ std::vector<std::string> system_commands(const std::string &newton, const std::s
           "comm_modify vel yes", "newton " + newton, fmt::format("read_data {}", DATA_FILE),
           pair_style(noise),
           fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean "
-                      "10 0.5 {}", 1.5 * dr,
-                      noise == "thermal" ? "heat_capacity 100 conductivity 0.01" : ""),
+                      "10 0.5 {}",
+                      1.5 * dr, noise == "thermal" ? "heat_capacity 100 conductivity 0.01" : ""),
           // E = C_v kB T0 (the thermal model), with a perturbation
           "variable e atom 0.01*(1.0+0.1*sin(2*PI*y))", "sdpd/ve/set all energy v_e",
           fmt::format("neighbor {} bin", 0.3 * dr), "velocity all create 0.002 87287 loop geom",
           "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
-          "sdpd/ve/set all conformation v_a 1.0 v_s", integrator(noise),
-          "fix plane all enforce2d", "timestep 0.001"};
+          "sdpd/ve/set all conformation v_a 1.0 v_s", integrator(noise), "fix plane all enforce2d",
+          "timestep 0.001"};
 }
 
 // tag -> x, v, c, E of all atoms (gathered on every rank)
@@ -93,13 +94,15 @@ std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_C
     for (int k = 0; k < 3; ++k) mine.push_back(atom->x[i][k]);
     for (int k = 0; k < 3; ++k) mine.push_back(atom->v[i][k]);
     const SDPDVE::Mat3 c = SDPDVE::tensor_from_eigenpairs(av->lambda[i], av->evec[i]);
-    for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)}) mine.push_back(ck);
+    for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)})
+      mine.push_back(ck);
     mine.push_back(av->energy[i]);
   }
   const std::vector<double> all = allgather(mine, comm);
   std::map<tagint, std::vector<double>> s;
   for (size_t k = 0; k < all.size(); k += stride)
-    s[static_cast<tagint>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
+    s[static_cast<tagint>(all[k])] =
+        std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
   return s;
 }
 
@@ -163,12 +166,14 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
   for (const char *newton : {"on", "off"}) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
     run_commands(lmp, system_commands(newton, noise));
-    if (noise == "thermal") run_commands(lmp, {"compute th all sdpd/ve/thermo", "thermo_modify norm no"});
-    run_commands(lmp, {"variable px atom mass*vx", "variable py atom mass*vy",
-                       "compute p all reduce sum v_px v_py", "variable px0 equal c_p[1]",
-                       "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
-                       "compute pa all reduce sum v_pabs", "thermo_style custom step c_p[1] c_p[2] c_pa",
-                       "run 0"});
+    if (noise == "thermal")
+      run_commands(lmp, {"compute th all sdpd/ve/thermo", "thermo_modify norm no"});
+    run_commands(lmp,
+                 {"variable px atom mass*vx", "variable py atom mass*vy",
+                  "compute p all reduce sum v_px v_py", "variable px0 equal c_p[1]",
+                  "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
+                  "compute pa all reduce sum v_pabs", "thermo_style custom step c_p[1] c_p[2] c_pa",
+                  "run 0"});
     const auto s0 = gather_state(lmp, MPI_COMM_WORLD);
     const double scale = lmp->input->variable->compute_equal("c_pa");
     const double px0 = lmp->input->variable->compute_equal("c_p[1]");
@@ -250,10 +255,10 @@ TEST_P(Determinism, VirialPerAtomSumsToGlobal)
   for (const char *newton : {"on", "off"}) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
     run_commands(lmp, system_commands(newton, noise));
-    run_commands(lmp, {"compute pv all pressure NULL virial",
-                       "compute sa all stress/atom NULL virial",
-                       "compute ss all reduce sum c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]",
-                       "thermo_style custom step c_pv[1] c_ss[1]", "thermo 10", "run 10"});
+    run_commands(lmp,
+                 {"compute pv all pressure NULL virial", "compute sa all stress/atom NULL virial",
+                  "compute ss all reduce sum c_sa[1] c_sa[2] c_sa[3] c_sa[4] c_sa[5] c_sa[6]",
+                  "thermo_style custom step c_pv[1] c_ss[1]", "thermo 10", "run 10"});
     auto *pv = lmp->modify->get_compute_by_id("pv");
     auto *ss = lmp->modify->get_compute_by_id("ss");
     pv->compute_vector();
@@ -278,8 +283,9 @@ TEST_P(Determinism, VirialPerAtomSumsToGlobal)
   // the same on rank 0 alone
   on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm) {
     run_commands(one, system_commands("on", noise));
-    run_commands(one, {"compute pv all pressure NULL virial", "thermo_style custom step c_pv[1]",
-                       "thermo 10", "run 10"});
+    run_commands(one,
+                 {"compute pv all pressure NULL virial", "thermo_style custom step c_pv[1]",
+                  "thermo 10", "run 10"});
     auto *pv = one->modify->get_compute_by_id("pv");
     pv->compute_vector();
     const double volume = one->domain->xprd * one->domain->yprd;
@@ -362,30 +368,30 @@ std::vector<std::string> wall_commands(const std::string &newton)
 {
   const int n = 12;
   const double dr = 1.0 / n;
-  std::vector<std::string> c = {"units lj", "dimension 2", "atom_style sdpd/ve",
-                                "atom_modify map array", "comm_modify vel yes", "newton " + newton,
-                                // ranks side by side in x: each wall spans both, so fluid-solid
-                                // pairs cross the rank boundary
-                                "processors * 1 1",
-                                fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
-                                fmt::format("region box block 0 1 {} {} {} {} units box",
-                                            -5 * dr, 1 + 5 * dr, -0.5 * dr, 0.5 * dr),
-                                "create_box 2 box",
-                                "region fluid block INF INF 0 1 INF INF units box",
-                                "region wall block INF INF 0 1 INF INF side out units box"};
+  std::vector<std::string> c = {
+      "units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+      "comm_modify vel yes", "newton " + newton,
+      // ranks side by side in x: each wall spans both, so fluid-solid
+      // pairs cross the rank boundary
+      "processors * 1 1", fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
+      fmt::format("region box block 0 1 {} {} {} {} units box", -5 * dr, 1 + 5 * dr, -0.5 * dr,
+                  0.5 * dr),
+      "create_box 2 box", "region fluid block INF INF 0 1 INF INF units box",
+      "region wall block INF INF 0 1 INF INF side out units box"};
   // IDs by site (create_atoms numbers atoms rank by rank): one atom per lattice site, typed by y
   for (int i = 0; i < n; i++)
     for (int j = -5; j < n + 5; j++)
       c.push_back(fmt::format("create_atoms {} single {} {} 0 units box", (j < 0 || j >= n) ? 2 : 1,
                               (i + 0.5) * dr, (j + 0.5) * dr));
-  c.insert(c.end(), {"group fluid type 1", fmt::format("mass * {}", dr * dr),
-                     "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024",
-                     fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos ideal 1.0 polymer hookean 10 0.5",
-                                 1.5 * dr),
-                     fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
-                     fmt::format("neighbor {} bin", 0.3 * dr), "velocity fluid create 0.002 87287 loop geom",
-                     "fix integrate fluid sdpd/ve noise tensor seed 77", "variable gx atom mass*0.05",
-                     "fix body fluid addforce v_gx 0 0", "fix plane all enforce2d", "timestep 0.001"});
+  c.insert(c.end(),
+           {"group fluid type 1", fmt::format("mass * {}", dr * dr),
+            "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024",
+            fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos ideal 1.0 polymer hookean 10 0.5",
+                        1.5 * dr),
+            fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+            fmt::format("neighbor {} bin", 0.3 * dr), "velocity fluid create 0.002 87287 loop geom",
+            "fix integrate fluid sdpd/ve noise tensor seed 77", "variable gx atom mass*0.05",
+            "fix body fluid addforce v_gx 0 0", "fix plane all enforce2d", "timestep 0.001"});
   return c;
 }
 
@@ -423,28 +429,32 @@ std::vector<std::string> body_commands(const std::string &newton)
 {
   const int n = 12;
   const double dr = 1.0 / n, radius = 0.2;
-  std::vector<std::string> c = {"units lj", "dimension 2", "atom_style sdpd/ve",
-                                "atom_modify map array",
-                                fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + dr),
-                                "newton " + newton, "processors * 1 1",
-                                fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
-                                fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
-                                "create_box 2 box"};
+  std::vector<std::string> c = {
+      "units lj",
+      "dimension 2",
+      "atom_style sdpd/ve",
+      "atom_modify map array",
+      fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + dr),
+      "newton " + newton,
+      "processors * 1 1",
+      fmt::format("lattice sq {} origin 0.5 0.5 0.0", n * n),
+      fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
+      "create_box 2 box"};
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       const double x = (i + 0.5) * dr, y = (j + 0.5) * dr;
       const bool solid = (x - 0.5) * (x - 0.5) + (y - 0.5) * (y - 0.5) < radius * radius;
       c.push_back(fmt::format("create_atoms {} single {} {} 0 units box", solid ? 2 : 1, x, y));
     }
-  c.insert(c.end(), {"group fluid type 1", "group disk type 2", fmt::format("mass * {}", dr * dr),
-                     "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024 friction central",
-                     fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos tait 1.0 1.0 7.0", 1.5 * dr),
-                     fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
-                     fmt::format("neighbor {} bin", 0.3 * dr),
-                     "velocity all create 1.0e-4 87287 loop geom", "fix bprop all property/atom i_body",
-                     "set group disk i_body 1", "fix integrate fluid sdpd/ve",
-                     "fix rig disk rigid/small custom i_body", "fix plane all enforce2d",
-                     "timestep 0.001"});
+  c.insert(c.end(),
+           {"group fluid type 1", "group disk type 2", fmt::format("mass * {}", dr * dr),
+            "pair_style sdpd/ve temperature 1.0e-4 noise yes seed 2024 friction central",
+            fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos tait 1.0 1.0 7.0", 1.5 * dr),
+            fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+            fmt::format("neighbor {} bin", 0.3 * dr), "velocity all create 1.0e-4 87287 loop geom",
+            "fix bprop all property/atom i_body", "set group disk i_body 1",
+            "fix integrate fluid sdpd/ve", "fix rig disk rigid/small custom i_body",
+            "fix plane all enforce2d", "timestep 0.001"});
   return c;
 }
 

@@ -48,7 +48,7 @@ TEST(Eigenpairs, IdentityAndErrors)
   evec[0] = 1.0 + 1e-3;    // stretched first eigenvector: |u1|^2 - 1 = 2e-3 + 1e-6
   EXPECT_NEAR(orthonormality_error(evec), 2.001e-3, 1e-15);
   set_identity(lambda, evec);
-  evec[2] = 0.5;           // u1 with a z component is out of plane
+  evec[2] = 0.5;    // u1 with a z component is out of plane
   EXPECT_EQ(out_of_plane_error(lambda, evec), 0.5);
 }
 

@@ -44,15 +44,15 @@ TEST_P(ShearStartupFlow, ConformationFollowsClosedForm)
     // polymer modulus G = Np d kT = 0.01 (eta_p = 0.01 eta_s): uniform in homogeneous shear, it
     // exerts no force; a larger G only tightens the elastic-wave timestep limit
     const double kT = 0.01 / (10.0 * std::pow(n, dim));
-    cmds({fmt::format("pair_style sdpd/ve temperature {}", kT),
-          fmt::format("pair_coeff * * {} viscosity 1.0 eos ideal 1.0 polymer hookean 10 {}", h,
-                      tau),
-          fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
-          fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
-          "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
-          "compute c all property/atom cxx cyy cxy", "compute cxx all reduce ave c_c[1]",
-          "compute cyy all reduce ave c_c[2]", "compute cxy all reduce ave c_c[3]",
-          fmt::format("run {}", static_cast<int>(std::lround(t_end / dt)))});
+    cmds(
+        {fmt::format("pair_style sdpd/ve temperature {}", kT),
+         fmt::format("pair_coeff * * {} viscosity 1.0 eos ideal 1.0 polymer hookean 10 {}", h, tau),
+         fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+         fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+         "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+         "compute c all property/atom cxx cyy cxy", "compute cxx all reduce ave c_c[1]",
+         "compute cyy all reduce ave c_c[2]", "compute cxy all reduce ave c_c[3]",
+         fmt::format("run {}", static_cast<int>(std::lround(t_end / dt)))});
     const double e = std::exp(-t_end / tau);
     const double cxy_exact = wi * (1.0 - e);
     const double n1_exact = 2.0 * wi * wi * (1.0 - (1.0 + t_end / tau) * e);
@@ -147,8 +147,9 @@ TEST_P(ShearStartupFlow, FixAdaptViscosity)
 
 // ---- 5. Newtonian Kolmogorov flow (Howto_sdpd_ve §6.4 with N_p = 0, §8) --------------
 
-class NewtonianKolmogorov : public LammpsTest,
-                            public ::testing::WithParamInterface<std::pair<double, double>> {};
+class NewtonianKolmogorov :
+    public LammpsTest,
+    public ::testing::WithParamInterface<std::pair<double, double>> {};
 
 TEST_P(NewtonianKolmogorov, SteadyAmplitude2D)
 {
@@ -232,11 +233,13 @@ TEST_P(SoundWave, DampingRateIsTheLongitudinalViscosity)
     ASSERT_GE(te.size(), 4u);
     // least squares of ln|A| on t (the extrema with t > 0)
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (size_t j = 0; j < te.size(); j++) sx += te[j], sy += le[j], sxx += te[j] * te[j], sxy += te[j] * le[j];
+    for (size_t j = 0; j < te.size(); j++)
+      sx += te[j], sy += le[j], sxx += te[j] * te[j], sxy += te[j] * le[j];
     const double m = te.size();
     const double gamma = -(m * sxy - sx * sy) / (m * sxx - sx * sx);
     const double expected = k * k * (zeta + 2.0 * eta * (dim - 1) / dim) / 2.0;    // rho = 1
-    RecordProperty(fmt::format("zeta{}_gamma_ratio", zeta), fmt::format("{:.4f}", gamma / expected));
+    RecordProperty(fmt::format("zeta{}_gamma_ratio", zeta),
+                   fmt::format("{:.4f}", gamma / expected));
     EXPECT_NEAR(gamma / expected, 1.0, 0.03) << "D " << dim << " zeta " << zeta;
   }
 }

@@ -80,8 +80,7 @@ struct EquipartitionCase {
   bool central = false;    // pair_style ... friction central (the noise is then B only)
 };
 
-class Equipartition : public LammpsTest, public ::testing::WithParamInterface<EquipartitionCase> {
-};
+class Equipartition : public LammpsTest, public ::testing::WithParamInterface<EquipartitionCase> {};
 
 TEST_P(Equipartition, EachComponentCarriesKT)
 {
@@ -149,8 +148,8 @@ RestSnapshots conformation_at_rest(LAMMPS_NS::LAMMPS *lmp, int dim, const std::s
   for (const auto &c :
        {std::string("pair_style sdpd/ve temperature 1e-10"),
         // dt = 0.01 tau inside the viscous (0.125 h^2/nu) and sound (0.25 h/cs) limits
-        fmt::format("pair_coeff * * {} viscosity 0.01 eos ideal 0.5 polymer hookean {} {}", dr,
-                    np, tau),
+        fmt::format("pair_coeff * * {} viscosity 0.01 eos ideal 0.5 polymer hookean {} {}", dr, np,
+                    tau),
         fmt::format("fix integrate all sdpd/ve noise {} seed 4242", model),
         fmt::format("timestep {}", dt), fmt::format("run {}", std::lround(5 * tau / dt))})
     lmp->input->one(c);
@@ -190,7 +189,12 @@ TEST_P(ConformationAtRest, EigenModelFollowsGammaLaw)
     std::vector<double> all;
     for (const auto &l : r.lambda) all.insert(all.end(), l.begin(), l.end());
     const double shape = 0.5 * np + 1.0, rate = 0.5 * np;
-    const double chi2 = chi_squared(all, [&](double x) { return gamma_p(shape, rate * x); }, 20);
+    const double chi2 = chi_squared(
+        all,
+        [&](double x) {
+          return gamma_p(shape, rate * x);
+        },
+        20);
     const Sample m = mean_and_error(all);
     RecordProperty(fmt::format("Np{}_chi2", np), fmt::format("{:.1f}", chi2));
     RecordProperty(fmt::format("Np{}_mean", np), fmt::format("{:.5f}", m.mean));

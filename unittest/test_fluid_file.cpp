@@ -22,9 +22,13 @@ class FluidFile : public LammpsTest {
   // a box with one atom type, and a pair_coeff line for it
   std::vector<std::string> setup(const std::string &units, const std::string &coeff) const
   {
-    return {fmt::format("units {}", units), "atom_style sdpd/ve",
-            "region box block 0 1 0 1 0 1", "create_box 1 box", "mass 1 1.0",
-            "pair_style sdpd/ve temperature 1.0e-4", "pair_coeff 1 1 0.1 " + coeff};
+    return {fmt::format("units {}", units),
+            "atom_style sdpd/ve",
+            "region box block 0 1 0 1 0 1",
+            "create_box 1 box",
+            "mass 1 1.0",
+            "pair_style sdpd/ve temperature 1.0e-4",
+            "pair_coeff 1 1 0.1 " + coeff};
   }
 
   TypeParameters parameters_of(const std::string &coeff)

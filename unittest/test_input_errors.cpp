@@ -53,7 +53,8 @@ TEST_F(InputErrors, PairStyleSettings)
 TEST_F(InputErrors, PairCoeffRanges)
 {
   cmds(with(BOX, {"pair_style sdpd/ve temperature 1"}));
-  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0 viscosity 0.1 eos ideal 1"}, "smoothing length h must be > 0");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0 viscosity 0.1 eos ideal 1"},
+                      "smoothing length h must be > 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity -1 eos ideal 1"}, "viscosity must be > 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 eos ideal 1"}, "viscosity is required");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 bulk -0.1 eos ideal 1"},
@@ -69,33 +70,47 @@ TEST_F(InputErrors, PairCoeffRanges)
 
 TEST_F(InputErrors, PairInit)
 {
-  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1",
-                                 "pair_coeff * * 0.1 viscosity 0.1", "run 0"}),
-                      "no equation of state for atom type 1");
+  EXPECT_LAMMPS_ERROR(
+      with(BOX, {"pair_style sdpd/ve temperature 1", "pair_coeff * * 0.1 viscosity 0.1", "run 0"}),
+      "no equation of state for atom type 1");
   restart_instance();
-  EXPECT_LAMMPS_ERROR(with(BOX, {"comm_modify vel no", "pair_style sdpd/ve temperature 1", COEFF,
-                                 "run 0"}),
-                      "comm_modify vel yes");
+  EXPECT_LAMMPS_ERROR(
+      with(BOX, {"comm_modify vel no", "pair_style sdpd/ve temperature 1", COEFF, "run 0"}),
+      "comm_modify vel yes");
   restart_instance();
   // a = 2 eta - zeta < 0 in 2D
-  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1",
-                                 "pair_coeff * * 0.1 viscosity 0.1 bulk 0.5 eos ideal 1", "run 0"}),
+  EXPECT_LAMMPS_ERROR(with(BOX,
+                           {"pair_style sdpd/ve temperature 1",
+                            "pair_coeff * * 0.1 viscosity 0.1 bulk 0.5 eos ideal 1", "run 0"}),
                       "bulk viscosity .* too large");
   restart_instance();
   // cutoff 3h = 0.6 > half the box: the pair noise would be drawn twice for the same two IDs
-  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1 noise yes seed 5",
-                                 "pair_coeff * * 0.2 viscosity 0.1 eos ideal 1",
-                                 "fix integrate all sdpd/ve", "run 0"}),
-                      "shortest periodic vector .* must exceed twice the cutoff");
+  EXPECT_LAMMPS_ERROR(
+      with(BOX,
+           {"pair_style sdpd/ve temperature 1 noise yes seed 5",
+            "pair_coeff * * 0.2 viscosity 0.1 eos ideal 1", "fix integrate all sdpd/ve", "run 0"}),
+      "shortest periodic vector .* must exceed twice the cutoff");
   restart_instance();
-  const std::vector<std::string> real_units = {
-      "units real", "atom_style sdpd/ve", "comm_modify vel yes", "region box block 0 1 0 1 0 1",
-      "create_box 1 box", "mass 1 1", "pair_style sdpd/ve temperature 1", COEFF, "run 0"};
+  const std::vector<std::string> real_units = {"units real",
+                                               "atom_style sdpd/ve",
+                                               "comm_modify vel yes",
+                                               "region box block 0 1 0 1 0 1",
+                                               "create_box 1 box",
+                                               "mass 1 1",
+                                               "pair_style sdpd/ve temperature 1",
+                                               COEFF,
+                                               "run 0"};
   EXPECT_LAMMPS_ERROR(real_units, "requires units lj, si, cgs, micro or nano");
   restart_instance();
-  const std::vector<std::string> atomic = {
-      "units lj", "atom_style atomic", "comm_modify vel yes", "region box block 0 1 0 1 0 1",
-      "create_box 1 box", "mass 1 1", "pair_style sdpd/ve temperature 1", COEFF, "run 0"};
+  const std::vector<std::string> atomic = {"units lj",
+                                           "atom_style atomic",
+                                           "comm_modify vel yes",
+                                           "region box block 0 1 0 1 0 1",
+                                           "create_box 1 box",
+                                           "mass 1 1",
+                                           "pair_style sdpd/ve temperature 1",
+                                           COEFF,
+                                           "run 0"};
   EXPECT_LAMMPS_ERROR(atomic, "requires atom style sdpd/ve");
 }
 
@@ -103,41 +118,56 @@ TEST_F(InputErrors, FixKeywords)
 {
   cmds(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF}));
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve rotation euler"}, "rotation must be jacobi or cayley");
-  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise white seed 3"}, "noise must be none, eigen or tensor");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise white seed 3"},
+                      "noise must be none, eigen or tensor");
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise eigen"}, "requires keyword seed");
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise eigen seed -4"}, "seed must be a positive integer");
-  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise tensor seed 4 rotation cayley"}, "use rotation jacobi");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise tensor seed 4 rotation cayley"},
+                      "use rotation jacobi");
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve speed 4"}, "unknown keyword speed");
 }
 
 TEST_F(InputErrors, TensorNoiseNeedsEnoughDumbbells)
 {
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
-                  "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 2 1.0",
-                  "fix f all sdpd/ve noise tensor seed 9"}));
-  EXPECT_LAMMPS_ERROR({"run 0"}, "noise tensor needs Np >= D \\+ 1 \\(atom type 1 has Np = 2 in 2D\\)");
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1",
+             "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 2 1.0",
+             "fix f all sdpd/ve noise tensor seed 9"}));
+  EXPECT_LAMMPS_ERROR({"run 0"},
+                      "noise tensor needs Np >= D \\+ 1 \\(atom type 1 has Np = 2 in 2D\\)");
 }
 
 TEST_F(InputErrors, FenePOverextensionNamesAtomAndStep)
 {
   // tr c = 8 >= b + D = 7 at the start
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
-                  "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer fenep 10 1.0 5",
-                  "sdpd/ve/set all conformation 4 4 0", "fix f all sdpd/ve"}));
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1",
+             "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer fenep 10 1.0 5",
+             "sdpd/ve/set all conformation 4 4 0", "fix f all sdpd/ve"}));
   EXPECT_LAMMPS_ERROR({"run 0"}, "FENE-P conformation of atom [0-9]+ overextended at step 0");
 }
 
 TEST_F(InputErrors, DeformRemapVNeedsGroupAll)
 {
   // LAMMPS 4Feb2025 shifts ghost velocities for remap v correctly only with group all
-  const std::vector<std::string> sheared = {
-      "units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-      "comm_modify vel yes", "lattice sq 100",
-      "region box prism 0 1 0 1 -0.05 0.05 0 0 0 units box", "create_box 1 box",
-      "create_atoms 1 box", "mass 1 0.01", "fix plane all enforce2d",
-      "pair_style sdpd/ve temperature 1", COEFF, "region low block INF INF INF 0.5 INF INF",
-      "group low region low", "fix shear low deform 1 xy erate 0.1 remap v",
-      "fix f all sdpd/ve", "run 0"};
+  const std::vector<std::string> sheared = {"units lj",
+                                            "dimension 2",
+                                            "atom_style sdpd/ve",
+                                            "atom_modify map array",
+                                            "comm_modify vel yes",
+                                            "lattice sq 100",
+                                            "region box prism 0 1 0 1 -0.05 0.05 0 0 0 units box",
+                                            "create_box 1 box",
+                                            "create_atoms 1 box",
+                                            "mass 1 0.01",
+                                            "fix plane all enforce2d",
+                                            "pair_style sdpd/ve temperature 1",
+                                            COEFF,
+                                            "region low block INF INF INF 0.5 INF INF",
+                                            "group low region low",
+                                            "fix shear low deform 1 xy erate 0.1 remap v",
+                                            "fix f all sdpd/ve",
+                                            "run 0"};
   EXPECT_LAMMPS_ERROR(sheared, "fix deform with remap v must use group all");
 }
 
@@ -148,22 +178,26 @@ TEST_F(InputErrors, ThermalModel)
                       "heat_capacity must be > 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 conductivity -1"},
                       "conductivity must be >= 0");
-  EXPECT_LAMMPS_ERROR(std::vector<std::string>({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1", "run 0"}),
-                      "thermal yes needs heat_capacity > 0 for atom type 1");
-  EXPECT_LAMMPS_ERROR(std::vector<std::string>(
-                          {"pair_coeff * * 0.1 viscosity 0.1 eos tait 1 1 7 heat_capacity 1", "run 0"}),
-                      "thermal yes needs eos ideal for atom type 1");
+  EXPECT_LAMMPS_ERROR(
+      std::vector<std::string>({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1", "run 0"}),
+      "thermal yes needs heat_capacity > 0 for atom type 1");
+  EXPECT_LAMMPS_ERROR(
+      std::vector<std::string>(
+          {"pair_coeff * * 0.1 viscosity 0.1 eos tait 1 1 7 heat_capacity 1", "run 0"}),
+      "thermal yes needs eos ideal for atom type 1");
   restart_instance();
   // E = 0 set explicitly: T = 0 is refused with the atom and step
-  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1 thermal yes",
-                                 "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 heat_capacity 1",
-                                 "sdpd/ve/set all energy 0.0", "fix f all sdpd/ve", "run 0"}),
+  EXPECT_LAMMPS_ERROR(with(BOX,
+                           {"pair_style sdpd/ve temperature 1 thermal yes",
+                            "pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 heat_capacity 1",
+                            "sdpd/ve/set all energy 0.0", "fix f all sdpd/ve", "run 0"}),
                       "internal energy of atom [0-9]+ is 0 at step 0");
   restart_instance();
-  EXPECT_LAMMPS_ERROR(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF,
-                                 "compute th all sdpd/ve/thermo", "fix f all sdpd/ve",
-                                 "thermo_style custom step c_th[3]", "run 0"}),
-                      "Compute sdpd/ve/thermo requires pair style sdpd/ve with thermal yes");
+  EXPECT_LAMMPS_ERROR(
+      with(BOX,
+           {"pair_style sdpd/ve temperature 1", COEFF, "compute th all sdpd/ve/thermo",
+            "fix f all sdpd/ve", "thermo_style custom step c_th[3]", "run 0"}),
+      "Compute sdpd/ve/thermo requires pair style sdpd/ve with thermal yes");
 }
 
 TEST_F(InputErrors, DuplicateAtomIdsRefused)
@@ -172,7 +206,8 @@ TEST_F(InputErrors, DuplicateAtomIdsRefused)
   // itself does not notice; the noise would give both the same numbers. (Ran silently before.)
   if (rank() == 0) {
     FILE *fp = fopen("duplicate_ids.data", "w");
-    fmt::print(fp, "duplicate IDs\n\n16 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
+    fmt::print(fp,
+               "duplicate IDs\n\n16 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n"
                "-0.125 0.125 zlo zhi\n\nMasses\n\n1 0.0625\n\nAtoms # sdpd/ve\n\n");
     for (int i = 0; i < 16; i++)
       fmt::print(fp, "{} 1 0.0 1 1 1 {} {} 0\n", i == 5 ? 5 : i + 1, 0.25 * (i % 4) + 0.125,
@@ -192,10 +227,10 @@ TEST_F(InputErrors, BlowUpNamesAtomAndStep)
   // a timestep 20 times the viscous limit 0.125 rho h^2 / eta: the velocities run away within a
   // few steps; the run stops with the atom and the step instead of LAMMPS' "Lost atoms", and a
   // warning at setup prints the limits (before: "Lost atoms: original 100 current 0")
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
-                  "pair_coeff * * 0.15 viscosity 1.0 eos ideal 0.01", "fix integrate all sdpd/ve",
-                  "velocity all create 1e-4 4928 loop geom",
-                  fmt::format("timestep {}", 20.0 * 0.125 * 1.0 * 0.15 * 0.15 / 1.0)}));
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1", "pair_coeff * * 0.15 viscosity 1.0 eos ideal 0.01",
+             "fix integrate all sdpd/ve", "velocity all create 1e-4 4928 loop geom",
+             fmt::format("timestep {}", 20.0 * 0.125 * 1.0 * 0.15 * 0.15 / 1.0)}));
   const int warnings = lmp->error->get_numwarn();
   EXPECT_LAMMPS_ERROR({"run 200"}, "Fix sdpd/ve: atom [0-9]+ would move .* at step [0-9]+");
   EXPECT_GT(lmp->error->get_numwarn(), warnings) << "the setup must warn about the timestep";
@@ -203,9 +238,9 @@ TEST_F(InputErrors, BlowUpNamesAtomAndStep)
 
 TEST_F(InputErrors, TimestepWithinLimitsNoWarning)
 {
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1",
-                  "pair_coeff * * 0.15 viscosity 0.1 eos ideal 1.0", "fix integrate all sdpd/ve",
-                  "timestep 0.005"}));
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1", "pair_coeff * * 0.15 viscosity 0.1 eos ideal 1.0",
+             "fix integrate all sdpd/ve", "timestep 0.005"}));
   const int warnings = lmp->error->get_numwarn();
   cmd("run 10");
   EXPECT_EQ(lmp->error->get_numwarn(), warnings);
@@ -219,7 +254,8 @@ TEST_F(InputErrors, HybridTypeWithoutSdpdCoefficients)
   cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
         "comm_modify vel yes", "lattice sq 100", "region box block 0 1 0 1 -0.05 0.05 units box",
         "create_box 2 box", "create_atoms 1 box", "set type 1 type/fraction 2 0.1 4928",
-        "mass * 0.01", "fix plane all enforce2d", "pair_style hybrid sdpd/ve temperature 1 lj/cut 0.1",
+        "mass * 0.01", "fix plane all enforce2d",
+        "pair_style hybrid sdpd/ve temperature 1 lj/cut 0.1",
         "pair_coeff 1 1 sdpd/ve 0.15 viscosity 0.1 eos ideal 1.0", "pair_coeff 1 2 none",
         "pair_coeff 2 2 lj/cut 0.001 0.05", "group fluid type 1", "fix integrate fluid sdpd/ve"});
   EXPECT_LAMMPS_ERROR({"run 0"}, "atom type 2 has no sdpd/ve coefficients.*solid.*hybrid/overlay");
@@ -232,8 +268,8 @@ TEST_F(InputErrors, FixNveOnPolymerAtomsWarns)
 {
   // fix nve instead of fix sdpd/ve: the conformation would stay at its initial value silently
   // (before: no message); with fix sdpd/ve there is no such warning
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1", COEFF, "fix move all nve",
-                  "timestep 0.0005"}));
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1", COEFF, "fix move all nve", "timestep 0.0005"}));
   int warnings = lmp->error->get_numwarn();
   cmd("run 1");
   EXPECT_GT(lmp->error->get_numwarn(), warnings);
@@ -245,9 +281,10 @@ TEST_F(InputErrors, FixNveOnPolymerAtomsWarns)
 
 TEST_F(InputErrors, CentralFrictionFixesTheBulkViscosity)
 {
-  cmds(with(BOX, {"pair_style sdpd/ve temperature 1 friction central",
-                  "pair_coeff * * 0.15 viscosity 0.1 bulk 0.05 eos ideal 1.0",
-                  "fix integrate all sdpd/ve"}));
+  cmds(with(BOX,
+            {"pair_style sdpd/ve temperature 1 friction central",
+             "pair_coeff * * 0.15 viscosity 0.1 bulk 0.05 eos ideal 1.0",
+             "fix integrate all sdpd/ve"}));
   EXPECT_LAMMPS_ERROR({"run 0"}, "friction central fixes the bulk viscosity at \\(D\\+2\\) eta/D");
 }
 
@@ -262,13 +299,20 @@ TEST_F(InputErrors, NoiseImagesCheckUsesShortestLatticeVector)
     restart_instance();
     const double dr = 1.0 / n;
     const std::vector<std::string> box = {
-        "units lj", "atom_style sdpd/ve", "atom_modify map array", "comm_modify vel yes",
+        "units lj",
+        "atom_style sdpd/ve",
+        "atom_modify map array",
+        "comm_modify vel yes",
         fmt::format("lattice sc {}", std::pow(n, 3)),
-        "region box prism 0 1 0 1 0 1 0.5 0.5 0.5 units box", "create_box 1 box",
-        "create_atoms 1 box", fmt::format("mass 1 {}", std::pow(dr, 3)),
+        "region box prism 0 1 0 1 0 1 0.5 0.5 0.5 units box",
+        "create_box 1 box",
+        "create_atoms 1 box",
+        fmt::format("mass 1 {}", std::pow(dr, 3)),
         "pair_style sdpd/ve temperature 1e-4 noise yes seed 5",
         fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1", 1.5 * dr),
-        fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate all sdpd/ve", "run 0"};
+        fmt::format("neighbor {} bin", 0.3 * dr),
+        "fix integrate all sdpd/ve",
+        "run 0"};
     if (n == 10) {
       EXPECT_EQ(SDPDVETest::error_of(lmp, box), "") << "10^3 at tilt L/2 must be accepted";
     } else {

@@ -39,8 +39,11 @@ TEST_P(KernelTest, Normalised)
   const auto c = GetParam();
   const double h = 0.37;
   Kernel k(c.type, c.dim, h);
-  EXPECT_NEAR(radial_integral(c.dim, k.cutoff(), [&](double r) { return k.value(r); }), 1.0,
-              1e-9);
+  EXPECT_NEAR(radial_integral(c.dim, k.cutoff(),
+                              [&](double r) {
+                                return k.value(r);
+                              }),
+              1.0, 1e-9);
   // (3-s)^5 or (1-s/2)^4 at the rounded support: zero to ~1e-70 of W(0)
   EXPECT_LT(k.value(k.cutoff()), 1e-60 * k.value(0.0));
   EXPECT_EQ(k.value(1.01 * k.cutoff()), 0.0);
@@ -69,8 +72,9 @@ TEST_P(KernelTest, SecondMomentIsIdentity)
   // integral of F(r) r^2 e_x e_x = (1/D) integral of F(r) r^2 over space = 1
   const auto c = GetParam();
   Kernel k(c.type, c.dim, 0.5);
-  const double m2 =
-      radial_integral(c.dim, k.cutoff(), [&](double r) { return k.gradient_factor(r) * r * r; });
+  const double m2 = radial_integral(c.dim, k.cutoff(), [&](double r) {
+    return k.gradient_factor(r) * r * r;
+  });
   EXPECT_NEAR(m2 / c.dim, 1.0, 1e-9);
 }
 

@@ -156,9 +156,18 @@ class KolmogorovSteady : public KolmogorovTest, public ::testing::WithParamInter
   void run(const std::string &eos)
   {
     run_example(fmt::format("steady{}d_{}", dim(), eos),
-                {{"dim", std::to_string(dim())}, {"N", std::to_string(across())}, {"Nz", "4"},
-                 {"hfac", "1.5"}, {"tau", "2.0"}, {"G", "0.01"}, {"nu", "0.02"}, {"v0", "2e-4"},
-                 {"zeta", "0.0"}, {"eos", eos}, {"start", "steady"}, {"tend", "10"}});
+                {{"dim", std::to_string(dim())},
+                 {"N", std::to_string(across())},
+                 {"Nz", "4"},
+                 {"hfac", "1.5"},
+                 {"tau", "2.0"},
+                 {"G", "0.01"},
+                 {"nu", "0.02"},
+                 {"v0", "2e-4"},
+                 {"zeta", "0.0"},
+                 {"eos", eos},
+                 {"start", "steady"},
+                 {"tend", "10"}});
   }
 };
 
@@ -201,8 +210,8 @@ TEST_P(KolmogorovSteady, DiscreteOperatorsFollowLatticeSums)
   // (3D: b = a = 5 eta/3), stress symmetrisation) shows at the percent level.
   run("tait");
   const auto [q, p] = lattice_factors(across(), 1.5, dim());
-  const double u = fluid.v0 * (fluid.eta + fluid.G * fluid.tau) /
-      (p * fluid.eta + q * q * fluid.G * fluid.tau);
+  const double u =
+      fluid.v0 * (fluid.eta + fluid.G * fluid.tau) / (p * fluid.eta + q * q * fluid.G * fluid.tau);
   const double c = q * fluid.tau * fluid.k * u;
   const Modes mv = vx_modes(), mc = cxy_modes(), mx = cxx_minus_one_modes();
   EXPECT_NEAR(mv.s / u, 1.0, 1e-3) << "q " << q << " p " << p;
@@ -230,9 +239,17 @@ TEST_F(KolmogorovTest, SteadyProfilesElastic2D)
 {
   const Kolmogorov fluid{0.02, 0.01, 200.0, 2e-4};
   run_example("steady2d_tau200",
-              {{"dim", "2"}, {"N", "30"}, {"hfac", "1.5"}, {"tau", "200"}, {"G", "0.01"},
-               {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "ideal"},
-               {"start", "steady"}, {"tend", "15"}});
+              {{"dim", "2"},
+               {"N", "30"},
+               {"hfac", "1.5"},
+               {"tau", "200"},
+               {"G", "0.01"},
+               {"nu", "0.02"},
+               {"v0", "2e-4"},
+               {"zeta", "0.0"},
+               {"eos", "ideal"},
+               {"start", "steady"},
+               {"tend", "15"}});
   const double wk = fluid.tau * fluid.v0 * fluid.k;
   const Modes mv = vx_modes(), mc = cxy_modes(), mx = cxx_minus_one_modes();
   EXPECT_NEAR(mv.s / fluid.v0, 1.0, 0.07);
@@ -260,20 +277,32 @@ struct StartupCase {
   double tau, tend, dtau, tol_u, tol_c;
 };
 
-class KolmogorovStartup : public KolmogorovTest, public ::testing::WithParamInterface<StartupCase> {};
+class KolmogorovStartup :
+    public KolmogorovTest,
+    public ::testing::WithParamInterface<StartupCase> {};
 
 TEST_P(KolmogorovStartup, FollowsEqs67And68)
 {
   const StartupCase sc = GetParam();
   const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
   run_example(fmt::format("startup{}d_tau{}", sc.dim, sc.tau),
-              {{"dim", std::to_string(sc.dim)}, {"N", sc.dim == 2 ? "30" : "20"}, {"Nz", "4"},
-               {"hfac", "1.5"}, {"tau", fmt::format("{}", sc.tau)}, {"G", "0.01"},
-               {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "ideal"},
-               {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
+              {{"dim", std::to_string(sc.dim)},
+               {"N", sc.dim == 2 ? "30" : "20"},
+               {"Nz", "4"},
+               {"hfac", "1.5"},
+               {"tau", fmt::format("{}", sc.tau)},
+               {"G", "0.01"},
+               {"nu", "0.02"},
+               {"v0", "2e-4"},
+               {"zeta", "0.0"},
+               {"eos", "ideal"},
+               {"start", "rest"},
+               {"dtau", fmt::format("{}", sc.dtau)},
                {"tend", fmt::format("{}", sc.tend)}});
   ASSERT_GT(series.size(), 150u);
-  const auto [err_u, err_c] = startup_errors([&](double t) { return fluid.startup(t); });
+  const auto [err_u, err_c] = startup_errors([&](double t) {
+    return fluid.startup(t);
+  });
   EXPECT_GT(series.back().t, 0.99 * sc.tend);
   EXPECT_LT(err_u, sc.tol_u) << "tau " << sc.tau << " dim " << sc.dim;
   EXPECT_LT(err_c, sc.tol_c) << "tau " << sc.tau << " dim " << sc.dim;
@@ -287,14 +316,13 @@ TEST_P(KolmogorovStartup, FollowsEqs67And68)
 // C 5.4% (mostly the background pressure on the sliding rows: 0.5% with a Tait solvent, below). 3D (20 across, kh = 0.47, q = 0.950): tau = 0.02: U 2.7%,
 // C 2.8%; tau = 2: U 6.5%, C 1.9%; tau = 200: U 7.9%, C 5.2%. A missing or doubled polymer stress,
 // or tau off by 2, moves U or C by tens of percent in each case.
-INSTANTIATE_TEST_SUITE_P(
-    Weissenberg, KolmogorovStartup,
-    ::testing::Values(StartupCase{2, 0.02, 4.0, 0.25, 0.01, 0.03},
-                      StartupCase{2, 2.0, 10.0, 0.02, 0.035, 0.013},
-                      StartupCase{2, 200.0, 20.0, 0.02, 0.08, 0.08},
-                      StartupCase{3, 0.02, 4.0, 0.25, 0.04, 0.042},
-                      StartupCase{3, 2.0, 10.0, 0.02, 0.10, 0.03},
-                      StartupCase{3, 200.0, 20.0, 0.02, 0.12, 0.08}));
+INSTANTIATE_TEST_SUITE_P(Weissenberg, KolmogorovStartup,
+                         ::testing::Values(StartupCase{2, 0.02, 4.0, 0.25, 0.01, 0.03},
+                                           StartupCase{2, 2.0, 10.0, 0.02, 0.035, 0.013},
+                                           StartupCase{2, 200.0, 20.0, 0.02, 0.08, 0.08},
+                                           StartupCase{3, 0.02, 4.0, 0.25, 0.04, 0.042},
+                                           StartupCase{3, 2.0, 10.0, 0.02, 0.10, 0.03},
+                                           StartupCase{3, 200.0, 20.0, 0.02, 0.12, 0.08}));
 
 // The same start-ups in 2D and 3D with a Tait solvent (no background pressure), against Eqs. 67-68 with
 // the lattice factors (eta -> p eta, G -> q^2 G, C -> q C, same g0): this isolates what the
@@ -303,8 +331,9 @@ INSTANTIATE_TEST_SUITE_P(
 // 1.4 dr there); against the plain Eqs. 67-68 the same runs are off by 1.1-3.8%. 3D (20 across,
 // slab of 4 layers): tau = 0.02: 0.08%, 0.18%; tau = 2: 0.56%, 0.25% (an independent check of a
 // 3D cube start-up gave 0.56%, 0.25%); against the plain equations 2.7-6.5%. Bound 1%.
-class KolmogorovStartupLattice : public KolmogorovTest,
-                                 public ::testing::WithParamInterface<StartupCase> {};
+class KolmogorovStartupLattice :
+    public KolmogorovTest,
+    public ::testing::WithParamInterface<StartupCase> {};
 
 TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
 {
@@ -312,16 +341,25 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
   const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
   const int n = sc.dim == 2 ? 30 : 20;
   run_example(fmt::format("startup{}d_tait_tau{}", sc.dim, sc.tau),
-              {{"dim", std::to_string(sc.dim)}, {"N", std::to_string(n)}, {"Nz", "4"},
-               {"hfac", "1.5"}, {"tau", fmt::format("{}", sc.tau)}, {"G", "0.01"},
-               {"nu", "0.02"}, {"v0", "2e-4"}, {"zeta", "0.0"}, {"eos", "tait"},
-               {"start", "rest"}, {"dtau", fmt::format("{}", sc.dtau)},
+              {{"dim", std::to_string(sc.dim)},
+               {"N", std::to_string(n)},
+               {"Nz", "4"},
+               {"hfac", "1.5"},
+               {"tau", fmt::format("{}", sc.tau)},
+               {"G", "0.01"},
+               {"nu", "0.02"},
+               {"v0", "2e-4"},
+               {"zeta", "0.0"},
+               {"eos", "tait"},
+               {"start", "rest"},
+               {"dtau", fmt::format("{}", sc.dtau)},
                {"tend", fmt::format("{}", sc.tend)}});
   ASSERT_GT(series.size(), 150u);
   const std::pair<double, double> qp = lattice_factors(n, 1.5, sc.dim);
   const double q = qp.first, p = qp.second;    // plain variables: a lambda captures q below
   Kolmogorov lattice{p * fluid.eta, q * q * fluid.G, fluid.tau, 0.0};
-  lattice.v0 = fluid.g0() * fluid.rho / (fluid.k * fluid.k * (lattice.eta + lattice.G * lattice.tau));
+  lattice.v0 =
+      fluid.g0() * fluid.rho / (fluid.k * fluid.k * (lattice.eta + lattice.G * lattice.tau));
   const auto [err_u, err_c] = startup_errors([&](double t) {
     const auto [u, c_tilde] = lattice.startup(t);
     return std::make_pair(u, q * c_tilde);
@@ -352,10 +390,19 @@ TEST_F(KolmogorovTest, NewtonianSteadyAmplitude3D)
   const int n = 40;
   const double eta = 0.1, v0 = 0.01, k = kTwoPi;
   const double tend = 2.0 / (eta * k * k);
-  run_example("newtonian3d", {{"dim", "3"}, {"N", std::to_string(n)}, {"Nz", "4"}, {"hfac", "1.5"},
-                              {"G", "0"}, {"tau", "1"}, {"nu", fmt::format("{}", eta)},
-                              {"v0", fmt::format("{}", v0)}, {"zeta", "0.0"}, {"eos", "ideal"},
-                              {"start", "steady"}, {"tend", fmt::format("{}", tend)}});
+  run_example("newtonian3d",
+              {{"dim", "3"},
+               {"N", std::to_string(n)},
+               {"Nz", "4"},
+               {"hfac", "1.5"},
+               {"G", "0"},
+               {"tau", "1"},
+               {"nu", fmt::format("{}", eta)},
+               {"v0", fmt::format("{}", v0)},
+               {"zeta", "0.0"},
+               {"eos", "ideal"},
+               {"start", "steady"},
+               {"tend", fmt::format("{}", tend)}});
   const double ratio = vx_modes().s / v0;
   const double p = lattice_factors(n, 1.5, 3).second;
   EXPECT_NEAR(ratio, 1.0 / p, 0.003);

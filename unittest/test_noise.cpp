@@ -240,7 +240,8 @@ TEST(PairNoise, FrictionGivesShearAndBulkViscosity)
             << "D " << dim << " zeta " << zeta;
         const Friction central = central_friction_coefficients(dim, eta);
         EXPECT_EQ(central.a, 0.0);
-        EXPECT_NEAR(central.b / (2.0 * (dim + 2)), eta, 1e-14 * eta) << "friction central, D " << dim;
+        EXPECT_NEAR(central.b / (2.0 * (dim + 2)), eta, 1e-14 * eta)
+            << "friction central, D " << dim;
       }
 }
 
@@ -280,8 +281,12 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
       };
       SymmetricMatrix sum = {0, 0, 0, 0, 0, 0};
       for (const auto &m : a) {
-        sum.xx += m.xx; sum.yy += m.yy; sum.zz += m.zz;
-        sum.xy += m.xy; sum.xz += m.xz; sum.yz += m.yz;
+        sum.xx += m.xx;
+        sum.yy += m.yy;
+        sum.zz += m.zz;
+        sum.xy += m.xy;
+        sum.xz += m.xz;
+        sum.yz += m.yz;
       }
       const double gamma[6] = {sum.xx, sum.yy, sum.zz, sum.xy, sum.xz, sum.yz};
       // the forces for velocities v (noise off)
@@ -292,7 +297,8 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
         wall_slip_and_noise(gamma, fl, 0.0, nullptr, slip, noise);
         Eigen::VectorXd out = Eigen::VectorXd::Zero(nv);
         for (int f = 0; f < n; ++f) {
-          const Eigen::Vector3d rel = v.segment<3>(3 * f) - vw - Eigen::Vector3d(slip[0], slip[1], slip[2]);
+          const Eigen::Vector3d rel =
+              v.segment<3>(3 * f) - vw - Eigen::Vector3d(slip[0], slip[1], slip[2]);
           out.segment<3>(3 * f) -= times(a[f], rel);
           out.segment<3>(3 * n) += times(a[f], rel);
         }
@@ -334,8 +340,10 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
       const Eigen::MatrixXd target = kT * (friction + friction.transpose());
       const Eigen::MatrixXd with = (pair_cov + mirror * mirror.transpose()) * dt;
       const Eigen::MatrixXd without = pair_cov * dt;
-      EXPECT_LT((with - target).norm(), 1e-12 * target.norm()) << "D " << dim << " central " << central;
-      EXPECT_GT((without - target).norm(), 0.1 * target.norm()) << "D " << dim << " central " << central;
+      EXPECT_LT((with - target).norm(), 1e-12 * target.norm())
+          << "D " << dim << " central " << central;
+      EXPECT_GT((without - target).norm(), 0.1 * target.norm())
+          << "D " << dim << " central " << central;
     }
 }
 

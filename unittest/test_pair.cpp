@@ -54,8 +54,8 @@ TEST(PairInteraction, ForceIsTheFormula)
   const double r[3] = {p.dx, p.dy, p.dz}, e[3] = {p.dx / p.r, p.dy / p.r, p.dz / p.r};
   const double fij = p.minus_dw / p.r;    // F_ij
   const double omega[3] = {fij * r[0], fij * r[1], fij * r[2]};
-  const double s[3][3] = {{p.s[0], p.s[3], p.s[4]}, {p.s[3], p.s[1], p.s[5]},
-                          {p.s[4], p.s[5], p.s[2]}};
+  const double s[3][3] = {
+      {p.s[0], p.s[3], p.s[4]}, {p.s[3], p.s[1], p.s[5]}, {p.s[4], p.s[5], p.s[2]}};
   const double ev = e[0] * V[0] + e[1] * V[1] + e[2] * V[2];
   for (int m = 0; m < 3; m++) {
     const double rev = s[m][0] * omega[0] + s[m][1] * omega[1] + s[m][2] * omega[2];
@@ -160,8 +160,8 @@ TEST(PairVirial, FrictionTallyIsItsTwoParts)
   const double rfa = r[0] * fa[0] + r[1] * fa[1] + r[2] * fa[2];
   for (int k = 0; k < 6; k++) {
     const int m = row[k], n = col[k];
-    const double expected = 0.5 * (r[m] * frev[n] + r[n] * frev[m]) + r[m] * fa[n] +
-        fa[m] * r[n] - (m == n ? rfa : 0.0) + r[m] * fb[n];
+    const double expected = 0.5 * (r[m] * frev[n] + r[n] * frev[m]) + r[m] * fa[n] + fa[m] * r[n] -
+        (m == n ? rfa : 0.0) + r[m] * fb[n];
     EXPECT_NEAR(got[k], expected, 1e-15) << "component " << k;
   }
   // a central b-force is symmetric: r fb = fb r

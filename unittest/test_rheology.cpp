@@ -87,18 +87,27 @@ std::pair<double, double> oldroyd_b(double omega)
 class OscillatoryShear : public LammpsTest {
  protected:
   // Runs in.saos with these variables and fits its series over the measured periods.
-  Moduli run_saos(const std::string &name, int dim, double wt, const std::string &model,
-                  int n, int ncycle, double ttrans = 8.0)
+  Moduli run_saos(const std::string &name, int dim, double wt, const std::string &model, int n,
+                  int ncycle, double ttrans = 8.0)
   {
     restart_instance();
     const std::string file = name + ".dat";
-    const std::map<std::string, std::string> vars = {
-        {"dim", std::to_string(dim)}, {"N", std::to_string(n)}, {"hfac", "1.5"},
-        {"wt", fmt::format("{}", wt)}, {"gamma0", fmt::format("{}", kGamma0)},
-        {"tau", fmt::format("{}", kTau)}, {"G", fmt::format("{}", kG)},
-        {"eta", fmt::format("{}", kEta)}, {"model", model}, {"bmax", "10"}, {"cs", "4.0"},
-        {"eos", "tait"}, {"ncycle", std::to_string(ncycle)}, {"ttrans", fmt::format("{}", ttrans)},
-        {"nper", "400"}, {"out", file}};
+    const std::map<std::string, std::string> vars = {{"dim", std::to_string(dim)},
+                                                     {"N", std::to_string(n)},
+                                                     {"hfac", "1.5"},
+                                                     {"wt", fmt::format("{}", wt)},
+                                                     {"gamma0", fmt::format("{}", kGamma0)},
+                                                     {"tau", fmt::format("{}", kTau)},
+                                                     {"G", fmt::format("{}", kG)},
+                                                     {"eta", fmt::format("{}", kEta)},
+                                                     {"model", model},
+                                                     {"bmax", "10"},
+                                                     {"cs", "4.0"},
+                                                     {"eos", "tait"},
+                                                     {"ncycle", std::to_string(ncycle)},
+                                                     {"ttrans", fmt::format("{}", ttrans)},
+                                                     {"nper", "400"},
+                                                     {"out", file}};
     for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
     lmp->input->file(SDPD_VE_EXAMPLES_DIR "/microrheology/in.saos");
     const double omega = wt / kTau, period = 2.0 * M_PI / omega;
@@ -132,7 +141,8 @@ class OscillatoryShear : public LammpsTest {
                    fmt::format("{:.2e}", m.storage / g1 - 1.0));
     RecordProperty(fmt::format("dim{}_wt{}_Gsecond_rel_err", dim, wt),
                    fmt::format("{:.2e}", m.loss / g2 - 1.0));
-    RecordProperty(fmt::format("dim{}_wt{}_nonaffine", dim, wt), fmt::format("{:.3g}", m.nonaffine));
+    RecordProperty(fmt::format("dim{}_wt{}_nonaffine", dim, wt),
+                   fmt::format("{:.3g}", m.nonaffine));
   }
 };
 
@@ -211,12 +221,21 @@ class GreenKubo : public LammpsTest {
   Result run_gk(const std::string &model, double trun, unsigned seed)
   {
     restart_instance();
-    const std::map<std::string, std::string> vars = {
-        {"N", "7"}, {"hfac", "1.0"}, {"model", model}, {"G", "1.0"}, {"Np", "100"},
-        {"tau", fmt::format("{}", kTauGK)}, {"eta", fmt::format("{}", kEtaGK)}, {"cs", "2.0"},
-        {"eos", "ideal"}, {"stress", "flux"}, {"trun", fmt::format("{}", trun)},
-        {"tequil", "5.0"}, {"tcorr", "1.5"}, {"seed", std::to_string(seed)},
-        {"out", "gk_" + model + ".dat"}};
+    const std::map<std::string, std::string> vars = {{"N", "7"},
+                                                     {"hfac", "1.0"},
+                                                     {"model", model},
+                                                     {"G", "1.0"},
+                                                     {"Np", "100"},
+                                                     {"tau", fmt::format("{}", kTauGK)},
+                                                     {"eta", fmt::format("{}", kEtaGK)},
+                                                     {"cs", "2.0"},
+                                                     {"eos", "ideal"},
+                                                     {"stress", "flux"},
+                                                     {"trun", fmt::format("{}", trun)},
+                                                     {"tequil", "5.0"},
+                                                     {"tcorr", "1.5"},
+                                                     {"seed", std::to_string(seed)},
+                                                     {"out", "gk_" + model + ".dat"}};
     for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
     lmp->input->file(SDPD_VE_EXAMPLES_DIR "/microrheology/in.greenkubo");
     auto *fix = lmp->modify->get_fix_by_id("gk");

@@ -65,7 +65,8 @@ TEST_P(SteadyShear, OldroydBSweep)
     EXPECT_NEAR(c.yy, 1.0, 1e-3) << "Wi " << wi << " dim " << dim;
     if (dim == 3) EXPECT_NEAR(c.zz, 1.0, 1e-3) << "Wi " << wi;
     RecordProperty(fmt::format("Wi{}_cxy_rel_err", wi), fmt::format("{:.2e}", c.xy / wi - 1));
-    RecordProperty(fmt::format("Wi{}_N1_rel_err", wi), fmt::format("{:.2e}", n1 / (2 * wi * wi) - 1));
+    RecordProperty(fmt::format("Wi{}_N1_rel_err", wi),
+                   fmt::format("{:.2e}", n1 / (2 * wi * wi) - 1));
     RecordProperty(fmt::format("Wi{}_cyy_err", wi), fmt::format("{:.2e}", c.yy - 1));
   }
 }

@@ -62,13 +62,19 @@ class LinearFlowStress : public LammpsTest, public ::testing::WithParamInterface
     const int n = 30;
     const double margin = 9.6;
     restart_instance();
-    cmds({"units lj", fmt::format("dimension {}", dim), "atom_style sdpd/ve",
-          "atom_modify map array", "comm_modify vel yes",
+    cmds({"units lj",
+          fmt::format("dimension {}", dim),
+          "atom_style sdpd/ve",
+          "atom_modify map array",
+          "comm_modify vel yes",
           dim == 2 ? "boundary f f p" : "boundary f f f",
           fmt::format("lattice {} 1.0", dim == 2 ? "sq" : "sc"),
           fmt::format("region box block -0.5 {0} -0.5 {0} {1} units box", n - 0.5,
                       dim == 2 ? "-0.5 0.5" : fmt::format("-0.5 {}", n - 0.5)),
-          "create_box 1 box", "create_atoms 1 box", "mass 1 1.0", "neighbor 0.3 bin",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "mass 1 1.0",
+          "neighbor 0.3 bin",
           fmt::format("region inner block {0} {1} {0} {1} {2} units box", margin - 0.5,
                       n - 0.5 - margin,
                       dim == 2 ? "INF INF" : fmt::format("{} {}", margin - 0.5, n - 0.5 - margin)),
@@ -104,7 +110,8 @@ class LinearFlowStress : public LammpsTest, public ::testing::WithParamInterface
         continue;
       }
       Tensor t{};
-      for (int k = 0; k < 6; k++) t[kRow[k]][kCol[k]] = t[kCol[k]][kRow[k]] = (s[k] - rest[k]) / count;
+      for (int k = 0; k < 6; k++)
+        t[kRow[k]][kCol[k]] = t[kCol[k]][kRow[k]] = (s[k] - rest[k]) / count;
       out.push_back(t);
     }
     return out;
@@ -154,8 +161,9 @@ TEST_P(LinearFlowStress, EveryOrientationAndDilatation)
           const double tol = (m == n ? 0.02 : 0.01) * kEta * kRate;
           EXPECT_NEAR(measured[c][m][n], expected[m][n], tol)
               << "dim " << dim << " zeta " << zeta << " case " << c << " component " << m << n;
-          RecordProperty(fmt::format("zeta{}_case{}_s{}{}_err", zeta, c, m, n),
-                         fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
+          RecordProperty(
+              fmt::format("zeta{}_case{}_s{}{}_err", zeta, c, m, n),
+              fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
         }
     }
   }
@@ -181,8 +189,9 @@ TEST_P(LinearFlowStress, CentralFrictionShearAndBulk)
       for (int n = m; n < dim; n++) {
         EXPECT_NEAR(measured[c][m][n], expected[m][n], (dim == 3 ? 0.025 : 0.04) * kEta * kRate)
             << "dim " << dim << " case " << c << " component " << m << n;
-        RecordProperty(fmt::format("central_case{}_s{}{}_err", c, m, n),
-                       fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
+        RecordProperty(
+            fmt::format("central_case{}_s{}{}_err", c, m, n),
+            fmt::format("{:.2e}", (measured[c][m][n] - expected[m][n]) / (kEta * kRate)));
       }
   }
 }
@@ -210,8 +219,8 @@ class SteadyShearStress : public LammpsTest, public ::testing::WithParamInterfac
           fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0 polymer {}", h, kEta, polymer),
           fmt::format("velocity all ramp v{} 0.0 {} {} 0.0 1.0 units box", first, wi, second),
           fmt::format("fix shear all deform 1 {} erate {} remap v flip yes", tilt, wi),
-          dim == 3 ? fmt::format("sdpd/ve/set all conformation {} {} {} {} {} {}", c[0], c[1],
-                                 c[2], c[3], c[4], c[5])
+          dim == 3 ? fmt::format("sdpd/ve/set all conformation {} {} {} {} {} {}", c[0], c[1], c[2],
+                                 c[3], c[4], c[5])
                    : fmt::format("sdpd/ve/set all conformation {} {} {}", c[0], c[1], c[3]),
           "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
           "compute pv all pressure NULL virial", "thermo_style custom step c_pv[4] c_pv[5] c_pv[6]",
@@ -241,7 +250,8 @@ TEST_P(SteadyShearStress, OldroydBAndFeneP)
       c[flow] = 1.0 + 2.0 * wi * wi;    // Howto_sdpd_ve §6.1
       c[shear] = wi;
       const double eta = shear_viscosity(tilt, "hookean 10 1.0", wi, c);
-      EXPECT_NEAR(eta / (kEta + kG), 1.0, 0.01) << "dim " << dim << " tilt " << tilt << " Wi " << wi;
+      EXPECT_NEAR(eta / (kEta + kG), 1.0, 0.01)
+          << "dim " << dim << " tilt " << tilt << " Wi " << wi;
       RecordProperty(fmt::format("{}_Wi{}_oldroydb_rel_err", tilt, wi),
                      fmt::format("{:.2e}", eta / (kEta + kG) - 1.0));
 
@@ -277,14 +287,14 @@ class PolymerStressAtRest : public LammpsTest, public ::testing::WithParamInterf
     restart_instance();
     cmds(lattice_box(dim, n, false));
     const double kT = kG / (10.0 * std::pow(n, dim));
-    cmds({fmt::format("pair_style sdpd/ve temperature {}", kT),
-          fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 polymer {}", 1.5 * dr,
-                      polymer),
-          dim == 3 ? fmt::format("sdpd/ve/set all conformation {} {} {} {} {} {}", c[0], c[1],
-                                 c[2], c[3], c[4], c[5])
-                   : fmt::format("sdpd/ve/set all conformation {} {} {}", c[0], c[1], c[3]),
-          "compute pv all pressure NULL virial",
-          "thermo_style custom step c_pv[1] c_pv[2] c_pv[3] c_pv[4] c_pv[5] c_pv[6]", "run 0"});
+    cmds(
+        {fmt::format("pair_style sdpd/ve temperature {}", kT),
+         fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 polymer {}", 1.5 * dr, polymer),
+         dim == 3 ? fmt::format("sdpd/ve/set all conformation {} {} {} {} {} {}", c[0], c[1], c[2],
+                                c[3], c[4], c[5])
+                  : fmt::format("sdpd/ve/set all conformation {} {} {}", c[0], c[1], c[3]),
+         "compute pv all pressure NULL virial",
+         "thermo_style custom step c_pv[1] c_pv[2] c_pv[3] c_pv[4] c_pv[5] c_pv[6]", "run 0"});
     return global_vector(lmp, "pv", 6);
   }
   static constexpr double kG = 0.05;
@@ -299,8 +309,8 @@ TEST_P(PolymerStressAtRest, StressTensorOfTheConformation)
     EXPECT_NEAR(at_identity[k], newtonian[k], 1e-12 * std::fabs(newtonian[0]))
         << "component " << k << ": the polymer stress must vanish at c = 1";
 
-  const std::array<double, 6> c = {1.6, 0.7, dim == 3 ? 1.2 : 1.0, 0.3, dim == 3 ? -0.2 : 0.0,
-                                   dim == 3 ? 0.1 : 0.0};
+  const std::array<double, 6> c = {
+      1.6, 0.7, dim == 3 ? 1.2 : 1.0, 0.3, dim == 3 ? -0.2 : 0.0, dim == 3 ? 0.1 : 0.0};
   double trace = c[0] + c[1] + (dim == 3 ? c[2] : 0.0);
   for (const std::string model : {"hookean", "fenep"}) {
     const double b = 8.0;

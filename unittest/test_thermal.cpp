@@ -40,7 +40,8 @@ TEST_P(Thermal, EnergyConservedEntropyNonDecreasing)
     cmds(lattice_box(dim, n, false, 4));
     cmds({"pair_style sdpd/ve temperature 1.0e-4 thermal yes",
           fmt::format("pair_coeff * * {} viscosity 0.1 bulk 0.05 eos ideal 1.0 polymer hookean 10 "
-                      "0.5 heat_capacity 1.0 conductivity 1e-3", 1.5 * dr),
+                      "0.5 heat_capacity 1.0 conductivity 1e-3",
+                      1.5 * dr),
           "velocity all create 0.0002 87287 loop geom",
           "variable e atom 1.0e-4*(1.0+0.2*sin(2*PI*x))", "sdpd/ve/set all energy v_e",
           "variable a atom 1.0+0.1*sin(2*PI*x)", "variable s atom 0.05*cos(2*PI*y)",
@@ -87,13 +88,15 @@ TEST_P(Thermal, SinusoidalTemperatureDecaysAtConductionRate)
   cmds(lattice_box(dim, n, false, 4));
   cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes", t0),
         fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 heat_capacity {} conductivity "
-                    "{}", h, cv, kappa_t),
+                    "{}",
+                    h, cv, kappa_t),
         fmt::format("variable e atom {}*(1.0+0.01*sin({}*x))", cv * t0, k),
         "sdpd/ve/set all energy v_e", "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
         // the deviation from the mean: the pressure perturbation displaces the particles, and the
         // mean temperature times sin(kx) of displaced particles would mimic a mode
         "compute e all property/atom energy", "compute emean all reduce ave c_e",
-        "variable emean equal c_emean", fmt::format("variable ts atom (c_e-v_emean)/{}*sin({}*x)", cv, k),
+        "variable emean equal c_emean",
+        fmt::format("variable ts atom (c_e-v_emean)/{}*sin({}*x)", cv, k),
         "compute amp all reduce ave v_ts", "variable A equal 2*c_amp",
         fmt::format("run {}", std::lround(0.1 / dt))});
   const double a1 = equal(lmp, "v_A");
@@ -162,8 +165,8 @@ TEST_P(Thermal, ShearHeatingSteadyThroughBoxFlips)
   const int every = 10, nflip = static_cast<int>(std::lround(1.0 / (rate * dt)));
   cmds(lattice_box(dim, n, true));
   cmds({fmt::format("pair_style sdpd/ve temperature {} thermal yes", t0),
-        fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0 heat_capacity {}", h,
-                    eta, zeta, cv),
+        fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0 heat_capacity {}", h, eta,
+                    zeta, cv),
         fmt::format("sdpd/ve/set all energy {}", cv * t0),
         fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
         fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),

@@ -66,19 +66,31 @@ class WallTest : public LammpsTest {
   {
     const double dr = 1.0 / n;
     const int layers = 5;
-    cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-          "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+    cmds({"units lj",
+          "dimension 2",
+          "atom_style sdpd/ve",
+          "atom_modify map array",
+          "comm_modify vel yes",
+          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
           fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
                       1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
-          "create_box 2 box", "region fluid block INF INF 0 1 INF INF units box",
+          "create_box 2 box",
+          "region fluid block INF INF 0 1 INF INF units box",
           "create_atoms 1 region fluid",
           fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
           fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
-          "create_atoms 2 region top", "create_atoms 2 region bottom", "group fluid type 1",
-          "group wall type 2", "group top region top", fmt::format("mass * {}", dr * dr),
-          pair_style, fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
-          fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
-          "fix integrate fluid sdpd/ve", "fix plane all enforce2d"});
+          "create_atoms 2 region top",
+          "create_atoms 2 region bottom",
+          "group fluid type 1",
+          "group wall type 2",
+          "group top region top",
+          fmt::format("mass * {}", dr * dr),
+          pair_style,
+          fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
+          fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+          fmt::format("neighbor {} bin", 0.3 * dr),
+          "fix integrate fluid sdpd/ve",
+          "fix plane all enforce2d"});
   }
   // mean vx of the fluid atoms with |y - y0| < half a spacing (one lattice row)
   void row_velocity(const std::string &name, double y0, double dr)
@@ -97,7 +109,8 @@ class WallTest : public LammpsTest {
     const double eta0 = E * rho * hw * hw / tau, eta_s = beta * eta0, G = (1 - beta) * eta0 / tau;
     const double ubar = 0.01, g = 3.0 * (eta0 / rho) * ubar / (hw * hw);
     const double kT = G / (10.0 * n * n);    // G = Np d kT, Np = 10, d = 1/dr^2
-    channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT), fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
+    channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT),
+            fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
     row_velocity("uc", 0.5 - 0.5 * dr, dr);
     const double dt = 0.2 / n;
     cmds({fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
@@ -134,8 +147,8 @@ TEST_F(WallTest, NewtonianPoiseuilleNoSlipAndDrag)
   row_velocity("u1", 0.5 * dr, dr);
   cmds({fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
         "compute fw wall reduce sum fx", "compute ff fluid reduce sum fx",
-        "variable fbody equal mass[1]*count(fluid)*" + fmt::format("{}", g),
-        "timestep 0.005", "thermo_style custom step c_uc c_u1 c_fw c_ff", "thermo 100", "run 0"});
+        "variable fbody equal mass[1]*count(fluid)*" + fmt::format("{}", g), "timestep 0.005",
+        "thermo_style custom step c_uc c_u1 c_fw c_ff", "thermo 100", "run 0"});
   // after 4 viscous times, averages over the next 4: the lattice rows sliding over the wall's
   // lattice modulate the drag by a few 1e-3
   // at rest the pair forces vanish: the fluid's force is the body force alone
@@ -150,7 +163,8 @@ TEST_F(WallTest, NewtonianPoiseuilleNoSlipAndDrag)
   EXPECT_NEAR(value("c_fw") + value("c_ff"), value("v_fbody"), 1e-10 * value("v_fbody"));
   RecordProperty("centreline_ratio", fmt::format("{:.5f}", value("f_avg[1]") / uc_exact));
   RecordProperty("first_row_ratio", fmt::format("{:.5f}", value("f_avg[2]") / u1_exact));
-  RecordProperty("wall_drag_over_body_force", fmt::format("{:.6f}", value("f_avg[3]") / value("v_fbody")));
+  RecordProperty("wall_drag_over_body_force",
+                 fmt::format("{:.6f}", value("f_avg[3]") / value("v_fbody")));
 }
 
 TEST_F(WallTest, OldroydBPoiseuilleStartupWatersKing)
@@ -185,7 +199,8 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
   const double dr = 1.0 / n, rho = 1.0, tau = 1.0, E = 0.25, beta = 1.0 / 9.0, U = 0.01;
   const double eta0 = E * rho / tau, eta_s = beta * eta0, G = (1 - beta) * eta0 / tau;
   const double kT = G / (10.0 * n * n);
-  channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT), fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
+  channel(n, fmt::format("pair_style sdpd/ve temperature {}", kT),
+          fmt::format("viscosity {} eos ideal 1.0 polymer hookean 10 {}", eta_s, tau));
   row_velocity("umid", 0.5 - 0.5 * dr, dr);
   const double dt = 0.2 / n;
   cmds({fmt::format("fix lid top move linear {} 0 0 units box", U), fmt::format("timestep {}", dt),
@@ -196,8 +211,8 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
         fmt::format("region near block INF INF {} {} INF INF units box", 1.0 - 2.0 * dr, 1.0),
         "group near dynamic fluid region near", "compute cn near property/atom cxy cxx cyy",
         "compute nxy near reduce ave c_cn[1]", "compute nxx near reduce ave c_cn[2]",
-        "compute nyy near reduce ave c_cn[3]",
-        "thermo_style custom step c_umid c_cxy c_cxx c_cyy", "thermo 10"});
+        "compute nyy near reduce ave c_cn[3]", "thermo_style custom step c_umid c_cxy c_cxx c_cyy",
+        "thermo 10"});
   double worst = 0.0;
   const int every = n / 2, steps = 50 * n;    // T <= 10 in 100 samples
   for (int step = every; step <= steps; step += every) {
@@ -213,10 +228,12 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
   EXPECT_NEAR(value("c_nxy") / wi, 1.0, 0.03);
   EXPECT_NEAR((value("c_nxx") - value("c_nyy")) / (2 * wi * wi), 1.0, 0.03);
   RecordProperty("near_wall_cxy_ratio", fmt::format("{:.4f}", value("c_nxy") / wi));
-  RecordProperty("near_wall_N1_ratio", fmt::format("{:.4f}", (value("c_nxx") - value("c_nyy")) / (2 * wi * wi)));
+  RecordProperty("near_wall_N1_ratio",
+                 fmt::format("{:.4f}", (value("c_nxx") - value("c_nyy")) / (2 * wi * wi)));
   RecordProperty("max_error_over_half_U", fmt::format("{:.4f}", worst / (0.5 * U)));
   RecordProperty("cxy_ratio", fmt::format("{:.4f}", value("c_cxy") / wi));
-  RecordProperty("N1_ratio", fmt::format("{:.4f}", (value("c_cxx") - value("c_cyy")) / (2 * wi * wi)));
+  RecordProperty("N1_ratio",
+                 fmt::format("{:.4f}", (value("c_cxx") - value("c_cyy")) / (2 * wi * wi)));
 }
 
 TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
@@ -233,23 +250,37 @@ TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
   // (a = 7.2 dr), +0.04% at 80 across (a = 14.3 dr, examples/colloid). Checked to 2.5% at 40.
   const int n = 40;
   const double dr = 1.0 / n, eta = 0.1, g = 0.01, phi_nominal = 0.1;
-  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-        "comm_modify vel yes", fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+  cmds({"units lj",
+        "dimension 2",
+        "atom_style sdpd/ve",
+        "atom_modify map array",
+        "comm_modify vel yes",
+        fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
         fmt::format("region box block 0 1 0 1 {} {} units box", -0.5 * dr, 0.5 * dr),
         "create_box 2 box",
-        fmt::format("region cyl cylinder z 0.5 0.5 {} INF INF units box", std::sqrt(phi_nominal / M_PI)),
+        fmt::format("region cyl cylinder z 0.5 0.5 {} INF INF units box",
+                    std::sqrt(phi_nominal / M_PI)),
         "create_atoms 2 region cyl",
         fmt::format("region out cylinder z 0.5 0.5 {} INF INF side out units box",
                     std::sqrt(phi_nominal / M_PI)),
-        "create_atoms 1 region out", "group fluid type 1", "group solid type 2",
-        fmt::format("mass * {}", dr * dr), "pair_style sdpd/ve temperature 1.0",
+        "create_atoms 1 region out",
+        "group fluid type 1",
+        "group solid type 2",
+        fmt::format("mass * {}", dr * dr),
+        "pair_style sdpd/ve temperature 1.0",
         fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
-        fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
-        fmt::format("variable gx atom mass*{}", g), "fix body fluid addforce v_gx 0 0",
-        "fix integrate fluid sdpd/ve", "fix plane all enforce2d",
+        fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+        fmt::format("neighbor {} bin", 0.3 * dr),
+        fmt::format("variable gx atom mass*{}", g),
+        "fix body fluid addforce v_gx 0 0",
+        "fix integrate fluid sdpd/ve",
+        "fix plane all enforce2d",
         fmt::format("timestep {}", 0.1 * std::pow(1.5 * dr, 2) / eta),
-        "compute fs solid reduce sum fx", "compute us all reduce ave vx",
-        "thermo_style custom step c_fs c_us", "thermo_modify norm no", "thermo 100"});
+        "compute fs solid reduce sum fx",
+        "compute us all reduce ave vx",
+        "thermo_style custom step c_fs c_us",
+        "thermo_modify norm no",
+        "thermo 100"});
   // 2.5 time units to the steady state (the flow's relaxation time rho L^2/(K eta) = 0.4), then
   // 1 time unit averaged
   const double dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
@@ -259,8 +290,8 @@ TEST_F(WallTest, CylinderArrayDragSanganiAcrivos)
   const double ns = value("count(solid)");
   const double a = std::sqrt(ns * dr * dr / M_PI), phi = M_PI * a * a;
   const double K = value("f_avg[1]") / (1.0 - phi) / (eta * value("f_avg[2]"));
-  const double series =
-      4.0 * M_PI / (-0.5 * std::log(phi) - 0.738 + phi - 0.887 * phi * phi + 2.038 * std::pow(phi, 3));
+  const double series = 4.0 * M_PI /
+      (-0.5 * std::log(phi) - 0.738 + phi - 0.887 * phi * phi + 2.038 * std::pow(phi, 3));
   EXPECT_NEAR(K / series, 1.0, 0.025) << "a " << a << " phi " << phi;
   RecordProperty("phi_area_equivalent", fmt::format("{:.5f}", phi));
   RecordProperty("drag_over_series", fmt::format("{:.5f}", K / series));
@@ -305,8 +336,8 @@ TEST_F(WallTest, TorqueFreeDiskRotatesAtHalfTheShearRate)
         fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", U),
         "fix integrate fluid sdpd/ve", "fix rig disk rigid/small custom i_body",
         fmt::format("fix lid top move linear {} 0 0 units box", U), "fix plane all enforce2d",
-        fmt::format("timestep {}", 0.1 * std::pow(1.5 * dr, 2) / eta),
-        "compute cm disk com", "compute vc disk reduce ave vx vy",
+        fmt::format("timestep {}", 0.1 * std::pow(1.5 * dr, 2) / eta), "compute cm disk com",
+        "compute vc disk reduce ave vx vy",
         // spin from one atom of the disk relative to its centre of mass
         "variable dx equal x[1]-c_cm[1]", "variable dy equal y[1]-c_cm[2]",
         "variable wz equal (v_dx*(vy[1]-c_vc[2])-v_dy*(vx[1]-c_vc[1]))/(v_dx^2+v_dy^2)",
@@ -330,7 +361,8 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
   // measured mean 0.988 of gamma_dot/2, every sample within 1.8%; checked: mean within 3%,
   // every sample within 5%.
   const int n = 40;
-  const double dr = 1.0 / n, eta = 0.1, rate = 0.01, radius = 0.1, dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
+  const double dr = 1.0 / n, eta = 0.1, rate = 0.01, radius = 0.1,
+               dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
   cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
         fmt::format("comm_modify vel yes cutoff {}", 2.5 * radius),
         fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
@@ -341,8 +373,8 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
         "region body union 2 disk disk2", "create_atoms 2 region body",
         fmt::format("region out1 cylinder z 0.5 0.03 {} INF INF side out units box", radius),
         fmt::format("region out2 cylinder z 0.5 1.03 {} INF INF side out units box", radius),
-        "region fluid intersect 2 out1 out2", "create_atoms 1 region fluid",
-        "group fluid type 1", "group disk type 2", fmt::format("mass * {}", dr * dr),
+        "region fluid intersect 2 out1 out2", "create_atoms 1 region fluid", "group fluid type 1",
+        "group disk type 2", fmt::format("mass * {}", dr * dr),
         "pair_style sdpd/ve temperature 1.0 friction central",
         fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
         fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
@@ -353,12 +385,13 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
         "group disktop intersect disk upper", "set group disktop image NULL -1 NULL",
         "fix integrate fluid sdpd/ve"});
   // the plain fix rigid/small is refused under remap v (rigid fixes come before fix deform)
-  const std::string deform = fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate);
+  const std::string deform =
+      fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate);
   const std::vector<std::string> plain = {"fix rig disk rigid/small custom i_body", deform,
                                           "fix plane all enforce2d", "run 0"};
   EXPECT_LAMMPS_ERROR(plain, "fix rig \\(rigid/small\\) is not correct under fix deform remap v");
-  cmds({"unfix plane", "unfix shear", "unfix rig", "fix rig disk rigid/small/le custom i_body", deform,
-        "fix plane all enforce2d",
+  cmds({"unfix plane", "unfix shear", "unfix rig", "fix rig disk rigid/small/le custom i_body",
+        deform, "fix plane all enforce2d",
         // push the disk down at about 0.02: a force on it, minus the same on the fluid
         "variable fd equal 0.02", "variable nd equal count(disk)", "variable nf equal count(fluid)",
         "variable fdisk atom -v_fd/v_nd", "variable ffluid atom v_fd/v_nf",
