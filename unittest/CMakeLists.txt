@@ -1,5 +1,5 @@
 # sdpd-ve tests: GoogleTest executables registered with ctest.
-# Labels: unit (fast, serial), mpi (1 and 2 ranks), validation (physics against closed forms).
+# Labels: unit (fast, serial), mpi (1 to 8 ranks), validation (physics against closed forms).
 #   ctest -L unit        the fast subset
 find_package(GTest REQUIRED)
 
@@ -57,7 +57,7 @@ set_tests_properties(lmp_lists_styles PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "Installed packages:[^:]*SDPD-VE.*Atom styles:[^:]* sdpd/ve ")
 
 sdpd_ve_add_test(test_flow LAMMPS SOURCES test_flow.cpp LABELS validation)
-sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2)
+sdpd_ve_add_test(test_determinism LAMMPS SOURCES test_determinism.cpp LABELS mpi NPROCS 1 2 4 8)
 sdpd_ve_add_test(test_compute_conformation LAMMPS SOURCES test_compute_conformation.cpp
                  LABELS mpi NPROCS 1 2)
 sdpd_ve_add_test(test_fluctuations LAMMPS SOURCES test_fluctuations.cpp LABELS validation)
