@@ -1,6 +1,7 @@
 // [mpi] Momentum conservation to round-off, and identical trajectories for 1 vs N ranks (ctest
 // runs N = 1, 2, 4, 8), newton on vs off, and a run split by write_restart/read_restart; without
-// noise, and with the momentum noise plus either conformation noise model (keyed on atom IDs and timestep, sdpd_ve_noise.h).
+// noise, and with the momentum noise plus either conformation noise model (keyed on atom IDs and
+// timestep, sdpd_ve_noise.h).
 #include "lammps_fixture.h"
 
 #include "domain.h"
