@@ -441,6 +441,7 @@ void PairSDPDVE::init_style()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
+  wall_candidates_valid_ = false;    // the lists are built again at setup
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
@@ -998,22 +999,32 @@ void PairSDPDVE::compute_wall_extrapolation()
     for (int k = 0; k < WALL_SUMS; k++) wall_sums[i][k] = 0.0;
   wall_pairs_.clear();
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const size_t first = in_range_first[ii], last = in_range_first[ii + 1];
-    for (size_t k = first; k < last; k++) {
-      const int j = in_range_j[k];
-      const int jtype = type[j];
-      if (solid_[itype] == solid_[jtype]) continue;    // fluid-fluid (solid-solid is not listed)
+  // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
+  // (neighbor->ago == 0; in list order, so that the sums below are formed in the order of the
+  // in-range lists). neighbor->ncalls would not do: it restarts at every run's init.
+  if (neighbor->ago == 0 || !wall_candidates_valid_) {
+    wall_candidates_.clear();
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (solid_[type[i]] != solid_[type[j]]) wall_candidates_.emplace_back(i, j);
+      }
+    }
+    wall_candidates_valid_ = true;
+  }
+  for (const auto &[i, j] : wall_candidates_) {
+    {
+      const int itype = type[i], jtype = type[j];
       const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
       // x_f - x_w = sign (x_i - x_j)
       const double sign = wall == j ? 1.0 : -1.0;
       const double r[3] = {sign * (x[i][0] - x[j][0]), sign * (x[i][1] - x[j][1]),
                            sign * (x[i][2] - x[j][2])};
-      const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+      const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
+      const double dist = std::sqrt(rsq);
       const SDPDVE::Kernel &kern = kernel[itype][jtype];
       const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
       const size_t pair = (size_t) itype * stride + jtype;

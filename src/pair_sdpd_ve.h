@@ -109,6 +109,10 @@ class PairSDPDVE : public Pair {
     double a[6];    // A_fw (xx yy zz xy xz yz)
   };
   std::vector<WallPair> wall_pairs_;
+  // the fluid-solid pairs of the neighbour list (skin included), collected when it is built:
+  // the wall stage visits these instead of every pair
+  std::vector<std::pair<int, int>> wall_candidates_;
+  bool wall_candidates_valid_ = false;
   // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid
   // neighbours, and the rigid velocity gradient L = A B^-1 of the body at each solid atom
   double **rigid_sums, **rigid_gradient;

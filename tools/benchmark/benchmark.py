@@ -25,9 +25,10 @@ STYLES = {
     "sdpd_taitwater": "sdpd/taitwater/isothermal + sph",
     "sdpd_ve_noise": "sdpd/ve Oldroyd-B with noise",
     "sdpd_ve_newtonian_noise": "sdpd/ve Newtonian with noise",
+    "sdpd_ve_suspension": "sdpd/ve Oldroyd-B with noise, 10% solid (rigid spheres)",
 }
 DEFAULT_STYLES = ["lj_cut", "sdpd_ve", "sdpd_ve_newtonian", "sdpd_ve_noise",
-                  "sdpd_ve_newtonian_noise", "sdpd_taitwater"]
+                  "sdpd_ve_newtonian_noise", "sdpd_ve_suspension", "sdpd_taitwater"]
 REFERENCE = "lj_cut"
 
 
