@@ -4,7 +4,7 @@
 
 // The velocity boundary condition at solid atoms and its thermal noise (Howto_sdpd_ve §14).
 //
-// The friction of a fluid atom f on a solid atom w is -A_fw (v_f - v_w + s_w), A_fw =
+// The friction force on a fluid atom f from a solid atom w is -A_fw (v_f - v_w + s_w), A_fw =
 // (F_fw / (d_f d_w)) (a 1 + b e e^T) the pair's friction tensor (sdpd_ve_friction.h) and
 // s_w = Gamma_w^-1 sum_f A_fw (v_f - v_w - L_w r_fw) the fluid's mean velocity relative to the
 // body's rigid motion, averaged with the friction tensors as weights, Gamma_w = sum_f A_fw: the
