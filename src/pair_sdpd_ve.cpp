@@ -1015,41 +1015,39 @@ void PairSDPDVE::compute_wall_extrapolation()
     wall_candidates_valid_ = true;
   }
   for (const auto &[i, j] : wall_candidates_) {
-    {
-      const int itype = type[i], jtype = type[j];
-      const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
-      // x_f - x_w = sign (x_i - x_j)
-      const double sign = wall == j ? 1.0 : -1.0;
-      const double r[3] = {sign * (x[i][0] - x[j][0]), sign * (x[i][1] - x[j][1]),
-                           sign * (x[i][2] - x[j][2])};
-      const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
-      const double dist = std::sqrt(rsq);
-      const SDPDVE::Kernel &kern = kernel[itype][jtype];
-      const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
-      const size_t pair = (size_t) itype * stride + jtype;
-      const SDPDVE::SymmetricMatrix a = SDPDVE::friction_tensor(
-          dimension, kern.gradient_factor(dist) / (density[fluid] * density[wall]), rows_.a[pair],
-          rows_.b[pair], e);
-      if (noise_flag) wall_pairs_.push_back({i, j, {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz}});
-      if (wall >= nclear) continue;
-      const double w = kern.value(dist);
-      const double d2 = density[fluid] * density[fluid];
-      double *sum = wall_sums[wall];
-      sum[0] += w;
-      for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
-      // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
-      // motion at x_f
-      const double *L = rigid_gradient[wall];
-      double rel[3], flux[3];
-      for (int c = 0; c < 3; c++)
-        rel[c] = v[fluid][c] - v[wall][c] -
-            (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
-      SDPDVE::symmetric_times(a, rel, flux);
-      for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
-      const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
-      for (int c = 0; c < 6; c++) sum[10 + c] += gamma[c];
-    }
+    const int itype = type[i], jtype = type[j];
+    const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
+    // x_f - x_w = sign (x_i - x_j)
+    const double sign = wall == j ? 1.0 : -1.0;
+    const double r[3] = {sign * (x[i][0] - x[j][0]), sign * (x[i][1] - x[j][1]),
+                         sign * (x[i][2] - x[j][2])};
+    const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
+    const double dist = std::sqrt(rsq);
+    const SDPDVE::Kernel &kern = kernel[itype][jtype];
+    const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
+    const size_t pair = (size_t) itype * stride + jtype;
+    const SDPDVE::SymmetricMatrix a = SDPDVE::friction_tensor(
+        dimension, kern.gradient_factor(dist) / (density[fluid] * density[wall]), rows_.a[pair],
+        rows_.b[pair], e);
+    if (noise_flag) wall_pairs_.push_back({i, j, a});
+    if (wall >= nclear) continue;
+    const double w = kern.value(dist);
+    const double d2 = density[fluid] * density[fluid];
+    double *sum = wall_sums[wall];
+    sum[0] += w;
+    for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
+    // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
+    // motion at x_f
+    const double *L = rigid_gradient[wall];
+    double rel[3], flux[3];
+    for (int c = 0; c < 3; c++)
+      rel[c] =
+          v[fluid][c] - v[wall][c] - (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
+    SDPDVE::symmetric_times(a, rel, flux);
+    for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
+    const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
+    for (int c = 0; c < 6; c++) sum[10 + c] += gamma[c];
   }
   comm_stage = STAGE_WALL_SUMS;
   if (force->newton_pair) comm->reverse_comm(this, WALL_SUMS);
@@ -1097,9 +1095,8 @@ void PairSDPDVE::apply_wall_noise()
   const double zero[3] = {0.0, 0.0, 0.0};
   for (const WallPair &p : wall_pairs_) {
     const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
-    const SDPDVE::SymmetricMatrix a = {p.a[0], p.a[1], p.a[2], p.a[3], p.a[4], p.a[5]};
     double on_fluid[3];
-    SDPDVE::symmetric_times(a, wall_noise[wall], on_fluid);
+    SDPDVE::symmetric_times(p.a, wall_noise[wall], on_fluid);
     const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
     const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
     for (int c = 0; c < 3; c++) f[p.i][c] += fi[c];

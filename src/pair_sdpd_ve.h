@@ -105,8 +105,8 @@ class PairSDPDVE : public Pair {
   double **wall_sums, **wall_slip, **wall_noise, **v_eff;
   // the fluid-solid pairs of this step and their friction tensors, for the mirror's noise
   struct WallPair {
-    int i, j;       // as in the neighbour list
-    double a[6];    // A_fw (xx yy zz xy xz yz)
+    int i, j;                     // as in the neighbour list
+    SDPDVE::SymmetricMatrix a;    // A_fw
   };
   std::vector<WallPair> wall_pairs_;
   // the fluid-solid pairs of the neighbour list (skin included), collected when it is built:

@@ -64,15 +64,7 @@ def read(path):
                 continue
             if line.strip():
                 rows.append([float(w) for w in line.split()])
-    data = np.array(rows)
-    # moments of inertia: the three numbers after "I"
-    with open(path) as f:
-        for line in f:
-            words = line[1:].split() if line.startswith("#") else []
-            if "I" in words:
-                k = words.index("I")
-                header["inertia"] = np.array([float(w) for w in words[k + 1:k + 4]])
-    return header, data
+    return header, np.array(rows)
 
 
 def block_mean(values, blocks):
@@ -166,11 +158,11 @@ def fourier_of_growing(t, f, slope_inf):
     piecewise-linear interpolation of Evans, Tassieri, Auhl and Waigh (PRE 80, 012501, 2009):
     -w^2 f^ = (1 - e^(-iw t1)) f1/t1 + slope_inf e^(-iw tN) + sum_k (df/dt)_k (e^(-iw t_(k-1)) - e^(-iw t_k))."""
     t, f = np.asarray(t, dtype=float), np.asarray(f, dtype=float)
+    # the first interval (from f(0) = 0) is the k = 1 term of the sum
+    slopes = np.diff(f) / np.diff(t)
 
     def at(w):
         e = np.exp(-1j * w * t)
-        slopes = np.diff(f) / np.diff(t)
-        # the first interval (from f(0) = 0) is the k = 1 term of the sum
         total = np.sum(slopes * (e[:-1] - e[1:])) + slope_inf * e[-1]
         return total / (-w * w)
 
