@@ -9,10 +9,12 @@
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "variable.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <string>
@@ -47,6 +49,26 @@ class LammpsTest : public ::testing::Test {
   void cmds(const std::vector<std::string> &lines)
   {
     for (const auto &l : lines) cmd(l);
+  }
+  // an equal-style expression (thermo keywords, c_ID[k], v_name) evaluated now
+  double value(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
+  // a body's spin sampled while it crosses a sheared boundary: `samples` runs of `steps`, after
+  // each the expression `spin` over `scale` and the range of the centre's height `height`
+  struct Crossing {
+    std::vector<double> spin;
+    double ymin = 1e300, ymax = -1e300;
+  };
+  Crossing sample_crossing(int samples, int steps, const std::string &spin,
+                           const std::string &height, double scale)
+  {
+    Crossing c;
+    for (int k = 0; k < samples; k++) {
+      cmd("run " + std::to_string(steps));
+      c.spin.push_back(value(spin) / scale);
+      c.ymin = std::min(c.ymin, value(height));
+      c.ymax = std::max(c.ymax, value(height));
+    }
+    return c;
   }
   LAMMPS_NS::AtomVecSDPDVE *avec() const
   {

@@ -11,6 +11,7 @@
 #include "modify.h"
 #include "variable.h"
 
+#include <array>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -57,12 +58,25 @@ double header_value(const std::string &file, const std::string &key)
   return 0.0;
 }
 
+// the data rows of an in.brownian output file: t, xu yu zu, vx vy vz, wx wy wz, Lx Ly Lz
+std::vector<std::array<double, 13>> body_rows(const std::string &file)
+{
+  std::vector<std::array<double, 13>> rows;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream w(line);
+    std::array<double, 13> c;
+    for (double &x : c) w >> x;
+    rows.push_back(c);
+  }
+  return rows;
+}
+
 }    // namespace
 
-class ColloidTest : public LammpsTest {
- protected:
-  double value(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
-};
+class ColloidTest : public LammpsTest {};
 
 TEST_F(ColloidTest, BrownianSphereEquipartition)
 {
@@ -90,14 +104,7 @@ TEST_F(ColloidTest, BrownianSphereEquipartition)
   const double kT = header_value(file, "kT"), M = header_value(file, "M");
   const double Mtot = header_value(file, "Mtotal");
   std::vector<double> trans, rot;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream w(line);
-    double c[13];
-    for (double &x : c) w >> x;
-    // columns: t, xu yu zu, vx vy vz, wx wy wz, Lx Ly Lz
+  for (const auto &c : body_rows(file)) {
     double t2 = 0.0, r2 = 0.0;
     for (int mu = 0; mu < 3; ++mu) {
       t2 += M * c[4 + mu] * c[4 + mu] / (3.0 * kT * (1.0 - M / Mtot));
@@ -185,13 +192,7 @@ struct BodyTrack {
 BodyTrack read_track(const std::string &file)
 {
   BodyTrack track;
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream w(line);
-    double c[5];
-    for (double &x : c) w >> x;
+  for (const auto &c : body_rows(file)) {
     track.t.push_back(c[0]);
     track.x.push_back(c[1]);
     track.vx.push_back(c[4]);
@@ -368,19 +369,12 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
   EXPECT_NEAR(drift, 1.0, 0.01);
   // (2) pushed across
   setup(0.5 * dr, 0.01);
-  std::vector<double> spin;
-  double ymin = 1.0, ymax = 0.0;
-  for (int k = 0; k < 60; k++) {
-    cmd("run 10");
-    spin.push_back(-value("c_b[3]") / (0.5 * rate));
-    const double yc = value("c_b[4]");
-    ymin = std::min(ymin, yc);
-    ymax = std::max(ymax, yc);
-  }
+  const Crossing crossing = sample_crossing(60, 10, "c_b[3]", "c_b[4]", -0.5 * rate);
+  const std::vector<double> &spin = crossing.spin;
   double mean = 0.0, jump = 0.0;
   for (double w : spin) mean += w / spin.size();
   for (size_t k = 1; k < spin.size(); k++) jump = std::max(jump, std::fabs(spin[k] - spin[k - 1]));
-  EXPECT_GT(ymax - ymin, 0.5) << "the centre must cross y = 0";
+  EXPECT_GT(crossing.ymax - crossing.ymin, 0.5) << "the centre must cross y = 0";
   EXPECT_NEAR(mean, 1.0, 0.03);
   EXPECT_LT(jump, 0.01);
   RecordProperty("free_spin", fmt::format("{:.4f} (away {:.4f})", spin_free, spin_away));

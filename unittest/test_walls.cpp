@@ -100,7 +100,6 @@ class WallTest : public LammpsTest {
           fmt::format("group g_{0} dynamic fluid region r_{0}", name),
           fmt::format("compute {0} g_{0} reduce ave vx", name)});
   }
-  double value(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
   // the Waters-King centreline history at n particles across (OldroydBPoiseuilleStartupWatersKing):
   // max |U - U_exact| over T <= 4 and the measured peak, both over the exact peak
   std::pair<double, double> run_waters_king(int n)
@@ -402,15 +401,9 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
         "compute body all reduce sum c_rl[1] c_rl[2] inputs local", "variable wz equal c_body[1]",
         "variable yc equal c_body[2]", "thermo_style custom step v_yc v_wz", "thermo 20",
         fmt::format("run {}", static_cast<int>(1.4 / dt))});
-  std::vector<double> spin;
-  double ymin = 1.0, ymax = 0.0;
-  for (int k = 0; k < 60; k++) {
-    cmd("run 20");
-    spin.push_back(-value("v_wz") / (0.5 * rate));
-    const double yc = value("v_yc");
-    ymin = std::min(ymin, yc);
-    ymax = std::max(ymax, yc);
-  }
+  const Crossing crossing = sample_crossing(60, 20, "v_wz", "v_yc", -0.5 * rate);
+  const std::vector<double> &spin = crossing.spin;
+  const double ymin = crossing.ymin, ymax = crossing.ymax;
   double mean = 0.0, worst = 0.0;
   for (double w : spin) mean += w / spin.size();
   for (double w : spin) worst = std::max(worst, std::fabs(w - 1.0));
