@@ -8,6 +8,7 @@
 #include "citeme.h"
 #include "domain.h"
 #include "error.h"
+#include "memory.h"
 #include "sdpd_ve_eigenpairs.h"
 
 #include "sdpd_ve_citation.h"
@@ -72,6 +73,61 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
   fields_data_vel = {"id", "v", "sdpdve_evec"};
 
   setup_fields();
+  alias_custom_properties();
+}
+
+AtomVecSDPDVE::~AtomVecSDPDVE()
+{
+  // the storage belongs to this style (AtomVec frees it); Atom must not free it a second time
+  for (const auto &alias : custom_alias)
+    if (alias.cols == 0)
+      atom->dvector[alias.index] = nullptr;
+    else
+      atom->darray[alias.index] = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   Atom::extract() (extract_atom of the library and of Python), dump custom and `set` know
+   LAMMPS' own fields and the custom properties d_ / d2_ only. Each field of this style is also
+   entered as a custom property whose storage is the field itself (Atom's own allocation is
+   freed), re-pointed after every grow: extract_atom("d_density"), "d2_lambda", ... read the
+   fields in place. A second instance of the style (read_restart, atom_style again) finds the
+   properties of the first and takes them over.
+------------------------------------------------------------------------- */
+
+void AtomVecSDPDVE::alias_custom_properties()
+{
+  const struct {
+    const char *name;
+    int cols;
+  } fields[] = {{"density", 0}, {"energy", 0}, {"lambda", 3}, {"evec", SDPDVE::NEVEC}, {"kappa", 9}};
+  custom_alias.clear();
+  for (const auto &field : fields) {
+    int flag, cols;
+    int index = atom->find_custom(field.name, flag, cols);
+    if (index >= 0 && (flag != 1 || cols != field.cols))
+      error->all(FLERR, "Atom style sdpd/ve: custom property {} exists with another type or size",
+                 field.name);
+    if (index < 0) {
+      index = atom->add_custom(field.name, 1, field.cols, 1);
+      if (field.cols == 0)
+        memory->destroy(atom->dvector[index]);
+      else
+        memory->destroy(atom->darray[index]);
+    }
+    custom_alias.push_back({index, field.cols});
+  }
+  grow_pointers();
+}
+
+void AtomVecSDPDVE::grow_pointers()
+{
+  if (custom_alias.size() != 5) return;
+  atom->dvector[custom_alias[0].index] = density;
+  atom->dvector[custom_alias[1].index] = energy;
+  atom->darray[custom_alias[2].index] = lambda;
+  atom->darray[custom_alias[3].index] = evec;
+  atom->darray[custom_alias[4].index] = kappa;
 }
 
 /* ----------------------------------------------------------------------

@@ -18,10 +18,12 @@ namespace LAMMPS_NS {
 // Fluid particle of viscoelastic SDPD: number density, internal energy, conformation tensor as
 // eigen-pairs (see sdpd_ve_eigenpairs.h) and the velocity gradient the pair style computes.
 // The per-atom arrays are members of this class, registered with Atom::add_peratom() under the
-// names below; Atom::extract() and `set` cannot see them, compute property/atom can.
+// names below, and also entered as custom properties d_density, d_energy, d2_lambda, d2_evec,
+// d2_kappa that point at the same storage (Atom::extract(), dump custom and `set` see those).
 class AtomVecSDPDVE : virtual public AtomVec {
  public:
   AtomVecSDPDVE(class LAMMPS *);
+  ~AtomVecSDPDVE() override;
 
   void create_atom_post(int) override;
   void data_atom_post(int) override;
@@ -31,6 +33,7 @@ class AtomVecSDPDVE : virtual public AtomVec {
   void write_data_restricted_to_general() override;
   int property_atom(const std::string &) override;
   void pack_property_atom(int, double *, int, int) override;
+  void grow_pointers() override;
 
   // checks one atom's eigenvalues / eigenvectors; an empty string or what is wrong with them
   std::string eigenvalue_problem(int i) const;
@@ -47,6 +50,11 @@ class AtomVecSDPDVE : virtual public AtomVec {
 
  private:
   void register_peratom(const char *name, void *address, int cols);
+  void alias_custom_properties();
+  struct CustomAlias {
+    int index, cols;    // Atom's custom index; cols 0: dvector, else darray
+  };
+  std::vector<CustomAlias> custom_alias;
 };
 
 }    // namespace LAMMPS_NS

@@ -173,6 +173,52 @@ TEST_F(LammpsTest, AtomStyleRedefinedKeepsOneFieldEntry)
   EXPECT_EQ(avec()->lambda[0][1], 1.0);
 }
 
+// The fields are reachable as custom properties (Atom::extract, i.e. the library's and Python's
+// extract_atom; dump custom; set) in place, after the arrays grow, and after read_restart
+// re-creates the style (before: extract("density") and every other name gave nullptr).
+TEST_F(LammpsTest, FieldsAreCustomPropertiesInPlace)
+{
+  const auto check_in_place = [this](const char *when) {
+    auto atom = lmp->atom;
+    auto av = avec();
+    EXPECT_EQ(atom->extract("d_density"), av->density) << when;
+    EXPECT_EQ(atom->extract("d_energy"), av->energy) << when;
+    EXPECT_EQ(atom->extract("d2_lambda"), av->lambda) << when;
+    EXPECT_EQ(atom->extract("d2_evec"), av->evec) << when;
+    EXPECT_EQ(atom->extract("d2_kappa"), av->kappa) << when;
+    EXPECT_EQ(atom->extract_datatype("d2_lambda"), 3 /* LAMMPS_DOUBLE_2D */) << when;
+    EXPECT_EQ(atom->extract_size("d2_lambda", 5 /* LMP_SIZE_COLS */), 3) << when;
+    EXPECT_EQ(atom->extract_size("d2_evec", 5 /* LMP_SIZE_COLS */), SDPDVE::NEVEC) << when;
+    EXPECT_EQ(atom->extract_size("d_energy", 4 /* LMP_SIZE_ROWS */), atom->nlocal + atom->nghost)
+        << when;
+  };
+  cmds(sample_system(3));
+  check_in_place("after create_atoms");
+  const int nmax = lmp->atom->nmax;
+  cmds({"region more block 0 3 0 3 3 2000", "change_box all z final 0 2000",
+        "create_atoms 1 region more"});
+  ASSERT_GT(lmp->atom->nmax, nmax);    // the arrays were re-allocated
+  check_in_place("after the arrays grew");
+  // set and dump custom act on the fields themselves
+  cmds({"set atom 5 d_energy 2.5", "set atom 6 d_density 0.75"});
+  EXPECT_EQ(avec()->energy[lmp->atom->map(5)], 2.5);
+  EXPECT_EQ(avec()->density[lmp->atom->map(6)], 0.75);
+  cmds({"compute p all property/atom d_energy d2_lambda[2] energy lambda2", "run 0"});
+  auto c = lmp->modify->get_compute_by_id("p");
+  c->compute_peratom();
+  for (int i = 0; i < lmp->atom->nlocal; ++i) {
+    EXPECT_EQ(c->array_atom[i][0], c->array_atom[i][2]);
+    EXPECT_EQ(c->array_atom[i][1], c->array_atom[i][3]);
+  }
+  cmd("write_restart custom_alias.restart");
+  restart_instance();
+  cmds({"read_restart custom_alias.restart"});
+  check_in_place("after read_restart");
+  EXPECT_EQ(avec()->energy[lmp->atom->map(5)], 2.5);
+  // a property of the same name made by the user cannot take the storage
+  EXPECT_LAMMPS_ERROR({"fix mine all property/atom d_energy"}, "vector name already exists");
+}
+
 // ---- malformed input ----------------------------------------------------------------------
 
 TEST_F(LammpsTest, DataFileWrongColumnCount)

@@ -14,9 +14,10 @@ is missing (the loader reads LD_LIBRARY_PATH only at process start). Environment
 LAMMPS_PYTHON (the folder holding the `lammps` package) and SDPD_VE_BUILD (the build folder) override
 the defaults below.
 
-Per-atom fields of atom_style sdpd/ve (density, energy, conformation, velocity gradient) are
-registered with Atom::add_peratom under internal names and are not reachable by
-lammps.extract_atom() ("density" gives None); read them through compute property/atom, as here.
+Per-atom fields of atom_style sdpd/ve are read here two ways: through compute property/atom
+(the conformation tensor cxx, cyy, cxy, which the style stores as eigenpairs) and in place through
+lammps.numpy.extract_atom() under their custom-property names d_density, d_energy, d2_lambda,
+d2_evec, d2_kappa.
 """
 
 import argparse
@@ -92,6 +93,9 @@ def main():
     # a per-atom compute with a single keyword is a vector instead
     d_vec = np.array(lmp.numpy.extract_compute("d", LMP_STYLE_ATOM, LMP_TYPE_VECTOR)[:nlocal])
     pxy = lmp.numpy.extract_compute("p", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)[3]
+    # the fields in place: custom-property names (owned atoms first, then ghosts)
+    d_field = np.array(lmp.numpy.extract_atom("d_density")[:nlocal])
+    lam = np.array(lmp.numpy.extract_atom("d2_lambda")[:nlocal])
     cav = np.array(lmp.numpy.extract_compute("cav", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR))
 
     dr = su.convert(r["dr"], (0, 1, 0), "micro")
@@ -110,10 +114,13 @@ def main():
                                              for i in order[:3]))
     print(f"-pxy/gamma_dot = {eta_si:.6g} Pa s (last step; eta_s + eta_p = {r['eta0']:.6g}),"
           f" <c_xy> (compute reduce) = {cav[2]:.6f}")
-    for name in ("density", "sdpdve_density"):
-        print(f"extract_atom({name!r}) -> {lmp.extract_atom(name)!r}")
+    # trace of c from the eigenvalues in place against the compute's cxx + cyy (+ czz = 1 in 2D)
+    trace_ok = np.allclose(lam.sum(axis=1), cxx + cyy + 1.0, rtol=1e-12)
+    print(f"extract_atom('d_density') equals the compute's density: {np.array_equal(d_field, dens)};"
+          f" trace of c from extract_atom('d2_lambda') equals cxx + cyy + 1: {trace_ok}")
     lmp.close()
-    ok = abs(cxy.mean() / r["Wi"] - 1) < 0.02 and abs(eta_si / r["eta0"] - 1) < 0.02
+    ok = (abs(cxy.mean() / r["Wi"] - 1) < 0.02 and abs(eta_si / r["eta0"] - 1) < 0.02
+          and np.array_equal(d_field, dens) and trace_ok)
     print("shear.py:", "ok" if ok else "MISMATCH")
     return 0 if ok else 1
 
