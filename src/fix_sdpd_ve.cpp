@@ -14,6 +14,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "output.h"
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
@@ -75,10 +76,9 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  grow_arrays(atom->nmax);
+  maxexchange = STATE_SIZE;
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
   std::fill(force_time_box, force_time_box + BOX_SIZE, 0.0);
   force_time_box[BOX_STEP] = -1.0;
 
@@ -356,8 +356,10 @@ void FixSDPDVE::setup_pre_force(int)
   position_shift.clear();
   const double now = static_cast<double>(update->ntimestep);
   const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((mask[i] & groupbit) && force_time_state[i][STATE_STEP] == now) swapped_atoms.push_back(i);
+  if (state_live)
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && force_time_state[i][STATE_STEP] == now)
+        swapped_atoms.push_back(i);
   int mine = swapped_atoms.empty() ? 0 : 1, any = 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (!any) return;
@@ -456,9 +458,35 @@ void FixSDPDVE::post_integrate()
   if (deform_fix && update->ntimestep % deform_fix->nevery == 0) deform_fix->end_of_step();
 }
 
+/* the state is kept at the last step of a run and at the steps that write a restart file (the
+   file holds it); a run ended early (fix halt) continues by LAMMPS' own setup */
+bool FixSDPDVE::capture_step() const
+{
+  return update->ntimestep == update->laststep || update->ntimestep == output->next_restart;
+}
+
+void FixSDPDVE::make_state_live()
+{
+  if (state_live) return;
+  state_live = true;
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
+}
+
+void FixSDPDVE::release_state()
+{
+  memory->destroy(force_time_state);
+  state_live = false;
+}
+
 /* keep the force-time state of the group's atoms (values the pair is about to use) */
 void FixSDPDVE::pre_force(int)
 {
+  if (!capture_step()) {
+    if (state_live) release_state();
+    return;
+  }
+  make_state_live();
   const double now = static_cast<double>(update->ntimestep);
   force_time_box[BOX_STEP] = now;
   for (int k = 0; k < 3; k++) {
@@ -472,8 +500,11 @@ void FixSDPDVE::pre_force(int)
   force_time_box[BOX_VREMAP] = domain->deform_vremap ? 1.0 : 0.0;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
     double *s = force_time_state[i];
+    if (!(mask[i] & groupbit)) {
+      s[STATE_STEP] = -1.0;
+      continue;
+    }
     s[STATE_STEP] = now;
     for (int k = 0; k < 3; k++) s[STATE_V + k] = atom->v[i][k];
     s[STATE_ENERGY] = avec->energy[i];
@@ -487,28 +518,33 @@ void FixSDPDVE::pre_force(int)
 
 void FixSDPDVE::grow_arrays(int nmax)
 {
-  memory->grow(force_time_state, nmax, STATE_SIZE, "fix_sdpd_ve:force_time_state");
+  if (state_live) memory->grow(force_time_state, nmax, STATE_SIZE, "fix_sdpd_ve:force_time_state");
 }
 
 void FixSDPDVE::copy_arrays(int i, int j, int)
 {
-  std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, force_time_state[j]);
+  if (state_live)
+    std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, force_time_state[j]);
 }
 
 void FixSDPDVE::set_arrays(int i)
 {
+  if (!state_live) return;
   std::fill(force_time_state[i], force_time_state[i] + STATE_SIZE, 0.0);
   force_time_state[i][STATE_STEP] = -1.0;    // no state kept
 }
 
+// while no state is live (every rank alike: it follows the step) atoms travel without one
 int FixSDPDVE::pack_exchange(int i, double *buf)
 {
+  if (!state_live) return 0;
   std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, buf);
   return STATE_SIZE;
 }
 
 int FixSDPDVE::unpack_exchange(int nlocal, double *buf)
 {
+  if (!state_live) return 0;
   std::copy(buf, buf + STATE_SIZE, force_time_state[nlocal]);
   return STATE_SIZE;
 }
@@ -517,7 +553,12 @@ int FixSDPDVE::pack_restart(int i, double *buf)
 {
   // LAMMPS' per-atom restart layout: the count (itself included), then the values
   buf[0] = STATE_SIZE + 1;
-  std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, buf + 1);
+  if (state_live)
+    std::copy(force_time_state[i], force_time_state[i] + STATE_SIZE, buf + 1);
+  else {
+    std::fill(buf + 1, buf + 1 + STATE_SIZE, 0.0);
+    buf[1 + STATE_STEP] = -1.0;
+  }
   return STATE_SIZE + 1;
 }
 
@@ -527,6 +568,7 @@ void FixSDPDVE::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   m++;
+  make_state_live();
   double *kept = force_time_state[nlocal];
   std::copy(&extra[nlocal][m], &extra[nlocal][m] + STATE_SIZE, kept);
   // read_restart has wrapped the atoms that were outside the box into it, without the velocity
@@ -556,7 +598,7 @@ int FixSDPDVE::maxsize_restart()
 
 double FixSDPDVE::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * STATE_SIZE * sizeof(double);
+  return state_live ? static_cast<double>(atom->nmax) * STATE_SIZE * sizeof(double) : 0.0;
 }
 
 void FixSDPDVE::check_timestep_limits()

@@ -80,6 +80,9 @@ class FixSDPDVE : public Fix {
   // them with the full-step ones. pre_force keeps, per atom, those force-time values and the
   // step (they migrate with the atoms and go into restart files); setup_pre_force puts them in
   // place when the step matches, and setup restores the full-step values after the forces.
+  // Only the last step of a run and the steps that write a restart file keep it (capture_step):
+  // the rows exist from such a step to the first step of the next run (state_live), and cost
+  // no memory during a run.
   // layout of a row: step, v (3), energy, lambda (3), the stored eigenvectors (6: u1 and u2,
   // SDPDVE::NEVEC, checked in the .cpp), then the image flags (3) at that step: an atom
   // wrapped across a boundary under fix deform remap v since then had its velocity shifted by
@@ -95,6 +98,10 @@ class FixSDPDVE : public Fix {
   };
   static constexpr int SWAPPED = STATE_IMAGE - 1;    // values swap_state exchanges
   double **force_time_state;
+  bool state_live = false;        // force_time_state allocated (atom->nmax rows)
+  bool capture_step() const;      // does pre_force keep the state at this step?
+  void make_state_live();         // allocate the rows, none holding a state
+  void release_state();
   std::vector<int> swapped_atoms;         // local atoms whose state setup_pre_force swapped
   std::vector<double> full_step_state;    // their full-step values, put back by setup
   std::vector<double> position_shift;     // what setup_pre_force added to their x

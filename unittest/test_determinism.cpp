@@ -354,8 +354,25 @@ TEST_P(Restart, SplitRunsContinueTheStraightRun)
   const double d_restart = max_difference(s_straight, gather_state(resumed, MPI_COMM_WORLD));
   EXPECT_LT(d_restart, ROUNDOFF) << "write_restart; read_restart";
   delete resumed;
+
+  // a restart file written during a run (restart N), at a step that is not the run's last:
+  // the state is kept at that step too (and released at the next)
+  auto periodic = make_lammps(MPI_COMM_WORLD);
+  run_commands(periodic, system_commands("on", std::get<0>(GetParam())));
+  run_commands(periodic, shear());
+  run_commands(periodic, {"restart 20 determinism_periodic.*.restart", "run 30"});
+  delete periodic;
+  auto from_periodic = make_lammps(MPI_COMM_WORLD);
+  run_commands(from_periodic, {"read_restart determinism_periodic.20.restart"});
+  run_commands(from_periodic, after_read_restart());
+  run_commands(from_periodic, {"run 20"});
+  const double d_periodic =
+      max_difference(s_straight, gather_state(from_periodic, MPI_COMM_WORLD));
+  EXPECT_LT(d_periodic, ROUNDOFF) << "restart 20 during run 30; read_restart";
+  delete from_periodic;
   RecordProperty("split_max_difference", fmt::format("{:.2e}", d_split));
   RecordProperty("restart_max_difference", fmt::format("{:.2e}", d_restart));
+  RecordProperty("periodic_restart_max_difference", fmt::format("{:.2e}", d_periodic));
 }
 
 INSTANTIATE_TEST_SUITE_P(NoiseAndShear, Restart,
