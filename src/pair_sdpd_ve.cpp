@@ -22,6 +22,7 @@
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_in_range.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
 #include "sdpd_ve_wall.h"
@@ -31,6 +32,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 
@@ -119,7 +121,7 @@ void PairSDPDVE::allocate()
   kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
   rows_.stride = n;
   for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
-                    &rows_.amp_b, &rows_.conductivity, &rows_.virial_weight})
+                    &rows_.amp_b, &rows_.conductivity, &rows_.virial_weight, &rows_.force_cutsq})
     row->assign((size_t) n * n, 0.0);
   rows_.cv.assign(n, 1.0);
 }
@@ -698,6 +700,8 @@ double PairSDPDVE::init_one(int i, int j)
     rows_.amp_b[k] = amp.b;
     rows_.conductivity[k] = conductivity[i][j];
     rows_.virial_weight[k] = SDPDVE::dissipative_virial_weight(fr);
+    // the force pass sees no pair of two solid particles (their densities count them)
+    rows_.force_cutsq[k] = solid_[i] && solid_[j] ? 0.0 : cut[i][j] * cut[i][j];
   }
   for (const int t : {i, j}) rows_.cv[t] = thermal_flag && !solid_[t] ? heat_capacity_[t] : 1.0;
   return cut[i][j];
@@ -731,17 +735,25 @@ void PairSDPDVE::compute_density()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  size_t total = 0;
-  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
-  in_range_j.resize(total);
+  size_t words = 0;
+  int longest = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    words += SDPDVE::in_range_words(numneigh[ilist[ii]]);
+    longest = std::max(longest, numneigh[ilist[ii]]);
+  }
+  if (words > (size_t) INT_MAX)
+    error->one(FLERR, "Pair sdpd/ve: neighbour lists too long for one rank ({} entries)",
+               64 * words);
+  in_range_bits.resize(words);
   in_range_first.resize(inum + 1);
+  in_range_row.resize(longest + SDPDVE::IN_RANGE_SLACK);
   columns_.resize((size_t) NCOL * ROW_CHUNK);
   double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows_.stride;
   const DensityRowFn density_row = density_row_for(kernel_type);
-  const int *solid = solid_.data();
+  static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
 
-  size_t next = 0;
+  int next = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -749,26 +761,28 @@ void PairSDPDVE::compute_density()
     const int jnum = numneigh[i];
     const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
     const double *w0 = rows_.w0.data() + (size_t) itype * stride;
-    const double *cutsq_i = cutsq[itype];
-    const int solid_i = solid_[itype];
+    const double *force_cutsq = rows_.force_cutsq.data() + (size_t) itype * stride;
     in_range_first[ii] = next;
+    uint64_t *bits = in_range_bits.data() + next;
     double di = kernel[itype][itype].value(0.0);
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
       di += density_row(x + 3 * i, x, chunk, m, type, inv_h, w0, w, rsq);
-      int *in_range = in_range_j.data() + next;
-      int n = 0;
-      for (int k = 0; k < m; k++) {
-        const int j = chunk[k] & NEIGHMASK;
-        if (newton_pair || j < nlocal) density[j] += w[k];
-        // the force pass skips coincident atoms (no direction), those beyond the support and
-        // pairs of two solid particles
-        in_range[n] = j;
-        n += (rsq[k] < cutsq_i[type[j]]) & (rsq[k] > 0.0) & !(solid_i & solid[type[j]]);
+      // the force pass skips coincident atoms (no direction), those beyond the support and
+      // pairs of two solid particles (force_cutsq 0)
+      for (int first = 0; first < m; first += 64) {
+        const int mw = std::min(64, m - first);
+        uint64_t word = 0;
+        for (int k = first; k < first + mw; k++) {
+          const int j = chunk[k] & NEIGHMASK;
+          if (newton_pair || j < nlocal) density[j] += w[k];
+          word |= (uint64_t) ((rsq[k] < force_cutsq[type[j]]) & (rsq[k] > 0.0)) << (k - first);
+        }
+        bits[(start + first) >> 6] = word;
       }
-      next += n;
     }
+    next += SDPDVE::in_range_words(jnum);
     density[i] += di;
   }
   in_range_first[inum] = next;
@@ -787,7 +801,7 @@ void PairSDPDVE::compute_stress_over_density()
   const int nall = atom->nlocal + atom->nghost;
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
   // the arrays of solid atoms only where there are solid types
-  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums)) {
+  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums) || (thermal_flag != !!energy_rate_)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
     memory->destroy(temperature_);
@@ -809,8 +823,12 @@ void PairSDPDVE::compute_stress_over_density()
     }
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     memory->create(temperature_, nmax, "pair:temperature");
-    memory->create(energy_rate_, nmax, "pair:energy_rate");
-    memory->create(entropy_rate_, nmax, "pair:entropy_rate");
+    // the thermal model's rates only where it is on (null otherwise: compute sdpd/ve/thermo
+    // then counts no solvent entropy production)
+    if (thermal_flag) {
+      memory->create(energy_rate_, nmax, "pair:energy_rate");
+      memory->create(entropy_rate_, nmax, "pair:entropy_rate");
+    }
   }
   const int dimension = domain->dimension;
   const int *type = atom->type;
@@ -1143,6 +1161,8 @@ void PairSDPDVE::compute_forces()
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
   double *columns = columns_.data();
   double *fp = f[0], *kp = kappa[0];
 
@@ -1184,8 +1204,12 @@ void PairSDPDVE::compute_forces()
     in.amp_b = rows_.amp_b.data() + row_offset;
     in.conductivity = rows_.conductivity.data() + row_offset;
 
-    const int *row_j = in_range_j.data() + in_range_first[ii];
-    const int nrow = (int) (in_range_first[ii + 1] - in_range_first[ii]);
+    // the in-range neighbours, from the density pass's bits
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const uint64_t *bits = in_range_bits.data() + in_range_first[ii];
+    const int *row_j = in_range_row.data();
+    const int nrow = SDPDVE::expand_in_range(jlist, jnum, bits, NEIGHMASK, in_range_row.data());
     for (int start = 0; start < nrow; start += ROW_CHUNK) {
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
@@ -1481,10 +1505,11 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6), T, dE/dt, dS/dt, the wall sums, slip and velocities (16), the rigid
+  // per atom: Pi/d^2 (6), T, dE/dt and dS/dt (thermal yes), the wall sums, slip and velocities (16), the rigid
   // sums and gradient (27); the in-range neighbour lists; the row scratch
-  return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) +
-      (double) in_range_j.capacity() * sizeof(int) +
-      (double) in_range_first.capacity() * sizeof(size_t) +
+  return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) -
+      (thermal_flag ? 0.0 : 2.0 * nmax * sizeof(double)) +
+      (double) in_range_bits.capacity() * sizeof(uint64_t) +
+      (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) columns_.capacity() * sizeof(double);
 }

@@ -19,6 +19,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #include "sdpd_ve_polymer.h"
 #include "sdpd_ve_thermal.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -125,13 +126,16 @@ class PairSDPDVE : public Pair {
   // weight w = a/(a+b) of the dissipative virial (Howto_sdpd_ve §12, sdpd_ve_virial.h)
   struct TypeRows {
     int stride = 0;
-    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight;
+    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight,
+        force_cutsq;
     std::vector<double> cv;    // heat capacity per type (1 when isothermal)
   } rows_;
-  // the in-range neighbours of list entry ii, found by the density pass:
-  // in_range_j[in_range_first[ii] .. in_range_first[ii + 1])
-  std::vector<int> in_range_j;
-  std::vector<size_t> in_range_first;
+  // the in-range neighbours of list entry ii, found by the density pass, as one bit per entry of
+  // its neighbour list (bit k of word k / 64 from in_range_first[ii], sdpd_ve_in_range.h): 16
+  // bytes per atom where a list of indices took 300; the force pass expands them into in_range_row
+  std::vector<uint64_t> in_range_bits;
+  std::vector<int> in_range_first;
+  std::vector<int> in_range_row;
   std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
 
   void allocate();

@@ -1,13 +1,17 @@
 // [unit] The physics of one pair (sdpd_ve_pair.h) and its virial (sdpd_ve_virial.h), called
 // directly: the friction and reversible force against their formulas (Howto_sdpd_ve §4), the
 // antisymmetry that conserves momentum, the viscous heating that balances the friction's work,
-// and the virial map's split into its a- and b-parts (Howto_sdpd_ve §12).
+// and the virial map's split into its a- and b-parts (Howto_sdpd_ve §12); the expansion of the
+// in-range bits of a neighbour list (sdpd_ve_in_range.h).
+#include "sdpd_ve_in_range.h"
 #include "sdpd_ve_pair.h"
 #include "sdpd_ve_virial.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 using namespace SDPDVE;
 
@@ -166,4 +170,36 @@ TEST(PairVirial, FrictionTallyIsItsTwoParts)
   }
   // a central b-force is symmetric: r fb = fb r
   EXPECT_NEAR(r[0] * fb[1], r[1] * fb[0], 1e-16);
+}
+
+// The in-range bits of a neighbour list expand to the listed entries whose bits are set, in list
+// order and with the special-bond bits masked off: both paths (AVX-512F compress where the CPU has
+// it, the loop over set bits) against a direct selection, for lengths around the word and
+// 16-entry boundaries and random bit patterns.
+TEST(InRange, ExpandsTheSetBitsInListOrder)
+{
+  const int mask = 0x1FFFFFFF;    // LAMMPS' NEIGHMASK
+  std::uint64_t state = 12345;
+  const auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 11;
+  };
+  for (const int n : {0, 1, 15, 16, 17, 63, 64, 65, 73, 128, 200}) {
+    std::vector<int> list(n);
+    for (int k = 0; k < n; k++) list[k] = (int) (next() % 100000) | ((int) (next() & 3) << 30);
+    std::vector<std::uint64_t> bits(in_range_words(n), 0);
+    std::vector<int> expected;
+    for (int k = 0; k < n; k++)
+      if (next() % 4 != 0) {
+        bits[k / 64] |= std::uint64_t(1) << (k % 64);
+        expected.push_back(list[k] & mask);
+      }
+    for (const bool simd : {true, false}) {
+      std::vector<int> out(n + IN_RANGE_SLACK, -1);
+      const int count = expand_in_range(list.data(), n, bits.data(), mask, out.data(), simd);
+      ASSERT_EQ(count, (int) expected.size()) << "n " << n << " simd " << simd;
+      out.resize(count);
+      EXPECT_EQ(out, expected) << "n " << n << " simd " << simd;
+    }
+  }
 }
