@@ -470,7 +470,9 @@ void FixSDPDVE::make_state_live()
   if (state_live) return;
   state_live = true;
   grow_arrays(atom->nmax);
-  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
+  // rows of owned atoms only: an atom that arrives later brings its row (exchange, restart) or
+  // gets one from set_arrays (created atoms)
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
 void FixSDPDVE::release_state()

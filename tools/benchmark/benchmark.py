@@ -7,6 +7,11 @@ breakdown, Ave neighs/atom) and prints a table with the ratios to lj/cut. See RE
 
   tools/benchmark/benchmark.py [--lmp build/lmp] [--n 30] [--steps 50] [--np 1 2] [--repeat 1]
                                [--styles ...]
+  tools/benchmark/benchmark.py --scale [--sizes 10 22 46 100] [--styles sdpd_ve_noise]
+
+--scale: the cost per atom-step of each style from 10^3 to 10^6 atoms on one rank (steps chosen
+so that each run lasts a few seconds), and the two-rank parallel efficiency at --n (27 000 atoms)
+beside lj/cut's on the same machine.
 """
 import argparse
 import os
@@ -66,11 +71,11 @@ def mpirun_prefix(nprocs):
     return cmd
 
 
-def run(lmp, style, nprocs, args, logdir, trial):
-    log = os.path.join(logdir, f"log.{style}.np{nprocs}.{trial}")
+def run(lmp, style, nprocs, n, steps, logdir, trial):
+    log = os.path.join(logdir, f"log.{style}.n{n}.np{nprocs}.{trial}")
     cmd = mpirun_prefix(nprocs) + [lmp, "-in", os.path.join(HERE, "in.bench"), "-var", "style",
-                                   style, "-var", "n", str(args.n), "-var", "steps",
-                                   str(args.steps), "-log", log, "-screen", "none", "-nocite"]
+                                   style, "-var", "n", str(n), "-var", "steps",
+                                   str(steps), "-log", log, "-screen", "none", "-nocite"]
     result = subprocess.run(cmd, cwd=logdir, capture_output=True, text=True)
     if result.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({result.returncode}):\n"
@@ -95,7 +100,13 @@ def main():
     p.add_argument("--styles", nargs="+", default=DEFAULT_STYLES, choices=list(STYLES))
     p.add_argument("--logdir", default=None, help="where the LAMMPS logs go (default: "
                    "benchmark/ beside the executable)")
+    p.add_argument("--scale", action="store_true",
+                   help="cost per atom-step against the number of atoms, and two-rank efficiency")
+    p.add_argument("--sizes", type=int, nargs="+", default=[10, 22, 46, 100],
+                   help="lattice points across for --scale (default: 10^3 to 10^6 atoms)")
     args = p.parse_args()
+    if args.scale:
+        return scale(args)
 
     styles = list(args.styles)
     if REFERENCE not in styles:
@@ -108,7 +119,7 @@ def main():
     for trial in range(args.repeat):
         for nprocs in args.np:
             for style in styles:
-                r = run(args.lmp, style, nprocs, args, logdir, trial)
+                r = run(args.lmp, style, nprocs, args.n, args.steps, logdir, trial)
                 print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s, CPU use "
                       f"{r['cpu']:.0f}%", file=sys.stderr, flush=True)
                 best = results.get((style, nprocs))
@@ -137,6 +148,57 @@ def main():
         if len(neighbours) != 1:
             print(f"WARNING: neighbour counts differ between styles on {nprocs} ranks: "
                   f"{sorted(neighbours)}", file=sys.stderr, flush=True)
+
+
+def scale_steps(atoms):
+    """steps for a run of a few seconds at ~3 us per atom-step: 2000 at 10^3, 20 at 10^6"""
+    return max(20, min(2000, int(3e6 / atoms)))
+
+
+def scale(args):
+    styles = args.styles if args.styles != DEFAULT_STYLES else ["sdpd_ve_noise"]
+    logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
+    os.makedirs(logdir, exist_ok=True)
+    best = {}
+    for trial in range(args.repeat):
+        for style in styles:
+            for n in args.sizes:
+                r = run(args.lmp, style, 1, n, scale_steps(n ** 3), logdir, trial)
+                print(f"  ran {style} n {n}: loop {r['loop']:.3f} s, CPU use {r['cpu']:.0f}%",
+                      file=sys.stderr, flush=True)
+                if (style, n) not in best or r["loop"] < best[style, n]["loop"]:
+                    best[style, n] = r
+    print(f"\nScale, one rank, best of {args.repeat}: loop time per atom-step (core-microseconds)")
+    print("| style | atoms | steps | neighbours/atom | loop us/atom-step | / at 10^4 atoms | "
+          "memory bytes/atom | CPU use |")
+    print("|---|---|---|---|---|---|---|---|")
+    for style in styles:
+        ref_n = min(args.sizes, key=lambda n: abs(n ** 3 - 10000))
+        ref = per_atom_step_us(best[style, ref_n]["loop"], best[style, ref_n])
+        for n in args.sizes:
+            r = best[style, n]
+            us = per_atom_step_us(r["loop"], r)
+            memory = r["memory"] * 1048576 * r["ranks"] / r["atoms"]
+            print(f"| {STYLES[style]} | {r['atoms']} | {r['steps']} | {r['neighbours']:.1f} | "
+                  f"{us:.3f} | {us / ref:.2f} | {memory:.0f} | {r['cpu']:.0f}% |")
+
+    # two-rank parallel efficiency at --n: t(1 rank) / (2 t(2 ranks)), with lj/cut's beside it
+    # (what the machine itself allows: shared caches and memory bandwidth)
+    eff = {}
+    for trial in range(args.repeat):
+        for style in [REFERENCE] + [s for s in styles if s != REFERENCE]:
+            for nprocs in (1, 2):
+                r = run(args.lmp, style, nprocs, args.n, args.steps, logdir, trial)
+                if (style, nprocs) not in eff or r["loop"] < eff[style, nprocs]["loop"]:
+                    eff[style, nprocs] = r
+    print(f"\nTwo-rank parallel efficiency at {args.n ** 3} atoms, {args.steps} steps, "
+          f"best of {args.repeat}: t(1) / (2 t(2))")
+    print("| style | loop s, 1 rank | loop s, 2 ranks | efficiency | CPU use (2 ranks) |")
+    print("|---|---|---|---|---|")
+    for style in [REFERENCE] + [s for s in styles if s != REFERENCE]:
+        one, two = eff[style, 1], eff[style, 2]
+        print(f"| {STYLES[style]} | {one['loop']:.3f} | {two['loop']:.3f} | "
+              f"{one['loop'] / (2 * two['loop']):.2f} | {two['cpu']:.0f}% |")
 
 
 if __name__ == "__main__":
