@@ -923,7 +923,9 @@ void PairSDPDVE::compute(int eflag, int vflag)
 
 void PairSDPDVE::compute_rigid_gradient()
 {
-  if (!any_solid) return;
+  // with friction central the friction tensor of a pair is along e_fw, and e_fw . L r_fw = 0 for
+  // the antisymmetric L of a rigid motion: the gradient drops out of the mirror (not computed)
+  if (!any_solid || central_friction) return;
   double **x = atom->x;
   double **v = atom->v;
   const int *type = atom->type;
@@ -1057,11 +1059,13 @@ void PairSDPDVE::compute_wall_extrapolation()
     for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
     // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
     // motion at x_f
-    const double *L = rigid_gradient[wall];
     double rel[3], flux[3];
-    for (int c = 0; c < 3; c++)
-      rel[c] =
-          v[fluid][c] - v[wall][c] - (L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2]);
+    for (int c = 0; c < 3; c++) rel[c] = v[fluid][c] - v[wall][c];
+    if (!central_friction) {    // (see compute_rigid_gradient)
+      const double *L = rigid_gradient[wall];
+      for (int c = 0; c < 3; c++)
+        rel[c] -= L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2];
+    }
     SDPDVE::symmetric_times(a, rel, flux);
     for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
     const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
