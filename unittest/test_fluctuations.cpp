@@ -16,6 +16,7 @@
 #include "sdpd_ve_eigenpairs.h"
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace SDPDVETest;
 
@@ -246,9 +247,10 @@ struct FluctuationRun {
   double variance = 0.0, amplitude = 0.0, repairs = 0.0;
 };
 FluctuationRun kolmogorov_with_conformation_noise(LAMMPS_NS::LAMMPS *lmp, const std::string &model,
-                                                  double np)
+                                                  double np, double v0 = 0.02)
 {
   lmp->input->one(fmt::format("variable Np index {}", np));
+  lmp->input->one(fmt::format("variable v0 index {}", v0));
   lmp->input->one(fmt::format("variable model index {}", model));
   lmp->input->one("variable tend index 12.0");
   lmp->input->one(fmt::format("include {}/fluctuations/in.fluctuations", SDPD_VE_EXAMPLES_DIR));
@@ -273,12 +275,15 @@ TEST_F(KolmogorovFluctuations, TensorModelVarianceIsWishart)
   // Wishart(Np, cbar/Np) about the local mean: Var c_xy = (cbar_xx cbar_yy + cbar_xy^2)/Np. With
   // the Oldroyd-B profile cbar_xy = C cos ky, cbar_xx = 1 + 2 C^2 cos^2 ky, cbar_yy = 1, its
   // average over y is (1 + 3 C^2 / 2)/Np. 5 snapshots x 900 particles (correlation between
-  // snapshots e^-2): standard error of the variance ~ sqrt((2 + 6/Np)/4500) x 1.3 <= 2.7%;
-  // bound 4 standard errors, 11%, while the C^2 term is 9% and a wrong amplitude (sqrt 2,
-  // missing 1/Np) is >= 40%.
+  // snapshots e^-2): standard error of the variance ~ sqrt((2 + 6/Np)/4500) x 1.3 <= 3.1%;
+  // bound 4 standard errors, 11-12%. The flow is driven harder than in the example (v0 = 0.05,
+  // Re = 2.5, C = 0.63) so that the C^2 term, 59%, is five bounds wide: with v0 = 0.02 it was
+  // 9% and the bound could not tell it from zero. Measured 0.934 (Np 10), 0.994 (Np 100); a
+  // wrong amplitude (sqrt 2, missing 1/Np) is >= 40% off.
+  const double v0 = 0.05;
   for (double np : {10.0, 100.0}) {
     restart_instance();
-    const FluctuationRun r = kolmogorov_with_conformation_noise(lmp, "tensor", np);
+    const FluctuationRun r = kolmogorov_with_conformation_noise(lmp, "tensor", np, v0);
     const double expected = (1.0 + 1.5 * r.amplitude * r.amplitude) / np;
     RecordProperty(fmt::format("Np{}_var_over_expected", np),
                    fmt::format("{:.4f}", r.variance / expected));
