@@ -140,6 +140,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   thermal_flag = false;
   central_friction = false;
   momentum_flux_virial = false;
+  for (double &g : gravity) g = 0.0;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -185,6 +186,12 @@ void PairSDPDVE::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})",
                    d);
+    } else if (key == "gravity") {
+      if (iarg + 4 > narg)
+        error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
+      // (utils::numeric refuses inf, nan and out-of-range numbers)
+      for (int c = 0; c < 3; c++) gravity[c] = utils::numeric(FLERR, arg[iarg + 1 + c], false, lmp);
+      iarg += 2;    // + 2 below
     } else if (key == "seed") {
       seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (seed <= 0)
@@ -193,7 +200,7 @@ void PairSDPDVE::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution, thermal, friction, stress)",
+                 "noise, seed, distribution, thermal, friction, stress, gravity)",
                  key);
     iarg += 2;
   }
@@ -1015,6 +1022,8 @@ void PairSDPDVE::compute_wall_extrapolation()
   const int dimension = domain->dimension;
   const int stride = rows_.stride;
   const double *density = avec->density;
+  const double *mass = atom->mass;
+  const bool gravity_on = gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
   for (int i = 0; i < nclear; i++)
     for (int k = 0; k < WALL_SUMS; k++) wall_sums[i][k] = 0.0;
   wall_pairs_.clear();
@@ -1057,6 +1066,10 @@ void PairSDPDVE::compute_wall_extrapolation()
     double *sum = wall_sums[wall];
     sum[0] += w;
     for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
+    if (gravity_on) {    // the hydrostatic pressure carried from x_f to x_w
+      const double p = w * SDPDVE::hydrostatic_offset(gravity, r, mass[type[fluid]] * density[fluid]);
+      for (int c = 0; c < dimension; c++) sum[1 + c] += p;
+    }
     // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
     // motion at x_f
     double rel[3], flux[3];
@@ -1405,6 +1418,7 @@ void PairSDPDVE::write_restart_settings(FILE *fp)
       momentum_flux_virial ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), 7, fp);
+  fwrite(gravity, sizeof(double), 3, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
@@ -1413,9 +1427,11 @@ void PairSDPDVE::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
+    utils::sfread(FLERR, gravity, sizeof(double), 3, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(ints, 7, MPI_INT, 0, world);
+  MPI_Bcast(gravity, 3, MPI_DOUBLE, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
   seed = ints[2];

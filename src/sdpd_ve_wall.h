@@ -88,6 +88,16 @@ inline void wall_slip_and_noise(const double *gamma, const double *flux, double 
   }
 }
 
+// Adami, Hu & Adams' body-force term of the wall pressure (Howto_sdpd_ve §14): a fluid particle f
+// at r_fw = x_f - x_w from the solid particle w, of mass density rho_f, contributes
+// p_f + rho_f g . (x_w - x_f) to the Shepard average of the pressure at w, the hydrostatic
+// pressure carried from x_f to x_w; exact for a linear pressure field grad p = rho g. g is the
+// acceleration of the fluid by body forces (pair_style ... gravity gx gy gz).
+inline double hydrostatic_offset(const double *g, const double *r_fw, double rho_f)
+{
+  return -rho_f * (g[0] * r_fw[0] + g[1] * r_fw[1] + g[2] * r_fw[2]);
+}
+
 }    // namespace SDPDVE
 
 #endif

@@ -48,6 +48,8 @@ TEST_F(InputErrors, PairStyleSettings)
                       "friction must be full or central");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 stress antisymmetric"},
                       "stress must be symmetric or flux");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 gravity 0 -1"},
+                      "gravity needs three values gx gy gz");
 }
 
 TEST_F(InputErrors, PairCoeffRanges)

@@ -245,6 +245,28 @@ TEST(PairNoise, FrictionGivesShearAndBulkViscosity)
       }
 }
 
+// Adami's body-force term: the Shepard average of p_f + rho_f g . (x_w - x_f) over any fluid
+// neighbours is the pressure of a hydrostatic field p = p0 + rho g . x at the solid particle
+// itself (exact for a linear field and uniform density), whatever the weights; without the term
+// it is the field at the weighted mean position of the neighbours.
+TEST(WallPressure, BodyForceTermCarriesTheHydrostaticPressureToTheWall)
+{
+  const double g[3] = {0.3, -1.7, 0.4}, rho = 1.3, p0 = 2.0;
+  const double xw[3] = {0.1, -0.05, 0.2};
+  const auto p_at = [&](const double *x) { return p0 + rho * (g[0] * x[0] + g[1] * x[1] + g[2] * x[2]); };
+  const double fluid[4][3] = {{0.2, 0.1, 0.2}, {0.0, 0.12, 0.25}, {0.15, 0.2, 0.1}, {0.3, 0.05, 0.3}};
+  const double weights[4] = {0.7, 0.2, 0.45, 0.1};
+  double sum = 0.0, sum_plain = 0.0, wsum = 0.0;
+  for (int f = 0; f < 4; f++) {
+    const double r_fw[3] = {fluid[f][0] - xw[0], fluid[f][1] - xw[1], fluid[f][2] - xw[2]};
+    sum += weights[f] * (p_at(fluid[f]) + hydrostatic_offset(g, r_fw, rho));
+    sum_plain += weights[f] * p_at(fluid[f]);
+    wsum += weights[f];
+  }
+  EXPECT_NEAR(sum / wsum, p_at(xw), 1e-14);
+  EXPECT_GT(std::fabs(sum_plain / wsum - p_at(xw)), 0.1);    // the term matters here
+}
+
 // The wall boundary condition and its noise against fluctuation-dissipation, by linear algebra
 // and not by the formula of sdpd_ve_wall.h: one solid atom w among n fluid atoms with pair
 // friction tensors A_f (random distances and directions). The forces are linear in the
