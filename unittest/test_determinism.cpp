@@ -342,34 +342,32 @@ TEST_P(Restart, SplitRunsContinueTheStraightRun)
   EXPECT_LT(d_split, ROUNDOFF) << "run 20; run 20";
   delete split;
 
-  auto first = make_lammps(MPI_COMM_WORLD);
-  run_commands(first, system_commands("on", std::get<0>(GetParam())));
-  run_commands(first, shear());
-  run_commands(first, {"run 20", "write_restart determinism.restart"});
-  delete first;
-  auto resumed = make_lammps(MPI_COMM_WORLD);
-  run_commands(resumed, {"read_restart determinism.restart"});
-  run_commands(resumed, after_read_restart());
-  run_commands(resumed, {"run 20"});
-  const double d_restart = max_difference(s_straight, gather_state(resumed, MPI_COMM_WORLD));
+  // the set-up, the commands that write a restart file, then read_restart of `file` and 20
+  // steps: the largest difference from the straight run
+  const auto resumed_difference = [&](const std::vector<std::string> &writing,
+                                      const std::string &file) {
+    auto first = make_lammps(MPI_COMM_WORLD);
+    run_commands(first, system_commands("on", std::get<0>(GetParam())));
+    run_commands(first, shear());
+    run_commands(first, writing);
+    delete first;
+    auto resumed = make_lammps(MPI_COMM_WORLD);
+    run_commands(resumed, {"read_restart " + file});
+    run_commands(resumed, after_read_restart());
+    run_commands(resumed, {"run 20"});
+    const double d = max_difference(s_straight, gather_state(resumed, MPI_COMM_WORLD));
+    delete resumed;
+    return d;
+  };
+  const double d_restart =
+      resumed_difference({"run 20", "write_restart determinism.restart"}, "determinism.restart");
   EXPECT_LT(d_restart, ROUNDOFF) << "write_restart; read_restart";
-  delete resumed;
-
   // a restart file written during a run (restart N), at a step that is not the run's last:
   // the state is kept at that step too (and released at the next)
-  auto periodic = make_lammps(MPI_COMM_WORLD);
-  run_commands(periodic, system_commands("on", std::get<0>(GetParam())));
-  run_commands(periodic, shear());
-  run_commands(periodic, {"restart 20 determinism_periodic.*.restart", "run 30"});
-  delete periodic;
-  auto from_periodic = make_lammps(MPI_COMM_WORLD);
-  run_commands(from_periodic, {"read_restart determinism_periodic.20.restart"});
-  run_commands(from_periodic, after_read_restart());
-  run_commands(from_periodic, {"run 20"});
   const double d_periodic =
-      max_difference(s_straight, gather_state(from_periodic, MPI_COMM_WORLD));
+      resumed_difference({"restart 20 determinism_periodic.*.restart", "run 30"},
+                         "determinism_periodic.20.restart");
   EXPECT_LT(d_periodic, ROUNDOFF) << "restart 20 during run 30; read_restart";
-  delete from_periodic;
   RecordProperty("split_max_difference", fmt::format("{:.2e}", d_split));
   RecordProperty("restart_max_difference", fmt::format("{:.2e}", d_restart));
   RecordProperty("periodic_restart_max_difference", fmt::format("{:.2e}", d_periodic));
