@@ -100,7 +100,8 @@ void AtomVecSDPDVE::alias_custom_properties()
   const struct {
     const char *name;
     int cols;
-  } fields[] = {{"density", 0}, {"energy", 0}, {"lambda", 3}, {"evec", SDPDVE::NEVEC}, {"kappa", 9}};
+  } fields[] = {
+      {"density", 0}, {"energy", 0}, {"lambda", 3}, {"evec", SDPDVE::NEVEC}, {"kappa", 9}};
   custom_alias.clear();
   for (const auto &field : fields) {
     int flag, cols;

@@ -98,9 +98,9 @@ class FixSDPDVE : public Fix {
   };
   static constexpr int SWAPPED = STATE_IMAGE - 1;    // values swap_state exchanges
   double **force_time_state;
-  bool state_live = false;        // force_time_state allocated (atom->nmax rows)
-  bool capture_step() const;      // does pre_force keep the state at this step?
-  void make_state_live();         // allocate the rows, none holding a state
+  bool state_live = false;      // force_time_state allocated (atom->nmax rows)
+  bool capture_step() const;    // does pre_force keep the state at this step?
+  void make_state_live();       // allocate the rows, none holding a state
   void release_state();
   std::vector<int> swapped_atoms;         // local atoms whose state setup_pre_force swapped
   std::vector<double> full_step_state;    // their full-step values, put back by setup

@@ -1067,7 +1067,8 @@ void PairSDPDVE::compute_wall_extrapolation()
     sum[0] += w;
     for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
     if (gravity_on) {    // the hydrostatic pressure carried from x_f to x_w
-      const double p = w * SDPDVE::hydrostatic_offset(gravity, r, mass[type[fluid]] * density[fluid]);
+      const double p =
+          w * SDPDVE::hydrostatic_offset(gravity, r, mass[type[fluid]] * density[fluid]);
       for (int c = 0; c < dimension; c++) sum[1 + c] += p;
     }
     // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid

@@ -92,9 +92,10 @@ class PairSDPDVE : public Pair {
   bool kappa_flag;                       // compute the velocity gradient (init_style decides)
   bool central_friction;                 // friction central: b e (e . v_ij) only
   bool momentum_flux_virial;             // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
-  double gravity[3] = {0.0, 0.0, 0.0};    // body-force acceleration, for the wall pressure
   int seed;                              // of the counter-based generator (sdpd_ve_noise.h)
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
+  // pair_style ... gravity: the fluid's body-force acceleration, for the wall pressure
+  double gravity[3] = {0.0, 0.0, 0.0};
 
   int comm_stage;    // which array the comm calls pack
   int nmax;

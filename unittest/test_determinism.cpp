@@ -364,9 +364,8 @@ TEST_P(Restart, SplitRunsContinueTheStraightRun)
   EXPECT_LT(d_restart, ROUNDOFF) << "write_restart; read_restart";
   // a restart file written during a run (restart N), at a step that is not the run's last:
   // the state is kept at that step too (and released at the next)
-  const double d_periodic =
-      resumed_difference({"restart 20 determinism_periodic.*.restart", "run 30"},
-                         "determinism_periodic.20.restart");
+  const double d_periodic = resumed_difference(
+      {"restart 20 determinism_periodic.*.restart", "run 30"}, "determinism_periodic.20.restart");
   EXPECT_LT(d_periodic, ROUNDOFF) << "restart 20 during run 30; read_restart";
   RecordProperty("split_max_difference", fmt::format("{:.2e}", d_split));
   RecordProperty("restart_max_difference", fmt::format("{:.2e}", d_restart));

@@ -253,8 +253,11 @@ TEST(WallPressure, BodyForceTermCarriesTheHydrostaticPressureToTheWall)
 {
   const double g[3] = {0.3, -1.7, 0.4}, rho = 1.3, p0 = 2.0;
   const double xw[3] = {0.1, -0.05, 0.2};
-  const auto p_at = [&](const double *x) { return p0 + rho * (g[0] * x[0] + g[1] * x[1] + g[2] * x[2]); };
-  const double fluid[4][3] = {{0.2, 0.1, 0.2}, {0.0, 0.12, 0.25}, {0.15, 0.2, 0.1}, {0.3, 0.05, 0.3}};
+  const auto p_at = [&](const double *x) {
+    return p0 + rho * (g[0] * x[0] + g[1] * x[1] + g[2] * x[2]);
+  };
+  const double fluid[4][3] = {
+      {0.2, 0.1, 0.2}, {0.0, 0.12, 0.25}, {0.15, 0.2, 0.1}, {0.3, 0.05, 0.3}};
   const double weights[4] = {0.7, 0.2, 0.45, 0.1};
   double sum = 0.0, sum_plain = 0.0, wsum = 0.0;
   for (int f = 0; f < 4; f++) {
