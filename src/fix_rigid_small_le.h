@@ -24,10 +24,20 @@ namespace LAMMPS_NS {
 // the image n (relative to its body's centre, xcmimage) is v_body - n . h_rate, as Domain::pbc
 // shifts atoms that cross; vcm is shifted when the centre of mass is remapped; and the bodies'
 // velocities are formed, at setup, from the atoms' velocities taken back to the body's frame.
+// The atoms of a body are placed (initial_integrate) in the box of that moment, which fix deform
+// (or fix sdpd/ve, bringing its update forward) changes afterwards: an image atom then stands
+// off by the box change times its image (the body is sheared by one step's box change where the
+// forces see it, and with reinit yes the setup reads that offset into the body's shape, a little
+// more at every run). post_integrate brings a single fix deform's box update forward (as fix
+// sdpd/ve does; it is idempotent) and puts the image atoms where the body places them in that
+// box; the setup of a run with reinit yes does the same first.
 // Same syntax and options as fix rigid/small; without remap v it is fix rigid/small.
 class FixRigidSmallLE : public FixRigidSmall {
  public:
   FixRigidSmallLE(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void post_integrate() override;
   void setup_pre_neighbor() override;
   void setup(int) override;
   void initial_integrate(int) override;
@@ -37,6 +47,12 @@ class FixRigidSmallLE : public FixRigidSmall {
  protected:
   void shift_image_velocities(double sign);
   void image_velocity(imageint image, double *dv) const;
+  void place_image_atoms_in_current_box(bool communicate);
+  // the box (xprd yprd zprd yz xz xy) the atoms were placed in (initial_integrate, then
+  // place_image_atoms_in_current_box)
+  double placed_box[6] = {0, 0, 0, 0, 0, 0};
+  bool placed = false;
+  class Fix *deform_fix = nullptr;    // the single fix deform with remap v, if any
 };
 
 }    // namespace LAMMPS_NS

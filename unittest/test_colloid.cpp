@@ -308,14 +308,15 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
   // across the boundary (a force on it, minus the same spread over the fluid): no jump in its
   // spin when its atoms and then its centre cross; it changes smoothly as the body moves
   // relative to the fluid particles (1.014 to 0.963 over 0.66 dr; largest change between
-  // samples 0.45%, near and after the crossing, against 0.11% for the same push away from the
-  // boundary: not explained). Checked: (1) straddling equal to away within 0.2%, spin within 3%
-  // and drift within 1%; (2) mean within 3%, consecutive samples (10 steps apart) within 1%, the
-  // centre crossing y = 0.
+  // samples 0.11%, as for the same push away from the boundary; it was 0.45% near and after the
+  // crossing while the image atoms stood one step's box change off, fix_rigid_small_le.h).
+  // Checked: (1) straddling equal to away within 0.2%, spin within 3% and drift within 1%;
+  // (2) mean within 3%, consecutive samples (10 steps apart) within 0.3%, the centre crossing
+  // y = 0; (3) below.
   const int n = 12;
   const double dr = 1.0 / n, h = dr, eta = 0.1, rate = 0.01, radius = 0.2;
   const double dt = 0.1 * h * h / eta;
-  auto setup = [&](double yc0, double push) {
+  auto setup = [&](double yc0, double push, const std::string &reinit = "no") {
     cmds({"units lj", "dimension 3", "atom_style sdpd/ve", "atom_modify map array",
           fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + dr),
           fmt::format("lattice sc {} origin 0.5 0.5 0.5", 1.0 / (dr * dr * dr)),
@@ -336,7 +337,8 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
           "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
           "group spheretop intersect sphere upper",
           yc0 < 0.25 ? "set group spheretop image NULL -1 NULL" : "print straddle-free",
-          "fix integrate fluid sdpd/ve", "fix rig sphere rigid/small/le custom i_body reinit no",
+          "fix integrate fluid sdpd/ve",
+          "fix rig sphere rigid/small/le custom i_body reinit " + reinit,
           "compute fl fluid reduce ave vx y",
           fmt::format("fix shear all deform 1 xy erate {} remap v flip no", rate),
           fmt::format("variable fd equal {}", push), "variable ns equal count(sphere)",
@@ -376,7 +378,24 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
   for (size_t k = 1; k < spin.size(); k++) jump = std::max(jump, std::fabs(spin[k] - spin[k - 1]));
   EXPECT_GT(crossing.ymax - crossing.ymin, 0.5) << "the centre must cross y = 0";
   EXPECT_NEAR(mean, 1.0, 0.03);
-  EXPECT_LT(jump, 0.01);
+  EXPECT_LT(jump, 0.003);
+  // (3) reinit yes: 30 runs of 10 steps continue the run of 300. The setup of each run forms the
+  // body from its atoms, which must stand where the body places them in the box of that moment
+  // (the box changes after initial_integrate places them). Before they were put there, the
+  // straddling body's drift was 18% off after 60 such runs.
+  restart_instance();
+  setup(0.5 * dr, 0.0, "yes");
+  cmd("run 300");
+  const double vx_straight = value("c_b[5]"), spin_straight = value("c_b[3]");
+  restart_instance();
+  setup(0.5 * dr, 0.0, "yes");
+  for (int k = 0; k < 30; k++) cmd("run 10");
+  const double vx_split = value("c_b[5]"), spin_split = value("c_b[3]");
+  EXPECT_NEAR(vx_split / vx_straight, 1.0, 1e-4) << "drift of split runs with reinit yes";
+  EXPECT_NEAR(spin_split / spin_straight, 1.0, 1e-4) << "spin of split runs with reinit yes";
+  RecordProperty("reinit_split_over_straight",
+                 fmt::format("vx {:.7f}, spin {:.7f}", vx_split / vx_straight,
+                             spin_split / spin_straight));
   RecordProperty("free_spin", fmt::format("{:.4f} (away {:.4f})", spin_free, spin_away));
   RecordProperty("free_drift", fmt::format("{:.4f} (away {:.4f})", drift, drift_away));
   RecordProperty("pushed_spin_mean", fmt::format("{:.4f}", mean));
