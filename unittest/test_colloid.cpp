@@ -393,9 +393,9 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
   const double vx_split = value("c_b[5]"), spin_split = value("c_b[3]");
   EXPECT_NEAR(vx_split / vx_straight, 1.0, 1e-4) << "drift of split runs with reinit yes";
   EXPECT_NEAR(spin_split / spin_straight, 1.0, 1e-4) << "spin of split runs with reinit yes";
-  RecordProperty("reinit_split_over_straight",
-                 fmt::format("vx {:.7f}, spin {:.7f}", vx_split / vx_straight,
-                             spin_split / spin_straight));
+  RecordProperty(
+      "reinit_split_over_straight",
+      fmt::format("vx {:.7f}, spin {:.7f}", vx_split / vx_straight, spin_split / spin_straight));
   RecordProperty("free_spin", fmt::format("{:.4f} (away {:.4f})", spin_free, spin_away));
   RecordProperty("free_drift", fmt::format("{:.4f} (away {:.4f})", drift, drift_away));
   RecordProperty("pushed_spin_mean", fmt::format("{:.4f}", mean));
