@@ -518,6 +518,11 @@ void PairSDPDVE::init_style()
   kappa_flag = thermal_flag || avec->kappa_requested;
   for (int i = 1; i <= atom->ntypes; i++)
     if (polymer_[i].active()) kappa_flag = true;
+  // the most values per atom a stage communicates (Comm sizes its buffers by them): the density
+  // (1), kappa and the thermal rates (9 + 2), the solid stages
+  comm_forward = any_solid ? std::max<int>(WALL_FORWARD, RIGID_FORWARD) : 1;
+  comm_reverse = any_solid ? std::max<int>(WALL_SUMS, RIGID_SUMS)
+                           : std::max(1, (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0));
   neighbor->add_request(this);
 }
 
@@ -829,10 +834,10 @@ void PairSDPDVE::compute_stress_over_density()
       memory->create(v_eff, nmax, 3, "pair:v_eff");
     }
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
-    memory->create(temperature_, nmax, "pair:temperature");
-    // the thermal model's rates only where it is on (null otherwise: compute sdpd/ve/thermo
-    // then counts no solvent entropy production)
+    // the thermal model's temperatures and rates only where it is on (isothermal: T = kT;
+    // compute sdpd/ve/thermo then counts no solvent entropy production)
     if (thermal_flag) {
+      memory->create(temperature_, nmax, "pair:temperature");
       memory->create(energy_rate_, nmax, "pair:energy_rate");
       memory->create(entropy_rate_, nmax, "pair:entropy_rate");
     }
@@ -848,7 +853,6 @@ void PairSDPDVE::compute_stress_over_density()
     const int itype = type[i];
     const double d = density[i];
     if (solid_[itype]) {    // extrapolated from the fluid by compute_wall_extrapolation()
-      temperature_[i] = kT;
       for (int k = 0; k < 6; k++) stress_d2[i][k] = 0.0;
       continue;
     }
@@ -863,7 +867,7 @@ void PairSDPDVE::compute_stress_over_density()
                    "temperature must stay > 0 (timestep too large for the heating rate?)",
                    atom->tag[i], energy[i], update->ntimestep);
     }
-    temperature_[i] = t;
+    if (thermal_flag) temperature_[i] = t;
     double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
     double *s = stress_d2[i];
@@ -1211,7 +1215,7 @@ void PairSDPDVE::compute_forces()
     }
     for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
     in.d = density[i];
-    in.t = temperature_[i];
+    in.t = thermal_flag ? temperature_[i] : kT;
     in.cv = rows_.cv[itype];
     in.tag = tag[i];
     in.inv_h = rows_.inv_h.data() + row_offset;
@@ -1526,10 +1530,10 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6), T, dE/dt and dS/dt (thermal yes), the wall sums, slip and velocities (16), the rigid
+  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); the wall sums, slip and velocities (16), the rigid
   // sums and gradient (27); the in-range neighbour lists; the row scratch
   return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) -
-      (thermal_flag ? 0.0 : 2.0 * nmax * sizeof(double)) +
+      (thermal_flag ? 0.0 : 3.0 * nmax * sizeof(double)) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) columns_.capacity() * sizeof(double);
