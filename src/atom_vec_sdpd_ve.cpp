@@ -100,8 +100,12 @@ void AtomVecSDPDVE::alias_custom_properties()
   const struct {
     const char *name;
     int cols;
-  } fields[] = {
-      {"density", 0}, {"energy", 0}, {"lambda", 3}, {"evec", SDPDVE::NEVEC}, {"kappa", 9}};
+    void *field;    // the address of the member pointer
+  } fields[] = {{"density", 0, &density},
+                {"energy", 0, &energy},
+                {"lambda", 3, &lambda},
+                {"evec", SDPDVE::NEVEC, &evec},
+                {"kappa", 9, &kappa}};
   custom_alias.clear();
   for (const auto &field : fields) {
     int flag, cols;
@@ -116,19 +120,18 @@ void AtomVecSDPDVE::alias_custom_properties()
       else
         memory->destroy(atom->darray[index]);
     }
-    custom_alias.push_back({index, field.cols});
+    custom_alias.push_back({index, field.cols, field.field});
   }
   grow_pointers();
 }
 
 void AtomVecSDPDVE::grow_pointers()
 {
-  if (custom_alias.size() != 5) return;
-  atom->dvector[custom_alias[0].index] = density;
-  atom->dvector[custom_alias[1].index] = energy;
-  atom->darray[custom_alias[2].index] = lambda;
-  atom->darray[custom_alias[3].index] = evec;
-  atom->darray[custom_alias[4].index] = kappa;
+  for (const auto &alias : custom_alias)
+    if (alias.cols == 0)
+      atom->dvector[alias.index] = *static_cast<double **>(alias.field);
+    else
+      atom->darray[alias.index] = *static_cast<double ***>(alias.field);
 }
 
 /* ----------------------------------------------------------------------

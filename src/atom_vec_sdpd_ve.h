@@ -53,6 +53,7 @@ class AtomVecSDPDVE : virtual public AtomVec {
   void alias_custom_properties();
   struct CustomAlias {
     int index, cols;    // Atom's custom index; cols 0: dvector, else darray
+    void *field;        // the member pointer (double * or double **) it aliases
   };
   std::vector<CustomAlias> custom_alias;
 };
