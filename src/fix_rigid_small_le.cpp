@@ -10,11 +10,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
-#include "fix_deform.h"
-#include "modify.h"
 #include "update.h"
 
-#include <algorithm>
+#include "sdpd_ve_box.h"
+
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -31,18 +30,15 @@ int FixRigidSmallLE::setmask()
 void FixRigidSmallLE::init()
 {
   FixRigidSmall::init();
-  deform_fix = nullptr;
-  if (domain->deform_vremap) {
-    const auto deforms = modify->get_fix_by_style("^deform");
-    if (deforms.size() == 1) deform_fix = deforms[0];
-  }
+  const auto deforms = SDPDVE::remap_v_deforms(domain, modify);
+  deform_fix = deforms.size() == 1 ? deforms[0] : nullptr;
 }
 
 /* the box of this step (a single fix deform's update brought forward), and the image atoms of
    the bodies placed in it; the ghosts follow at this step's communication */
 void FixRigidSmallLE::post_integrate()
 {
-  if (deform_fix && update->ntimestep % deform_fix->nevery == 0) deform_fix->end_of_step();
+  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep);
   place_image_atoms_in_current_box(false);
 }
 
@@ -53,13 +49,9 @@ void FixRigidSmallLE::post_integrate()
 
 void FixRigidSmallLE::image_velocity(imageint image, double *dv) const
 {
-  const int nx = (image & IMGMASK) - IMGMAX;
-  const int ny = (image >> IMGBITS & IMGMASK) - IMGMAX;
-  const int nz = (image >> IMG2BITS) - IMGMAX;
-  const double *rate = domain->h_rate;    // xx yy zz yz xz xy
-  dv[0] = nx * rate[0] + ny * rate[5] + nz * rate[4];
-  dv[1] = ny * rate[1] + nz * rate[3];
-  dv[2] = nz * rate[2];
+  double n[3];
+  SDPDVE::image_flags(image, n);
+  SDPDVE::box_matrix_times(domain->h_rate, n, dv);
 }
 
 // v <- v - sign (xcmimage . h_rate) for the owned atoms of rigid bodies: sign = 1 takes the
@@ -106,9 +98,7 @@ void FixRigidSmallLE::initial_integrate(int vflag)
 {
   FixRigidSmall::initial_integrate(vflag);
   shift_image_velocities(1.0);
-  const double box[6] = {domain->xprd, domain->yprd, domain->zprd,
-                         domain->yz,   domain->xz,   domain->xy};
-  std::copy(box, box + 6, placed_box);
+  SDPDVE::domain_box(domain, placed_box);
   placed = true;
 }
 
@@ -121,25 +111,21 @@ void FixRigidSmallLE::initial_integrate(int vflag)
 void FixRigidSmallLE::place_image_atoms_in_current_box(bool communicate)
 {
   if (!placed) return;
-  const double dh[6] = {domain->xprd - placed_box[0], domain->yprd - placed_box[1],
-                        domain->zprd - placed_box[2], domain->yz - placed_box[3],
-                        domain->xz - placed_box[4],   domain->xy - placed_box[5]};
+  double dh[6];
+  SDPDVE::domain_box(domain, dh);
+  for (int k = 0; k < 6; k++) dh[k] -= placed_box[k];
   bool moved = false;
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom2body[i] < 0) continue;
-    const int nx = (xcmimage[i] & IMGMASK) - IMGMAX;
-    const int ny = (xcmimage[i] >> IMGBITS & IMGMASK) - IMGMAX;
-    const int nz = (xcmimage[i] >> IMG2BITS) - IMGMAX;
-    if (nx == 0 && ny == 0 && nz == 0) continue;
-    x[i][0] -= nx * dh[0] + ny * dh[5] + nz * dh[4];
-    x[i][1] -= ny * dh[1] + nz * dh[3];
-    x[i][2] -= nz * dh[2];
+    double n[3], shift[3];
+    SDPDVE::image_flags(xcmimage[i], n);
+    if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0) continue;
+    SDPDVE::box_matrix_times(dh, n, shift);
+    for (int d = 0; d < 3; d++) x[i][d] -= shift[d];
     moved = true;
   }
-  const double box[6] = {domain->xprd, domain->yprd, domain->zprd,
-                         domain->yz,   domain->xz,   domain->xy};
-  std::copy(box, box + 6, placed_box);
+  SDPDVE::domain_box(domain, placed_box);
   if (!communicate) return;
   int any = 0, mine = moved ? 1 : 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);

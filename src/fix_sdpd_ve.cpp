@@ -18,6 +18,7 @@
 #include "pair_sdpd_ve.h"
 #include "update.h"
 
+#include "sdpd_ve_box.h"
 #include "sdpd_ve_conformation_noise.h"
 #include "sdpd_ve_find_pair.h"
 #include "sdpd_ve_simd.h"
@@ -48,15 +49,9 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
 {
   SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
 }
-// out = h n for a box matrix h in LAMMPS' order (xx yy zz yz xz xy, upper triangular): the
-// displacement (h = the box) or the velocity shift (h = domain->h_rate) of an image change n
-void box_matrix_times(const double *h, const double *n, double *out)
-{
-  out[0] = h[0] * n[0] + h[5] * n[1] + h[4] * n[2];
-  out[1] = h[1] * n[1] + h[3] * n[2];
-  out[2] = h[2] * n[2];
-}
 }    // namespace
+
+using SDPDVE::box_matrix_times;
 
 /* ----------------------------------------------------------------------
    fix ID group sdpd/ve [rotation jacobi|cayley] [noise none|eigen|tensor] [seed S]
@@ -163,17 +158,13 @@ void FixSDPDVE::init()
   // the box update of step n forward (fix deform computes it from the step number alone, so
   // its own call at the end of the step sets the same box again). Only with a single fix
   // deform, the one with remap v.
-  deform_fix = nullptr;
-  if (domain->deform_vremap) {
-    const auto deforms = modify->get_fix_by_style("^deform");
-    if (deforms.size() == 1)
-      deform_fix = deforms[0];
-    else if (comm->me == 0)
-      error->warning(FLERR,
-                     "Fix sdpd/ve: {} fix deform commands: the periodic images under "
-                     "remap v lag the atoms by one step",
-                     deforms.size());
-  }
+  const auto deforms = SDPDVE::remap_v_deforms(domain, modify);
+  deform_fix = deforms.size() == 1 ? deforms[0] : nullptr;
+  if (deforms.size() > 1 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sdpd/ve: {} fix deform commands: the periodic images under "
+                   "remap v lag the atoms by one step",
+                   deforms.size());
   if (noise_model == SDPDVE::ConformationNoise::TENSOR)
     for (int t = 1; t <= atom->ntypes; t++) {
       const SDPDVE::PolymerParams &p = pair->polymer(t);
@@ -410,10 +401,7 @@ void FixSDPDVE::setup_pre_force(int)
 /* atom i's image flags, decoded */
 void FixSDPDVE::image_of(int i, double *flags) const
 {
-  const imageint image = atom->image[i];
-  flags[0] = static_cast<double>((image & IMGMASK) - IMGMAX);
-  flags[1] = static_cast<double>((image >> IMGBITS & IMGMASK) - IMGMAX);
-  flags[2] = static_cast<double>((image >> IMG2BITS) - IMGMAX);
+  SDPDVE::image_flags(atom->image[i], flags);
 }
 
 /* the change of atom i's image flags since kept_image */
@@ -455,7 +443,7 @@ void FixSDPDVE::swap_box(double *values)
 /* Lees-Edwards images at the time of the positions (see init) */
 void FixSDPDVE::post_integrate()
 {
-  if (deform_fix && update->ntimestep % deform_fix->nevery == 0) deform_fix->end_of_step();
+  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep);
 }
 
 /* the state is kept at the last step of a run and at the steps that write a restart file (the

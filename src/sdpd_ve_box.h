@@ -1,0 +1,68 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// Periodic images and the box under Lees-Edwards, shared by fix sdpd/ve and fix rigid/small/le:
+// a box matrix in LAMMPS' order (xx yy zz yz xz xy, upper triangular) times an image vector n,
+// image flags decoded, and the single fix deform with remap v whose box update both fixes bring
+// forward to post_integrate. fix deform sets the box at the end of a step, after the forces, so
+// without that the forces of step n would see the periodic images of step n - 1 while the atoms
+// are at step n; it computes the box from the step number alone, so calling its end_of_step
+// early is idempotent (its own call at the end of the step sets the same box again).
+
+#ifndef SDPD_VE_BOX_H
+#define SDPD_VE_BOX_H
+
+#include "domain.h"
+#include "fix.h"
+#include "lmptype.h"
+#include "modify.h"
+
+#include <vector>
+
+namespace SDPDVE {
+
+// out = h n: the displacement (h = the box, domain_box) or the velocity shift (h =
+// domain->h_rate) of the image n
+inline void box_matrix_times(const double *h, const double *n, double *out)
+{
+  out[0] = h[0] * n[0] + h[5] * n[1] + h[4] * n[2];
+  out[1] = h[1] * n[1] + h[3] * n[2];
+  out[2] = h[2] * n[2];
+}
+
+// the image flags of a LAMMPS imageint as numbers
+inline void image_flags(LAMMPS_NS::imageint image, double *n)
+{
+  using namespace LAMMPS_NS;
+  n[0] = static_cast<double>((image & IMGMASK) - IMGMAX);
+  n[1] = static_cast<double>((image >> IMGBITS & IMGMASK) - IMGMAX);
+  n[2] = static_cast<double>((image >> IMG2BITS) - IMGMAX);
+}
+
+// the box matrix of the domain now, in the order of box_matrix_times
+inline void domain_box(const LAMMPS_NS::Domain *domain, double *h)
+{
+  const double box[6] = {domain->xprd, domain->yprd, domain->zprd,
+                         domain->yz,   domain->xz,   domain->xy};
+  for (int k = 0; k < 6; k++) h[k] = box[k];
+}
+
+// the fix deform commands of a run with remap v (none without remap v); the box update is
+// brought forward only where there is exactly one
+inline std::vector<LAMMPS_NS::Fix *> remap_v_deforms(LAMMPS_NS::Domain *domain,
+                                                     LAMMPS_NS::Modify *modify)
+{
+  if (!domain->deform_vremap) return {};
+  return modify->get_fix_by_style("^deform");
+}
+
+// fix deform's box update of this step, brought forward (deform: the single fix deform or null)
+inline void bring_box_update_forward(LAMMPS_NS::Fix *deform, LAMMPS_NS::bigint step)
+{
+  if (deform && step % deform->nevery == 0) deform->end_of_step();
+}
+
+}    // namespace SDPDVE
+
+#endif
