@@ -1230,8 +1230,8 @@ void PairSDPDVE::compute_forces()
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const uint64_t *bits = in_range_bits.data() + in_range_first[ii];
-    const int *row_j = in_range_row.data();
-    const int nrow = SDPDVE::expand_in_range(jlist, jnum, bits, NEIGHMASK, in_range_row.data());
+    int *row_j = in_range_row.data();
+    const int nrow = SDPDVE::expand_in_range(jlist, jnum, bits, NEIGHMASK, row_j);
     for (int start = 0; start < nrow; start += ROW_CHUNK) {
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
@@ -1530,8 +1530,8 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); the wall sums, slip and velocities (16), the rigid
-  // sums and gradient (27); the in-range neighbour lists; the row scratch
+  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); the wall sums, slip and velocities
+  // (16), the rigid sums and gradient (27); the in-range bits; the row scratch
   return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) -
       (thermal_flag ? 0.0 : 3.0 * nmax * sizeof(double)) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +

@@ -100,8 +100,8 @@ class PairSDPDVE : public Pair {
   int comm_stage;    // which array the comm calls pack
   int nmax;
   double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
-  double *temperature_;                    // T_i, owned and ghost
-  double *energy_rate_, *entropy_rate_;    // dE_i/dt and irreversible dS_i/dt, owned and ghost
+  double *temperature_;                    // T_i, owned and ghost (thermal yes; else null)
+  double *energy_rate_, *entropy_rate_;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
   // solid atoms (compute_wall_extrapolation, sdpd_ve_wall.h): the sums over fluid neighbours,
   // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
   // plus v - v_mirror for solid atoms)

@@ -58,8 +58,9 @@ inline void symmetric_times(const SymmetricMatrix &m, const double *u, double *o
 // with the symmetric square root sum_k q_k q_k^T / sqrt(lambda_k): it does not depend on the signs
 // or the basis the eigensolver picks for the eigenvectors, which round-off can flip (Gamma is
 // summed in a different order with newton on and off, or on other ranks), so that the noise is a
-// function of the numbers xi alone. Gamma^+ is the pseudo-inverse: directions in which no fluid neighbour exerts friction (eigenvalues
-// below 1e-12 of the largest, e.g. z in 2D, or a single central pair) get neither.
+// function of the numbers xi alone. Gamma^+ is the pseudo-inverse: directions in which no fluid
+// neighbour exerts friction (eigenvalues below 1e-12 of the largest, e.g. z in 2D, or a single
+// central pair) get neither.
 inline void wall_slip_and_noise(const double *gamma, const double *flux, double two_kT_over_dt,
                                 const double *xi, double *slip, double *noise)
 {
