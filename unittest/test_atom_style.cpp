@@ -199,7 +199,7 @@ TEST_F(LammpsTest, FieldsAreCustomPropertiesInPlace)
         "create_atoms 1 region more"});
   ASSERT_GT(lmp->atom->nmax, nmax);    // the arrays were re-allocated
   check_in_place("after the arrays grew");
-  // set and dump custom act on the fields themselves
+  // set and compute property/atom (the path dump custom takes too) act on the fields themselves
   cmds({"set atom 5 d_energy 2.5", "set atom 6 d_density 0.75"});
   EXPECT_EQ(avec()->energy[lmp->atom->map(5)], 2.5);
   EXPECT_EQ(avec()->density[lmp->atom->map(6)], 0.75);

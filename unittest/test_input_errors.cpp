@@ -93,27 +93,21 @@ TEST_F(InputErrors, PairInit)
             "pair_coeff * * 0.2 viscosity 0.1 eos ideal 1", "fix integrate all sdpd/ve", "run 0"}),
       "shortest periodic vector .* must exceed twice the cutoff");
   restart_instance();
-  const std::vector<std::string> real_units = {"units real",
-                                               "atom_style sdpd/ve",
-                                               "comm_modify vel yes",
-                                               "region box block 0 1 0 1 0 1",
-                                               "create_box 1 box",
-                                               "mass 1 1",
-                                               "pair_style sdpd/ve temperature 1",
-                                               COEFF,
-                                               "run 0"};
-  EXPECT_LAMMPS_ERROR(real_units, "requires units lj, si, cgs, micro or nano");
+  // a one-type box run with the given units and atom style
+  const auto box_run = [](const std::string &units, const std::string &style) {
+    return std::vector<std::string>{"units " + units,
+                                    "atom_style " + style,
+                                    "comm_modify vel yes",
+                                    "region box block 0 1 0 1 0 1",
+                                    "create_box 1 box",
+                                    "mass 1 1",
+                                    "pair_style sdpd/ve temperature 1",
+                                    COEFF,
+                                    "run 0"};
+  };
+  EXPECT_LAMMPS_ERROR(box_run("real", "sdpd/ve"), "requires units lj, si, cgs, micro or nano");
   restart_instance();
-  const std::vector<std::string> atomic = {"units lj",
-                                           "atom_style atomic",
-                                           "comm_modify vel yes",
-                                           "region box block 0 1 0 1 0 1",
-                                           "create_box 1 box",
-                                           "mass 1 1",
-                                           "pair_style sdpd/ve temperature 1",
-                                           COEFF,
-                                           "run 0"};
-  EXPECT_LAMMPS_ERROR(atomic, "requires atom style sdpd/ve");
+  EXPECT_LAMMPS_ERROR(box_run("lj", "atomic"), "requires atom style sdpd/ve");
 }
 
 TEST_F(InputErrors, FixKeywords)

@@ -277,6 +277,29 @@ struct StartupCase {
   double tau, tend, dtau, tol_u, tol_c;
 };
 
+// particles across for a start-up case, and the variables of in.kolmogorov for its start from
+// rest with the given solvent equation of state
+int startup_particles(const StartupCase &sc)
+{
+  return sc.dim == 2 ? 30 : 20;
+}
+std::map<std::string, std::string> startup_variables(const StartupCase &sc, const std::string &eos)
+{
+  return {{"dim", std::to_string(sc.dim)},
+          {"N", std::to_string(startup_particles(sc))},
+          {"Nz", "4"},
+          {"hfac", "1.5"},
+          {"tau", fmt::format("{}", sc.tau)},
+          {"G", "0.01"},
+          {"nu", "0.02"},
+          {"v0", "2e-4"},
+          {"zeta", "0.0"},
+          {"eos", eos},
+          {"start", "rest"},
+          {"dtau", fmt::format("{}", sc.dtau)},
+          {"tend", fmt::format("{}", sc.tend)}};
+}
+
 class KolmogorovStartup :
     public KolmogorovTest,
     public ::testing::WithParamInterface<StartupCase> {};
@@ -285,20 +308,7 @@ TEST_P(KolmogorovStartup, FollowsEqs67And68)
 {
   const StartupCase sc = GetParam();
   const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
-  run_example(fmt::format("startup{}d_tau{}", sc.dim, sc.tau),
-              {{"dim", std::to_string(sc.dim)},
-               {"N", sc.dim == 2 ? "30" : "20"},
-               {"Nz", "4"},
-               {"hfac", "1.5"},
-               {"tau", fmt::format("{}", sc.tau)},
-               {"G", "0.01"},
-               {"nu", "0.02"},
-               {"v0", "2e-4"},
-               {"zeta", "0.0"},
-               {"eos", "ideal"},
-               {"start", "rest"},
-               {"dtau", fmt::format("{}", sc.dtau)},
-               {"tend", fmt::format("{}", sc.tend)}});
+  run_example(fmt::format("startup{}d_tau{}", sc.dim, sc.tau), startup_variables(sc, "ideal"));
   ASSERT_GT(series.size(), 150u);
   const auto [err_u, err_c] = startup_errors([&](double t) {
     return fluid.startup(t);
@@ -339,21 +349,8 @@ TEST_P(KolmogorovStartupLattice, FollowsLatticeCorrectedEqs67And68)
 {
   const StartupCase sc = GetParam();
   const Kolmogorov fluid{0.02, 0.01, sc.tau, 2e-4};
-  const int n = sc.dim == 2 ? 30 : 20;
-  run_example(fmt::format("startup{}d_tait_tau{}", sc.dim, sc.tau),
-              {{"dim", std::to_string(sc.dim)},
-               {"N", std::to_string(n)},
-               {"Nz", "4"},
-               {"hfac", "1.5"},
-               {"tau", fmt::format("{}", sc.tau)},
-               {"G", "0.01"},
-               {"nu", "0.02"},
-               {"v0", "2e-4"},
-               {"zeta", "0.0"},
-               {"eos", "tait"},
-               {"start", "rest"},
-               {"dtau", fmt::format("{}", sc.dtau)},
-               {"tend", fmt::format("{}", sc.tend)}});
+  const int n = startup_particles(sc);
+  run_example(fmt::format("startup{}d_tait_tau{}", sc.dim, sc.tau), startup_variables(sc, "tait"));
   ASSERT_GT(series.size(), 150u);
   const std::pair<double, double> qp = lattice_factors(n, 1.5, sc.dim);
   const double q = qp.first, p = qp.second;    // plain variables: a lambda captures q below
