@@ -128,6 +128,36 @@ inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz =
   return c;
 }
 
+// Commands for a 2D channel of fluid (type 1) between walls of solid particles (type 2): periodic
+// in x (width lx), fluid rows at y = (j + 1/2) dr for j < n (the no-slip planes at y = 0 and
+// y = 1, half a spacing beyond the last fluid rows), walls of 5 rows on the same lattice above and
+// below (the support 3h = 4.5 dr at h = 1.5 dr), periodic in y through the walls; groups fluid,
+// wall and top (the upper wall), mass dr^2 for both types.
+inline std::vector<std::string> wall_channel(int n, double lx)
+{
+  const double dr = 1.0 / n;
+  const int layers = 5;
+  return {"units lj",
+          "dimension 2",
+          "atom_style sdpd/ve",
+          "atom_modify map array",
+          "comm_modify vel yes",
+          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+          fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
+                      1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
+          "create_box 2 box",
+          "region fluid block INF INF 0 1 INF INF units box",
+          "create_atoms 1 region fluid",
+          fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+          fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+          "create_atoms 2 region top",
+          "create_atoms 2 region bottom",
+          "group fluid type 1",
+          "group wall type 2",
+          "group top region top",
+          fmt::format("mass * {}", dr * dr)};
+}
+
 // Mean of a sample and its standard error (independent samples: block means, snapshots).
 struct Sample {
   double mean = 0.0, error = 0.0;

@@ -133,29 +133,13 @@ TEST_F(ColloidTest, FluidAtFixedWallsIsAtTheTemperature)
   // of the rest, over 3000 time steps after 1000 of equilibration, sampled every 4 steps: each
   // within 1.5% of kB T. Measured over 20000 steps: 1.0035 next to the walls, 1.000 in the
   // middle; with the W-weighted mirror without its noise the rows next to the walls were 4% cold.
-  const int n = 20, layers = 5;
+  const int n = 20;
   const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, rho = 1.0;
   const double cs = 2.0 * eta / (rho * h), kT = dr * dr * std::pow(0.15 * cs, 2);
   const double dt = 0.5 * 0.125 * rho * h * h / eta;
+  cmds(wall_channel(n, 1.0));
   cmds(
-      {"units lj",
-       "dimension 2",
-       "atom_style sdpd/ve",
-       "atom_modify map array",
-       "comm_modify vel yes",
-       fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-       fmt::format("region box block 0 1 {} {} {} {} units box", -layers * dr, 1.0 + layers * dr,
-                   -0.5 * dr, 0.5 * dr),
-       "create_box 2 box",
-       "region fluid block INF INF 0 1 INF INF units box",
-       "create_atoms 1 region fluid",
-       fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
-       fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
-       "create_atoms 2 region top",
-       "create_atoms 2 region bottom",
-       "group fluid type 1",
-       fmt::format("mass * {}", dr * dr),
-       fmt::format("pair_style sdpd/ve temperature {} noise yes seed 2207", kT),
+      {fmt::format("pair_style sdpd/ve temperature {} noise yes seed 2207", kT),
        fmt::format("pair_coeff 1 1 {} viscosity {} eos tait {} {} 7.0", h, eta, rho, cs),
        fmt::format("pair_coeff 2 2 {} solid", h),
        fmt::format("neighbor {} bin", 0.5 * dr),

@@ -57,39 +57,16 @@ double couette(double eta, double T, double E, double beta)
 
 }    // namespace
 
-// A 2D channel periodic in x, fluid rows at y = (j + 1/2) dr for j < n (the no-slip planes at
-// y = 0 and y = 1, half a spacing beyond the last fluid rows), walls of 5 rows of solid particles
-// (the support 3h = 4.5 dr) on the same lattice above and below; periodic in y through the walls.
+// The channel of wall_channel (lammps_fixture.h), h = 1.5 dr, fix sdpd/ve on the fluid.
 class WallTest : public LammpsTest {
  protected:
   void channel(int n, const std::string &pair_style, const std::string &fluid, double lx = 0.5)
   {
     const double dr = 1.0 / n;
-    const int layers = 5;
-    cmds({"units lj",
-          "dimension 2",
-          "atom_style sdpd/ve",
-          "atom_modify map array",
-          "comm_modify vel yes",
-          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-          fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
-                      1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
-          "create_box 2 box",
-          "region fluid block INF INF 0 1 INF INF units box",
-          "create_atoms 1 region fluid",
-          fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
-          fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
-          "create_atoms 2 region top",
-          "create_atoms 2 region bottom",
-          "group fluid type 1",
-          "group wall type 2",
-          "group top region top",
-          fmt::format("mass * {}", dr * dr),
-          pair_style,
-          fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
+    cmds(wall_channel(n, lx));
+    cmds({pair_style, fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
           fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
-          fmt::format("neighbor {} bin", 0.3 * dr),
-          "fix integrate fluid sdpd/ve",
+          fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate fluid sdpd/ve",
           "fix plane all enforce2d"});
   }
   // mean vx of the fluid atoms with |y - y0| < half a spacing (one lattice row)
