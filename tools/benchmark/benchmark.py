@@ -88,6 +88,31 @@ def per_atom_step_us(seconds, r):
     return 1e6 * seconds * r["ranks"] / (r["steps"] * r["atoms"])
 
 
+def memory_per_atom(r):
+    """LAMMPS' memory estimate (Mbytes per rank) in bytes per atom"""
+    return r["memory"] * 1048576 * r["ranks"] / r["atoms"]
+
+
+def log_directory(args):
+    logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
+    os.makedirs(logdir, exist_ok=True)
+    return logdir
+
+
+def best_of(args, cases, logdir):
+    """cases: (key, style, ranks, n, steps); each run args.repeat times, trials outermost, so
+    that on a shared machine every case sees the same spells of load; the fastest run per key"""
+    best = {}
+    for trial in range(args.repeat):
+        for key, style, nprocs, n, steps in cases:
+            r = run(args.lmp, style, nprocs, n, steps, logdir, trial)
+            print(f"  ran {style:18s} n {n} np {nprocs}: loop {r['loop']:.3f} s, CPU use "
+                  f"{r['cpu']:.0f}%", file=sys.stderr, flush=True)
+            if key not in best or r["loop"] < best[key]["loop"]:
+                best[key] = r
+    return best
+
+
 def main():
     default_lmp = os.path.join(os.environ.get("SDPD_VE_BUILD", os.path.join(TOP, "build")), "lmp")
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -111,20 +136,8 @@ def main():
     styles = list(args.styles)
     if REFERENCE not in styles:
         styles.insert(0, REFERENCE)
-    logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
-    os.makedirs(logdir, exist_ok=True)
-
-    # trials outermost, so that on a shared machine every style sees the same spells of load
-    results = {}
-    for trial in range(args.repeat):
-        for nprocs in args.np:
-            for style in styles:
-                r = run(args.lmp, style, nprocs, args.n, args.steps, logdir, trial)
-                print(f"  ran {style:18s} np {nprocs}: loop {r['loop']:.3f} s, CPU use "
-                      f"{r['cpu']:.0f}%", file=sys.stderr, flush=True)
-                best = results.get((style, nprocs))
-                if best is None or r["loop"] < best["loop"]:
-                    results[style, nprocs] = r
+    results = best_of(args, [((style, nprocs), style, nprocs, args.n, args.steps)
+                             for nprocs in args.np for style in styles], log_directory(args))
 
     print(f"\n{args.n}^3 = {args.n ** 3} atoms, {args.steps} steps, cutoff 3 dr, "
           f"times per atom-step in core-microseconds (ranks x wall), best of {args.repeat}")
@@ -139,7 +152,7 @@ def main():
             r = results[style, nprocs]
             loop, pair = per_atom_step_us(r["loop"], r), per_atom_step_us(r["pair"], r)
             modify = per_atom_step_us(r["modify"], r)
-            memory = r["memory"] * 1048576 * r["ranks"] / r["atoms"]
+            memory = memory_per_atom(r)
             print(f"| {STYLES[style]} | {nprocs} | {r['neighbours']:.1f} | {loop:.3f} | "
                   f"{pair:.3f} | {modify:.3f} | {r['loop'] / ref['loop']:.2f} | "
                   f"{r['pair'] / ref['pair']:.2f} | {r['cpu']:.0f}% | {memory:.0f} | "
@@ -157,17 +170,9 @@ def scale_steps(atoms):
 
 def scale(args):
     styles = args.styles if args.styles != DEFAULT_STYLES else ["sdpd_ve_noise"]
-    logdir = args.logdir or os.path.join(os.path.dirname(os.path.abspath(args.lmp)), "benchmark")
-    os.makedirs(logdir, exist_ok=True)
-    best = {}
-    for trial in range(args.repeat):
-        for style in styles:
-            for n in args.sizes:
-                r = run(args.lmp, style, 1, n, scale_steps(n ** 3), logdir, trial)
-                print(f"  ran {style} n {n}: loop {r['loop']:.3f} s, CPU use {r['cpu']:.0f}%",
-                      file=sys.stderr, flush=True)
-                if (style, n) not in best or r["loop"] < best[style, n]["loop"]:
-                    best[style, n] = r
+    logdir = log_directory(args)
+    best = best_of(args, [((style, n), style, 1, n, scale_steps(n ** 3))
+                          for style in styles for n in args.sizes], logdir)
     print(f"\nScale, one rank, best of {args.repeat}: loop time per atom-step (core-microseconds)")
     print("| style | atoms | steps | neighbours/atom | loop us/atom-step | / at 10^4 atoms | "
           "memory bytes/atom | CPU use |")
@@ -178,24 +183,19 @@ def scale(args):
         for n in args.sizes:
             r = best[style, n]
             us = per_atom_step_us(r["loop"], r)
-            memory = r["memory"] * 1048576 * r["ranks"] / r["atoms"]
             print(f"| {STYLES[style]} | {r['atoms']} | {r['steps']} | {r['neighbours']:.1f} | "
-                  f"{us:.3f} | {us / ref:.2f} | {memory:.0f} | {r['cpu']:.0f}% |")
+                  f"{us:.3f} | {us / ref:.2f} | {memory_per_atom(r):.0f} | {r['cpu']:.0f}% |")
 
     # two-rank parallel efficiency at --n: t(1 rank) / (2 t(2 ranks)), with lj/cut's beside it
     # (what the machine itself allows: shared caches and memory bandwidth)
-    eff = {}
-    for trial in range(args.repeat):
-        for style in [REFERENCE] + [s for s in styles if s != REFERENCE]:
-            for nprocs in (1, 2):
-                r = run(args.lmp, style, nprocs, args.n, args.steps, logdir, trial)
-                if (style, nprocs) not in eff or r["loop"] < eff[style, nprocs]["loop"]:
-                    eff[style, nprocs] = r
+    with_reference = [REFERENCE] + [s for s in styles if s != REFERENCE]
+    eff = best_of(args, [((style, nprocs), style, nprocs, args.n, args.steps)
+                         for style in with_reference for nprocs in (1, 2)], logdir)
     print(f"\nTwo-rank parallel efficiency at {args.n ** 3} atoms, {args.steps} steps, "
           f"best of {args.repeat}: t(1) / (2 t(2))")
     print("| style | loop s, 1 rank | loop s, 2 ranks | efficiency | CPU use (2 ranks) |")
     print("|---|---|---|---|---|")
-    for style in [REFERENCE] + [s for s in styles if s != REFERENCE]:
+    for style in with_reference:
         one, two = eff[style, 1], eff[style, 2]
         print(f"| {STYLES[style]} | {one['loop']:.3f} | {two['loop']:.3f} | "
               f"{one['loop'] / (2 * two['loop']):.2f} | {two['cpu']:.0f}% |")
