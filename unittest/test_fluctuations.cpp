@@ -16,7 +16,6 @@
 #include "sdpd_ve_eigenpairs.h"
 
 #include <cmath>
-#include <cstdlib>
 
 using namespace SDPDVETest;
 
