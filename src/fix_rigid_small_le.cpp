@@ -38,7 +38,7 @@ void FixRigidSmallLE::init()
    the bodies placed in it; the ghosts follow at this step's communication */
 void FixRigidSmallLE::post_integrate()
 {
-  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep);
+  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep, domain, atom->nlocal);
   place_image_atoms_in_current_box(false);
 }
 

@@ -443,7 +443,7 @@ void FixSDPDVE::swap_box(double *values)
 /* Lees-Edwards images at the time of the positions (see init) */
 void FixSDPDVE::post_integrate()
 {
-  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep);
+  SDPDVE::bring_box_update_forward(deform_fix, update->ntimestep, domain, atom->nlocal);
 }
 
 /* the state is kept at the last step of a run and at the steps that write a restart file (the

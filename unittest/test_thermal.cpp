@@ -155,9 +155,13 @@ TEST_P(Thermal, ShearHeatingSteadyThroughBoxFlips)
   // zeta = 0.3, rate 0.3, dt = 0.005), through three flips in one run: the viscous heating rate
   // over every 10 steps follows a smooth curve (the sheared lattice modulates it by 0.1-0.5%
   // with the period of the strain), without a jump at a flip: each value within 1e-3 of the mean
-  // of its two neighbours. Before fix sdpd/ve brought fix deform's box update forward to the
-  // time of the positions (the periodic images lagged the atoms by one step), the 10 steps after
-  // a flip heated at 2.65 times the steady rate in 3D (and the kinetic energy fell by 3%).
+  // of its two neighbours. On main before the flip's wrap (sdpd_ve_box.h), the 10 steps after the
+  // first flip heated at 2.65 times the steady rate in 3D (and the kinetic energy fell by 3%): an
+  // atom of the plane y = 0 that round-off had put just below it was wrapped by the flip without
+  // its Lees-Edwards velocity shift. Whether that happens depends on round-off only (in 2D with
+  // zeta = 0 the same spike, 1.17 times, came and went with the length of the run, 345 or 341
+  // steps), not on the bulk viscosity; LeesEdwardsMomentumThroughBoxFlipsWithNoise below catches
+  // the defect at every flip.
   const int dim = GetParam();
   const int n = 10;
   const double dr = 1.0 / n, h = 1.5 * dr, rate = 0.3, eta = 0.5, zeta = 0.3, cv = 1e4;
@@ -191,6 +195,45 @@ TEST_P(Thermal, ShearHeatingSteadyThroughBoxFlips)
   RecordProperty("worst_jump_over_mean", fmt::format("{:.2e}", worst));
   RecordProperty("mean_over_eta_rate2", fmt::format("{:.4f}", mean / (eta * rate * rate)));
   EXPECT_LT(worst, 1e-3) << "D " << dim << ": the heating rate jumps at a box flip";
+}
+
+TEST_P(Thermal, LeesEdwardsMomentumThroughBoxFlipsWithNoise)
+{
+  // Under Lees-Edwards the peculiar momentum P = sum m (v_x - rate (y - ylo)) is conserved: the
+  // pair forces and the pair noise conserve sum m v, sum m v_y stays 0, and an atom wrapped across
+  // y by Domain::pbc has v_x shifted by rate L_y, leaving its peculiar velocity as it was. At a
+  // box flip fix deform remaps every atom with Domain::remap_all, which wraps an atom that crossed
+  // y since the last reneighbouring without the shift: P then jumps by m rate L_y for each such
+  // atom. With momentum noise atoms cross the sheared planes at every step, so a flip without
+  // the package's wrap beforehand (sdpd_ve_box.h) catches some; on main before that change the
+  // run below failed at its first flip (jumps of one or more m rate L_y). Three flips in 2D, two
+  // in 3D (8 across, h = dr); bound: a millionth of one atom's jump (round-off is ~1e-16 of it per atom).
+  const int dim = GetParam();
+  const int n = dim == 2 ? 10 : 8, flips_wanted = dim == 2 ? 3 : 2;
+  const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, rate = 0.3, eta = 0.5, dt = 0.005;
+  const double mass = std::pow(dr, dim), t0 = 10.0 * mass * rate * rate;    // v_th ~ 3 rate L
+  const int every = 5, nflip = static_cast<int>(std::lround(1.0 / (rate * dt)));
+  cmds(lattice_box(dim, n, true));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 4417", t0),
+        fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0", h, eta),
+        fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate),
+        fmt::format("fix shear all deform 1 xy erate {} remap v flip yes", rate),
+        "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+        fmt::format("variable pec atom mass*(vx-{}*(y-ylo))", rate),
+        "compute pec all reduce sum v_pec", "variable p equal c_pec", "variable tilt equal xy",
+        fmt::format("fix series all vector {} v_p v_tilt", every),
+        fmt::format("run {}", every * ((nflip / 2 + (flips_wanted - 1) * nflip) / every + 2))});
+  auto *series = lmp->modify->get_fix_by_id("series");
+  int flips = 0;
+  double worst = 0.0;
+  for (int k = 1; k < series->size_array_rows; k++) {
+    if (series->compute_array(k, 1) < series->compute_array(k - 1, 1)) flips++;
+    worst = std::max(worst, std::fabs(series->compute_array(k, 0) - series->compute_array(0, 0)));
+  }
+  const double kick = mass * rate * 1.0;    // m rate L_y: one atom wrapped without its shift
+  RecordProperty("worst_drift_over_one_kick", fmt::format("{:.2e}", worst / kick));
+  EXPECT_GE(flips, flips_wanted);
+  EXPECT_LT(worst, 1e-6 * kick) << "D " << dim << ": a box flip changed the peculiar momentum";
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, Thermal, ::testing::Values(2, 3));
