@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_store_atom.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -43,7 +44,13 @@ namespace {
 // what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
 // sums (reverse) and its results (forward: Pi/d^2, v - v_mirror and the mirror's noise of solid atoms)
 enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
-constexpr int WALL_SUMS = 16;       // Shepard weight, Pi (6), friction flux (3), Gamma (6)
+// Shepard weight, Pi (6), friction flux (3), Gamma (6); then the hydrostatic moment (3), formed
+// and communicated only with gravity or wall_acceleration
+constexpr int WALL_SUMS_BASE = 16, WALL_MOMENT = 16, WALL_SUMS = 19;
+// the fix STORE/ATOM of pair_style ... wall_acceleration yes (sdpd_ve_wall.h
+// update_wall_acceleration: v, a, step, tag)
+const char *const WALL_ACCELERATION_STORE_ID = "SDPD_VE_WALL_ACCELERATION";
+constexpr int WAS_COLUMNS = SDPDVE::WALL_ACCELERATION_COLUMNS;
 constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
 constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
 constexpr int RIGID_FORWARD = 9;    // the rigid velocity gradient L
@@ -141,6 +148,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   central_friction = false;
   momentum_flux_virial = false;
   for (double &g : gravity) g = 0.0;
+  wall_acceleration = false;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -192,6 +200,8 @@ void PairSDPDVE::settings(int narg, char **arg)
       // (utils::numeric refuses inf, nan and out-of-range numbers)
       for (int c = 0; c < 3; c++) gravity[c] = utils::numeric(FLERR, arg[iarg + 1 + c], false, lmp);
       iarg += 2;    // + 2 below
+    } else if (key == "wall_acceleration") {
+      wall_acceleration = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
     } else if (key == "seed") {
       seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (seed <= 0)
@@ -200,7 +210,8 @@ void PairSDPDVE::settings(int narg, char **arg)
     } else
       error->all(FLERR,
                  "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
-                 "noise, seed, distribution, thermal, friction, stress, gravity)",
+                 "noise, seed, distribution, thermal, friction, stress, gravity, "
+                 "wall_acceleration)",
                  key);
     iarg += 2;
   }
@@ -489,6 +500,17 @@ void PairSDPDVE::init_style()
   }
   if (any_solid && thermal_flag)
     error->all(FLERR, "Pair style sdpd/ve: thermal yes is not available with solid types");
+  // the solid atoms' velocities of the previous force evaluation, for their acceleration: kept
+  // by a fix STORE/ATOM, which migrates them and writes them to restart files (created again
+  // here after read_restart, it takes them back); kept when the pair style is re-issued
+  wall_acceleration_store = nullptr;
+  if (wall_acceleration && any_solid) {
+    wall_acceleration_store =
+        dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(WALL_ACCELERATION_STORE_ID));
+    if (!wall_acceleration_store)
+      wall_acceleration_store = dynamic_cast<FixStoreAtom *>(modify->add_fix(
+          fmt::format("{} all STORE/ATOM {} 0 0 1", WALL_ACCELERATION_STORE_ID, WAS_COLUMNS)));
+  }
   // every pair counts in the density sums (solid-solid pairs too, for the density of solid
   // particles); the pair style itself skips solid-solid pairs in the forces
   // (Neighbor::exclude is set only later, by Neighbor::init: read the lists themselves)
@@ -1027,9 +1049,10 @@ void PairSDPDVE::compute_wall_extrapolation()
   const int stride = rows_.stride;
   const double *density = avec->density;
   const double *mass = atom->mass;
-  const bool gravity_on = gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
+  const bool hydrostatic = hydrostatic_term();
+  const int nsums = wall_sum_count();
   for (int i = 0; i < nclear; i++)
-    for (int k = 0; k < WALL_SUMS; k++) wall_sums[i][k] = 0.0;
+    for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
   wall_pairs_.clear();
 
   // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
@@ -1070,10 +1093,9 @@ void PairSDPDVE::compute_wall_extrapolation()
     double *sum = wall_sums[wall];
     sum[0] += w;
     for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
-    if (gravity_on) {    // the hydrostatic pressure carried from x_f to x_w
-      const double p =
-          w * SDPDVE::hydrostatic_offset(gravity, r, mass[type[fluid]] * density[fluid]);
-      for (int c = 0; c < dimension; c++) sum[1 + c] += p;
+    if (hydrostatic) {    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
+      const double rho_w = w * mass[type[fluid]] * density[fluid];
+      for (int c = 0; c < 3; c++) sum[WALL_MOMENT + c] += rho_w * r[c];
     }
     // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
     // motion at x_f
@@ -1090,17 +1112,30 @@ void PairSDPDVE::compute_wall_extrapolation()
     for (int c = 0; c < 6; c++) sum[10 + c] += gamma[c];
   }
   comm_stage = STAGE_WALL_SUMS;
-  if (force->newton_pair) comm->reverse_comm(this, WALL_SUMS);
+  if (force->newton_pair) comm->reverse_comm(this, nsums);
 
   const double two_kT_over_dt = 2.0 * kT / update->dt;
   const std::uint64_t step = update->ntimestep;
+  double **accel_state = wall_acceleration_store ? wall_acceleration_store->astore : nullptr;
   for (int i = 0; i < nlocal; i++) {
     for (int c = 0; c < 3; c++) wall_slip[i][c] = wall_noise[i][c] = 0.0;
     if (!solid_[type[i]]) continue;
     const double *sum = wall_sums[i];
     const double inv = sum[0] > 0.0 ? 1.0 / sum[0] : 0.0;
     const double inv_d2 = 1.0 / (density[i] * density[i]);
-    for (int c = 0; c < 6; c++) stress_d2[i][c] = sum[1 + c] * inv * inv_d2;
+    // Adami's hydrostatic term, -(g - a_w) . sum W rho_f r_fw (Howto_sdpd_ve §14)
+    double p_hydrostatic = 0.0;
+    if (hydrostatic) {
+      double g_rel[3] = {gravity[0], gravity[1], gravity[2]};
+      if (accel_state) {
+        SDPDVE::update_wall_acceleration(accel_state[i], v[i], static_cast<double>(step),
+                                         static_cast<double>(tag[i]), update->dt);
+        for (int c = 0; c < 3; c++) g_rel[c] -= accel_state[i][3 + c];
+      }
+      p_hydrostatic = SDPDVE::hydrostatic_offset(g_rel, sum + WALL_MOMENT, 1.0);
+    }
+    for (int c = 0; c < 6; c++)
+      stress_d2[i][c] = (sum[1 + c] + (c < dimension ? p_hydrostatic : 0.0)) * inv * inv_d2;
     double xi[3] = {0.0, 0.0, 0.0};
     if (noise_flag) {
       SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::WALL, step, tag[i], 0);
@@ -1364,7 +1399,7 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
 // the per-atom sums of solid atoms that the reverse stage in progress moves, and their width
 double **PairSDPDVE::solid_sums(int &ncol) const
 {
-  ncol = comm_stage == STAGE_WALL_SUMS ? WALL_SUMS : RIGID_SUMS;
+  ncol = comm_stage == STAGE_WALL_SUMS ? wall_sum_count() : RIGID_SUMS;
   return comm_stage == STAGE_WALL_SUMS ? wall_sums : rigid_sums;
 }
 
@@ -1417,25 +1452,28 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[7] = {
-      static_cast<int>(kernel_type), noise_flag ? 1 : 0,   seed,
-      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0, central_friction ? 1 : 0,
-      momentum_flux_virial ? 1 : 0};
+  const int ints[8] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0,
+                       seed,
+                       gaussian_noise ? 1 : 0,
+                       thermal_flag ? 1 : 0,
+                       central_friction ? 1 : 0,
+                       momentum_flux_virial ? 1 : 0,
+                       wall_acceleration ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(ints, sizeof(int), 7, fp);
+  fwrite(ints, sizeof(int), 8, fp);
   fwrite(gravity, sizeof(double), 3, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ints[7] = {0, 0, 0, 0, 0, 0, 0};
+  int ints[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, ints, sizeof(int), 7, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 8, fp, nullptr, error);
     utils::sfread(FLERR, gravity, sizeof(double), 3, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(ints, 7, MPI_INT, 0, world);
+  MPI_Bcast(ints, 8, MPI_INT, 0, world);
   MPI_Bcast(gravity, 3, MPI_DOUBLE, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
@@ -1444,6 +1482,7 @@ void PairSDPDVE::read_restart_settings(FILE *fp)
   thermal_flag = ints[4] != 0;
   central_friction = ints[5] != 0;
   momentum_flux_virial = ints[6] != 0;
+  wall_acceleration = ints[7] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)

@@ -96,6 +96,16 @@ class PairSDPDVE : public Pair {
   std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
   // pair_style ... gravity: the fluid's body-force acceleration, for the wall pressure
   double gravity[3] = {0.0, 0.0, 0.0};
+  // pair_style ... wall_acceleration yes: the solid atoms' own acceleration in that term, from
+  // their velocities at successive force evaluations, kept by a fix STORE/ATOM
+  bool wall_acceleration = false;
+  class FixStoreAtom *wall_acceleration_store = nullptr;
+  bool hydrostatic_term() const
+  {
+    return wall_acceleration || gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
+  }
+  // the per-atom wall sums a step forms and communicates (the hydrostatic moment only with it)
+  int wall_sum_count() const { return hydrostatic_term() ? 19 : 16; }
 
   int comm_stage;    // which array the comm calls pack
   int nmax;

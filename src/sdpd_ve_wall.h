@@ -89,14 +89,37 @@ inline void wall_slip_and_noise(const double *gamma, const double *flux, double 
   }
 }
 
-// Adami, Hu & Adams' body-force term of the wall pressure (Howto_sdpd_ve §14): a fluid particle f
+// Adami, Hu & Adams' hydrostatic term of the wall pressure (Howto_sdpd_ve §14): a fluid particle f
 // at r_fw = x_f - x_w from the solid particle w, of mass density rho_f, contributes
-// p_f + rho_f g . (x_w - x_f) to the Shepard average of the pressure at w, the hydrostatic
-// pressure carried from x_f to x_w; exact for a linear pressure field grad p = rho g. g is the
-// acceleration of the fluid by body forces (pair_style ... gravity gx gy gz).
+// p_f + rho_f (g - a_w) . (x_w - x_f) to the Shepard average of the pressure at w, the hydrostatic
+// pressure carried from x_f to x_w in the frame of the solid; exact for a linear pressure field
+// grad p = rho (g - a_w). g is the acceleration of the fluid by body forces (pair_style ...
+// gravity gx gy gz), a_w the solid particle's (wall_acceleration yes). With r_fw the sum
+// sum_f W_wf rho_f r_fw and rho_f = 1 this is the term of the whole sum.
 inline double hydrostatic_offset(const double *g, const double *r_fw, double rho_f)
 {
   return -rho_f * (g[0] * r_fw[0] + g[1] * r_fw[1] + g[2] * r_fw[2]);
+}
+
+// The acceleration a_w of a solid particle from its velocities at two successive force
+// evaluations, (v_n - v_{n-1}) / dt: exact for a wall moved by fix move with a velocity of its
+// own (the velocity at the time of the positions), one step late for a rigid body (its atoms
+// carry the half-step velocities of velocity Verlet). state holds v (3), a (3), the step and the
+// atom ID of the last evaluation: a second evaluation in the same step (the setup of the next
+// run) keeps a, and a particle without the previous step's velocity (the first step, an atom
+// created since, values of another atom) gets a_w = 0 for one step.
+constexpr int WALL_ACCELERATION_COLUMNS = 8;
+inline void update_wall_acceleration(double *state, const double *v, double step, double tag,
+                                     double dt)
+{
+  if (state[6] == step && state[7] == tag) return;
+  const bool previous = state[6] == step - 1.0 && state[7] == tag;
+  for (int c = 0; c < 3; c++) {
+    state[3 + c] = previous ? (v[c] - state[c]) / dt : 0.0;
+    state[c] = v[c];
+  }
+  state[6] = step;
+  state[7] = tag;
 }
 
 }    // namespace SDPDVE

@@ -7,9 +7,12 @@
 // 0.5-0.7 dr and a first-row velocity 2.3 times the exact one.
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "domain.h"
 #include "variable.h"
 
 #include <complex>
+#include <map>
 
 using namespace SDPDVETest;
 
@@ -392,6 +395,108 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
   RecordProperty("spin_mean", fmt::format("{:.4f}", mean));
   RecordProperty("spin_worst_deviation", fmt::format("{:.4f}", worst));
   RecordProperty("centre_y_range", fmt::format("{:.3f} {:.3f}", ymin, ymax));
+}
+
+TEST_F(WallTest, AcceleratingWallsAreGravity)
+{
+  // Adami's hydrostatic term of the wall pressure, (g - a_w) . sum_f W rho_f (x_w - x_f)
+  // (Howto_sdpd_ve §14), by the equivalence principle: walls accelerating at a with a fluid
+  // without body force (wall_acceleration yes) are, in the walls' frame, fixed walls with the
+  // fluid under gravity g = -a (pair_style ... gravity 0 -a 0 and fix addforce). The pair forces
+  // depend on relative positions and velocities, and velocity Verlet integrates a uniform
+  // acceleration exactly, so the fluid's trajectories relative to the walls agree to round-off
+  // (measured 9e-14 dr) - with both terms or with neither; one without the other is 2.3e-2 dr off
+  // after 200 steps. Two details make the comparison exact: the forces see the fluid's half-step
+  // velocities, so the walls' velocity given to fix move is a (t - dt/2), the one of the same
+  // time level (fix move's own is the full-step one: see pair_sdpd_ve.rst); and at the first
+  // force evaluation (setup) a_w is not known yet (it is the difference of the walls' velocities
+  // at two evaluations), so the fluid starts 4 rows (beyond the support) from each wall and
+  // reaches them by expanding. Ideal gas, 2D, 10 across, a = 0.2, 200 steps of 0.01. The same
+  // run split in two (run 100, run 100; or by write_restart and read_restart) continues the
+  // straight one to round-off.
+  const int n = 10, steps = 200;
+  const double dr = 1.0 / n, a = 0.2, dt = 0.01;
+  // the fluid's y (unwrapped, relative to the walls) and vy (relative to them) by atom ID
+  // split: 1 = run N/2, run N/2; 2 = run N/2, write_restart, read_restart in a new instance
+  auto run = [&](bool accelerating, bool term, int split = 0) {
+    restart_instance();
+    auto channel_cmds = wall_channel(n, 0.5);
+    for (auto &c : channel_cmds)
+      if (c == "region fluid block INF INF 0 1 INF INF units box")
+        c = fmt::format("region fluid block INF INF {} {} INF INF units box", 4 * dr, 1 - 4 * dr);
+    cmds(channel_cmds);
+    std::string style = "pair_style sdpd/ve temperature 1e-3";
+    if (term) style += accelerating ? " wall_acceleration yes" : fmt::format(" gravity 0 {} 0", -a);
+    cmds({style, fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos ideal 1.0", 1.5 * dr),
+          fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
+          fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate fluid sdpd/ve",
+          "fix plane all enforce2d", fmt::format("timestep {}", dt)});
+    const std::vector<std::string> lift = {
+        fmt::format("variable wy equal 0.5*{}*time^2", a),
+        fmt::format("variable wv equal {}*(time-{})", a, 0.5 * dt),
+        "fix lift wall move variable NULL v_wy NULL NULL v_wv NULL"};
+    if (accelerating) {
+      cmd(fmt::format("velocity wall set 0 {} 0 units box", -0.5 * a * dt));
+      cmds(lift);
+    }
+    else
+      cmds({fmt::format("variable gy atom -mass*{}", a), "fix body fluid addforce 0 v_gy 0"});
+    if (split == 1) {
+      cmds({fmt::format("run {}", steps / 2), fmt::format("run {}", steps - steps / 2)});
+    } else if (split == 2) {
+      // what the restart file does not hold is given again (fix move with the same ID takes
+      // its original positions back from the file; the pair's internal store its velocities)
+      cmds({fmt::format("run {}", steps / 2), "write_restart accelerating_walls.restart"});
+      restart_instance();
+      cmds({"read_restart accelerating_walls.restart", "group fluid type 1", "group wall type 2",
+            fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate fluid sdpd/ve",
+            "fix plane all enforce2d"});
+      cmds(lift);
+      cmd(fmt::format("run {}", steps - steps / 2));
+    } else
+      cmd(fmt::format("run {}", steps));
+    const double t = steps * dt, shift = accelerating ? 0.5 * a * t * t : 0.0;
+    const double vshift = accelerating ? a * t : 0.0;
+    std::map<LAMMPS_NS::tagint, std::pair<double, double>> state;
+    auto *atom = lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (atom->type[i] != 1) continue;
+      double unwrapped[3];
+      lmp->domain->unmap(atom->x[i], atom->image[i], unwrapped);
+      state[atom->tag[i]] = {unwrapped[1] - shift, atom->v[i][1] - vshift};
+    }
+    return state;
+  };
+  auto worst = [](const auto &p, const auto &q) {
+    double dy = 0.0, dv = 0.0;
+    for (const auto &[id, yv] : p) {
+      dy = std::max(dy, std::fabs(yv.first - q.at(id).first));
+      dv = std::max(dv, std::fabs(yv.second - q.at(id).second));
+    }
+    return std::make_pair(dy, dv);
+  };
+  const auto gravity = run(false, true), lifted = run(true, true);
+  const auto gravity_no_term = run(false, false), lifted_no_term = run(true, false);
+  const auto with_terms = worst(lifted, gravity), without = worst(lifted_no_term, gravity_no_term);
+  const auto one_term = worst(lifted_no_term, gravity);
+  // a run split in two continues the straight one: the second run's setup keeps the walls'
+  // acceleration of the first run's last step (sdpd_ve_wall.h update_wall_acceleration)
+  const auto split = worst(run(true, true, 1), lifted);
+  const auto restarted = worst(run(true, true, 2), lifted);
+  RecordProperty("with_both_terms_dy_over_dr", fmt::format("{:.2e}", with_terms.first / dr));
+  RecordProperty("without_terms_dy_over_dr", fmt::format("{:.2e}", without.first / dr));
+  RecordProperty("one_term_dy_over_dr", fmt::format("{:.2e}", one_term.first / dr));
+  const double v_scale = a * steps * dt;
+  EXPECT_LT(with_terms.first, 1e-9 * dr);
+  EXPECT_LT(with_terms.second, 1e-9 * v_scale);
+  EXPECT_LT(without.first, 1e-9 * dr);
+  EXPECT_GT(one_term.first, 1e-3 * dr) << "the hydrostatic term had no effect";
+  RecordProperty("split_run_dy_over_dr", fmt::format("{:.2e}", split.first / dr));
+  EXPECT_LT(split.first, 1e-9 * dr);
+  EXPECT_LT(split.second, 1e-9 * v_scale);
+  RecordProperty("restarted_dy_over_dr", fmt::format("{:.2e}", restarted.first / dr));
+  EXPECT_LT(restarted.first, 1e-9 * dr);
+  EXPECT_LT(restarted.second, 1e-9 * v_scale);
 }
 
 TEST_F(WallTest, InputErrors)
