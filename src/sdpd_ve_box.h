@@ -58,29 +58,27 @@ inline std::vector<LAMMPS_NS::Fix *> remap_v_deforms(LAMMPS_NS::Domain *domain,
 }
 
 // fix deform's box update of this step, brought forward (deform: the single fix deform or null),
-// and the atoms made ready for a box flip.
+// and a box flip made safe.
 // When a tilt passes half the box, fix deform's end_of_step schedules a flip (next_reneighbor =
-// step + 1) that its pre_exchange performs at the next reneighbouring - called here, at this step
-// if it reneighbours. A flip scheduled by the previous step's update is due now; the call here
-// would schedule it anew for step + 1 and so postpone it to whatever reneighbouring the atoms'
-// motion triggers next: the schedule is kept. The flip remaps every atom with
-// Domain::remap_all, which wraps an atom that has crossed a y or z boundary since the last
-// reneighbouring without the velocity shift of remap v (Domain::pbc applies it): under
+// step + 1) that its pre_exchange performs at the next reneighbouring. The flip remaps every
+// atom with Domain::remap_all, which wraps an atom that has crossed a y or z boundary since the
+// last reneighbouring without the velocity shift of remap v (Domain::pbc applies it): under
 // Lees-Edwards such an atom gains or loses h_rate . n, the shear rate times the box height (a
-// spike of viscous heating at a flip, and a jump of the peculiar momentum). Wrapping the atoms
-// with Domain::pbc first - what Verlet does at a reneighbouring anyway, a few calls later - leaves
-// the flip only x to remap, where remap v shifts nothing.
+// spike of viscous heating at a flip, a jump of the peculiar momentum). So when a flip is
+// scheduled - by the call here or by the previous step's - this step reneighbours (forced through
+// next_reneighbor, which fix deform's end_of_step would otherwise move to step + 1, postponing
+// the flip to whatever reneighbouring the atoms' motion triggers), and the atoms are wrapped with
+// Domain::pbc first (what Verlet does at a reneighbouring anyway, a few calls later; only at a
+// step that reneighbours, where no neighbour list holds the old positions), leaving the flip
+// only x to remap, where remap v shifts nothing.
 inline void bring_box_update_forward(LAMMPS_NS::Fix *deform, LAMMPS_NS::bigint step,
                                      LAMMPS_NS::Domain *domain, int nlocal)
 {
   if (!deform) return;
-  if (step % deform->nevery == 0) {
-    const bool flip_due = deform->next_reneighbor == step;
-    deform->end_of_step();
-    if (flip_due) deform->next_reneighbor = step;
-  }
-  const bool flip_pending = deform->next_reneighbor == step || deform->next_reneighbor == step + 1;
-  if (!flip_pending) return;
+  const bool flip_was_due = deform->next_reneighbor == step;
+  if (step % deform->nevery == 0) deform->end_of_step();
+  if (!flip_was_due && deform->next_reneighbor != step + 1) return;
+  deform->next_reneighbor = step;
   domain->x2lamda(nlocal);
   domain->pbc();
   domain->lamda2x(nlocal);

@@ -3,13 +3,16 @@
 // viscous heating, and temperature fluctuations with noise.
 #include "lammps_fixture.h"
 
+#include "atom.h"
 #include "domain.h"
 
 #include "fix.h"
 #include "modify.h"
 #include "variable.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 
 using namespace SDPDVETest;
 
@@ -234,6 +237,79 @@ TEST_P(Thermal, LeesEdwardsMomentumThroughBoxFlipsWithNoise)
   RecordProperty("worst_drift_over_one_kick", fmt::format("{:.2e}", worst / kick));
   EXPECT_GE(flips, flips_wanted);
   EXPECT_LT(worst, 1e-6 * kick) << "D " << dim << ": a box flip changed the peculiar momentum";
+}
+
+TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
+{
+  // A box flip relabels the periodic lattice of a Lees-Edwards box and nothing else: the same run
+  // with flip yes and flip no (the tilt then passes half the box) gives the same trajectory -
+  // unwrapped positions, and velocities relative to the shear flow at the wrapped positions -
+  // with momentum noise (keyed on IDs and steps, so the same numbers) to round-off. This catches
+  // a flip that wraps atoms without their velocity shift (LeesEdwardsMomentumThroughBoxFlipsWithNoise) and
+  // one that moves atoms at a step whose neighbour lists still hold the old positions (wrong
+  // forces for a step; momentum is still conserved). The box starts at a tilt of 0.4 and the
+  // flip is due at step 67; 120 steps; bound 1e-9 of a spacing and of the shear velocity. Two
+  // cases: (a) momentum noise, atoms crossing the sheared planes at every step; (b) no noise, the
+  // fluid drifting up so that its top row crosses y = L at step 62, the neighbour lists rebuilt
+  // every 20 steps only (neigh_modify every 20 check no): at step 67 that row stands outside the
+  // box while the lists hold it inside. On main (b) failed in 2D and 3D (1e-2 dr), (a) in 3D (1e-2
+  // dr; in 2D no atom stood outside at the flip); wrapping the atoms at step 67 without forcing
+  // the reneighbouring there failed (b) by 4e-4 dr.
+  const int dim = GetParam();
+  const int n = dim == 2 ? 10 : 8;
+  const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, rate = 0.3, eta = 0.5, dt = 0.005;
+  const double mass = std::pow(dr, dim), t0 = 10.0 * mass * rate * rate;
+  // per atom ID: xu, yu, zu, vx - rate (y - ylo), vy, vz
+  auto run = [&](bool flip, bool noise) {
+    restart_instance();
+    cmds(lattice_box(dim, n, true));
+    cmds({"change_box all xy final 0.4 remap units box",
+          fmt::format("pair_style sdpd/ve temperature {} {}", t0,
+                      noise ? "noise yes seed 4417" : ""),
+          fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0", h, eta),
+          fmt::format("velocity all ramp vx 0.0 {} y 0.0 1.0 units box", rate)});
+    if (!noise)    // the top row (y = 1 - dr) reaches y = 1 at step 62
+      cmds({fmt::format("velocity all set NULL {} NULL sum yes units box", dr / (62 * dt)),
+            "neigh_modify every 20 delay 0 check no"});
+    cmds({
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip {}", rate,
+                      flip ? "yes" : "no"),
+          fmt::format("neighbor {} bin", dr), "fix integrate all sdpd/ve",
+          fmt::format("timestep {}", dt), "run 120"});
+    std::map<LAMMPS_NS::tagint, std::array<double, 6>> state;
+    auto *atom = lmp->atom;
+    auto *domain = lmp->domain;
+    for (int i = 0; i < atom->nlocal; i++) {
+      double xu[3];
+      domain->unmap(atom->x[i], atom->image[i], xu);
+      state[atom->tag[i]] = {xu[0],
+                             xu[1],
+                             xu[2],
+                             atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]),
+                             atom->v[i][1],
+                             atom->v[i][2]};
+    }
+    return std::make_pair(state, domain->xy);
+  };
+  for (bool noise : {true, false}) {
+    const auto [flipped, tilt_flipped] = run(true, noise);
+    const auto [straight, tilt_straight] = run(false, noise);
+    EXPECT_LT(tilt_flipped, 0.0);    // it flipped
+    EXPECT_GT(tilt_straight, 0.5);
+    double dx = 0.0, dv = 0.0;
+    for (const auto &[id, a] : flipped) {
+      const auto &b = straight.at(id);
+      for (int k = 0; k < 3; k++) {
+        dx = std::max(dx, std::fabs(a[k] - b[k]));
+        dv = std::max(dv, std::fabs(a[3 + k] - b[3 + k]));
+      }
+    }
+    const std::string name = noise ? "noise" : "drift";
+    RecordProperty(name + "_position_over_dr", fmt::format("{:.2e}", dx / dr));
+    RecordProperty(name + "_velocity_over_rate_L", fmt::format("{:.2e}", dv / rate));
+    EXPECT_LT(dx, 1e-9 * dr) << "D " << dim << " " << name;
+    EXPECT_LT(dv, 1e-9 * rate) << "D " << dim << " " << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, Thermal, ::testing::Values(2, 3));
