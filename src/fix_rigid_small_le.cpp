@@ -14,6 +14,7 @@
 
 #include "sdpd_ve_box.h"
 
+#include <cmath>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -139,12 +140,41 @@ void FixRigidSmallLE::final_integrate()
 }
 
 /* ----------------------------------------------------------------------
+   a box flip since the atoms were placed (placed_box: this step's box before fix deform's
+   pre_exchange flipped it) changed xy by m xprd, xz by n xprd + p xy and yz by p yprd: the bodies'
+   image flags are relabelled as Domain::image_flip(m, n, p) relabels the atoms'
+------------------------------------------------------------------------- */
+
+void FixRigidSmallLE::flip_body_images()
+{
+  if (!placed || !domain->triclinic) return;
+  const int p = static_cast<int>(std::lround((domain->yz - placed_box[3]) / domain->yprd));
+  const int n = static_cast<int>(
+      std::lround((domain->xz - placed_box[4] - p * placed_box[5]) / domain->xprd));
+  const int m = static_cast<int>(std::lround((domain->xy - placed_box[5]) / domain->xprd));
+  if (m == 0 && n == 0 && p == 0) return;
+  for (int ibody = 0; ibody < nlocal_body; ibody++) {
+    imageint &image = body[ibody].image;
+    imageint xbox = (image & IMGMASK) - IMGMAX;
+    imageint ybox = (image >> IMGBITS & IMGMASK) - IMGMAX;
+    const imageint zbox = (image >> IMG2BITS) - IMGMAX;
+    ybox -= p * zbox;
+    xbox -= m * ybox + n * zbox;
+    image = ((imageint) (xbox + IMGMAX) & IMGMASK) |
+        (((imageint) (ybox + IMGMAX) & IMGMASK) << IMGBITS) |
+        (((imageint) (zbox + IMGMAX) & IMGMASK) << IMG2BITS);
+  }
+  SDPDVE::domain_box(domain, placed_box);
+}
+
+/* ----------------------------------------------------------------------
    a centre of mass remapped across a boundary moves to another image: its velocity changes by
    that image's velocity, as an atom's does in Domain::pbc
 ------------------------------------------------------------------------- */
 
 void FixRigidSmallLE::pre_neighbor()
 {
+  flip_body_images();
   std::vector<imageint> before(nlocal_body);
   for (int ibody = 0; ibody < nlocal_body; ibody++) before[ibody] = body[ibody].image;
   FixRigidSmall::pre_neighbor();

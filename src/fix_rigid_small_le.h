@@ -30,7 +30,11 @@ namespace LAMMPS_NS {
 // forces see it, and with reinit yes the setup reads that offset into the body's shape, a little
 // more at every run). post_integrate brings a single fix deform's box update forward (as fix
 // sdpd/ve does; it is idempotent) and puts the image atoms where the body places them in that
-// box; the setup of a run with reinit yes does the same first.
+// box; the setup of a run with reinit yes does the same first. A box flip (fix deform ... flip
+// yes) relabels the periodic images: Domain::image_flip relabels the atoms' image flags, and
+// pre_neighbor relabels the bodies' the same way (else xcmimage, the atom's image minus its
+// body's, is off by a box length along x for a body whose centre lies in another y image, and
+// set_xv puts its atoms a box length from where the neighbour lists hold them).
 // Same syntax and options as fix rigid/small; without remap v it is fix rigid/small.
 class FixRigidSmallLE : public FixRigidSmall {
  public:
@@ -48,6 +52,7 @@ class FixRigidSmallLE : public FixRigidSmall {
   void shift_image_velocities(double sign);
   void image_velocity(imageint image, double *dv) const;
   void place_image_atoms_in_current_box(bool communicate);
+  void flip_body_images();
   // the box (xprd yprd zprd yz xz xy) the atoms were placed in (initial_integrate, then
   // place_image_atoms_in_current_box)
   double placed_box[6] = {0, 0, 0, 0, 0, 0};

@@ -7,6 +7,8 @@
 // <M V^2> = 0.67 kB T and <I w^2> = 0.57 kB T.
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "domain.h"
 #include "fix.h"
 #include "modify.h"
 #include "variable.h"
@@ -384,4 +386,79 @@ TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
   RecordProperty("free_drift", fmt::format("{:.4f} (away {:.4f})", drift, drift_away));
   RecordProperty("pushed_spin_mean", fmt::format("{:.4f}", mean));
   RecordProperty("pushed_largest_step", fmt::format("{:.4f}", jump));
+}
+
+TEST_F(ColloidTest, BrownianDiskThroughABoxFlip)
+{
+  // A box flip under Lees-Edwards relabels the periodic lattice and nothing else, also for a rigid
+  // body (fix rigid/small/le) straddling the sheared boundary: the same run with flip yes and
+  // flip no (the tilt then passes half the box) gives the same trajectory to round-off - the
+  // atoms' unwrapped positions and their velocities relative to the shear flow (fluid and disk),
+  // the body's velocity and spin. 2D, 12 across, a disk of radius 0.2 (16 atoms) centred on the
+  // boundary y = 0, momentum noise (keyed on IDs and steps: the same numbers; thermal velocity
+  // 0.3), rate 0.3 from a tilt of 0.4: the flip is due at step 67 of 120. Bound 1e-9 of a spacing
+  // and of rate L. Measured 1e-14; before fix rigid/small/le relabelled the bodies' image flags
+  // at the flip as Domain::image_flip does the atoms', the disk's atoms were put a box length
+  // from where the neighbour lists held them until the next rebuild (positions 12 dr off in x,
+  // the body's velocity 2% off after 120 steps).
+  const int n = 12;
+  const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, rate = 0.3, radius = 0.2, dt = 0.005;
+  const double kT = dr * dr * rate * rate;    // thermal velocity rate L: atoms cross y = 0
+  using State = std::map<LAMMPS_NS::tagint, std::array<double, 5>>;
+  auto run = [&](bool flip) {
+    restart_instance();
+    cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
+          fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + 3.0 * h),
+          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+          fmt::format("region box prism 0 1 0 1 {} {} 0 0 0 units box", -0.5 * dr, 0.5 * dr),
+          "create_box 2 box",
+          fmt::format("region d1 cylinder z 0.5 0.0 {} INF INF units box", radius),
+          fmt::format("region d2 cylinder z 0.5 1.0 {} INF INF units box", radius),
+          "region body union 2 d1 d2", "create_atoms 2 region body",
+          fmt::format("region o1 cylinder z 0.5 0.0 {} INF INF side out units box", radius),
+          fmt::format("region o2 cylinder z 0.5 1.0 {} INF INF side out units box", radius),
+          "region fluid intersect 2 o1 o2", "create_atoms 1 region fluid", "group fluid type 1",
+          "group disk type 2", fmt::format("mass * {}", dr * dr),
+          "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
+          "group disktop intersect disk upper", "set group disktop image NULL -1 NULL",
+          "change_box all xy final 0.4 remap units box",
+          fmt::format("pair_style sdpd/ve temperature {} noise yes seed 771 friction central", kT),
+          fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 {} 7.0", h, eta, 2.0 * eta / h),
+          fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.3 * dr),
+          fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", rate),
+          "fix bprop all property/atom i_body", "set group disk i_body 1",
+          "fix integrate fluid sdpd/ve", "fix rig disk rigid/small/le custom i_body",
+          fmt::format("fix shear all deform 1 xy erate {} remap v flip {}", rate,
+                      flip ? "yes" : "no"),
+          "fix plane all enforce2d", fmt::format("timestep {}", dt),
+          "compute rl all rigid/local rig vx vy omegaz",
+          "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] inputs local", "run 120"});
+    State state;
+    auto *atom = lmp->atom;
+    auto *domain = lmp->domain;
+    for (int i = 0; i < atom->nlocal; i++) {
+      double xu[3];
+      domain->unmap(atom->x[i], atom->image[i], xu);
+      state[atom->tag[i]] = {xu[0], xu[1],
+                             atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]),
+                             atom->v[i][1], 0.0};
+    }
+    // the body's own velocity and spin, as tag 0
+    state[0] = {0.0, 0.0, value("c_b[1]"), value("c_b[2]"), value("c_b[3]")};
+    return std::make_pair(state, domain->xy);
+  };
+  const auto [flipped, tilt_flipped] = run(true);
+  const auto [straight, tilt_straight] = run(false);
+  EXPECT_LT(tilt_flipped, 0.0);
+  EXPECT_GT(tilt_straight, 0.5);
+  double dx = 0.0, dv = 0.0;
+  for (const auto &[id, a] : flipped) {
+    const auto &b = straight.at(id);
+    for (int k = 0; k < 2; k++) dx = std::max(dx, std::fabs(a[k] - b[k]));
+    for (int k = 2; k < 5; k++) dv = std::max(dv, std::fabs(a[k] - b[k]));
+  }
+  RecordProperty("position_over_dr", fmt::format("{:.2e}", dx / dr));
+  RecordProperty("velocity_over_rate_L", fmt::format("{:.2e}", dv / rate));
+  EXPECT_LT(dx, 1e-9 * dr);
+  EXPECT_LT(dv, 1e-9 * rate);
 }
