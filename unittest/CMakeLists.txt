@@ -75,3 +75,15 @@ sdpd_ve_add_test(test_walls LAMMPS SOURCES test_walls.cpp LABELS validation)
 sdpd_ve_add_test(test_colloid LAMMPS SOURCES test_colloid.cpp LABELS validation)
 # rheometry: oscillatory shear (examples/microrheology/in.saos) against Oldroyd-B
 sdpd_ve_add_test(test_rheology LAMMPS SOURCES test_rheology.cpp LABELS validation)
+# the box-flip and accelerating-wall equivalences (flip yes = flip no, walls accelerating =
+# gravity) also across two ranks: bodies and walls spanning subdomains
+foreach(_case "test_thermal;*FlipLeavesTheTrajectory*" "test_colloid;*ThroughABoxFlip*"
+              "test_walls;*AcceleratingWallsAreGravity*")
+  list(GET _case 0 _exe)
+  list(GET _case 1 _filter)
+  add_test(NAME ${_exe}_equivalences_np2
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${SDPD_VE_MPIEXEC_FLAGS}
+                   $<TARGET_FILE:${_exe}> --gtest_filter=${_filter})
+  set_tests_properties(${_exe}_equivalences_np2 PROPERTIES LABELS mpi PROCESSORS 2
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()

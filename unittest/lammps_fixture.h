@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <regex>
 #include <string>
 #include <vector>
@@ -101,6 +102,26 @@ inline std::vector<double> allgather(const std::vector<double> &mine, MPI_Comm c
   MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
                  comm);
   return all;
+}
+
+// Per-atom values of every rank's owned atoms by atom ID, on every rank: row(i, out) writes the
+// `width` values of owned atom i.
+template <typename Row>
+std::map<LAMMPS_NS::tagint, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp, int width,
+                                                              Row row)
+{
+  std::vector<double> mine, values(width);
+  for (int i = 0; i < lmp->atom->nlocal; ++i) {
+    mine.push_back(static_cast<double>(lmp->atom->tag[i]));
+    row(i, values.data());
+    mine.insert(mine.end(), values.begin(), values.end());
+  }
+  const std::vector<double> all = allgather(mine, lmp->world);
+  std::map<LAMMPS_NS::tagint, std::vector<double>> by_tag;
+  for (size_t k = 0; k < all.size(); k += width + 1)
+    by_tag[static_cast<LAMMPS_NS::tagint>(all[k])] =
+        std::vector<double>(all.begin() + k + 1, all.begin() + k + 1 + width);
+  return by_tag;
 }
 
 // Commands for a periodic unit box of fluid, rho = 1: a square (2D) or simple-cubic (3D) lattice of

@@ -404,7 +404,6 @@ TEST_F(ColloidTest, BrownianDiskThroughABoxFlip)
   const int n = 12;
   const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, rate = 0.3, radius = 0.2, dt = 0.005;
   const double kT = dr * dr * rate * rate;    // thermal velocity rate L: atoms cross y = 0
-  using State = std::map<LAMMPS_NS::tagint, std::array<double, 5>>;
   auto run = [&](bool flip) {
     restart_instance();
     cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
@@ -433,16 +432,17 @@ TEST_F(ColloidTest, BrownianDiskThroughABoxFlip)
           "fix plane all enforce2d", fmt::format("timestep {}", dt),
           "compute rl all rigid/local rig vx vy omegaz",
           "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] inputs local", "run 120"});
-    State state;
     auto *atom = lmp->atom;
     auto *domain = lmp->domain;
-    for (int i = 0; i < atom->nlocal; i++) {
+    auto state = gather_by_tag(lmp, 5, [&](int i, double *out) {
       double xu[3];
       domain->unmap(atom->x[i], atom->image[i], xu);
-      state[atom->tag[i]] = {xu[0], xu[1],
-                             atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]),
-                             atom->v[i][1], 0.0};
-    }
+      out[0] = xu[0];
+      out[1] = xu[1];
+      out[2] = atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]);
+      out[3] = atom->v[i][1];
+      out[4] = 0.0;
+    });
     // the body's own velocity and spin, as tag 0
     state[0] = {0.0, 0.0, value("c_b[1]"), value("c_b[2]"), value("c_b[3]")};
     return std::make_pair(state, domain->xy);

@@ -82,29 +82,19 @@ std::vector<std::string> system_commands(const std::string &newton, const std::s
 }
 
 // tag -> x, v, c, E of all atoms (gathered on every rank)
-std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp, MPI_Comm comm)
+std::map<tagint, std::vector<double>> gather_state(LAMMPS_NS::LAMMPS *lmp)
 {
   auto atom = lmp->atom;
   auto av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(atom->avec);
   // the conformation as a tensor: where two eigenvalues nearly coincide the eigenvectors are
   // ill-conditioned (round-off in kappa turns them freely) while c itself is not
-  const int stride = 1 + 3 + 3 + 6 + 1;
-  std::vector<double> mine;
-  for (int i = 0; i < atom->nlocal; ++i) {
-    mine.push_back(atom->tag[i]);
-    for (int k = 0; k < 3; ++k) mine.push_back(atom->x[i][k]);
-    for (int k = 0; k < 3; ++k) mine.push_back(atom->v[i][k]);
+  return gather_by_tag(lmp, 3 + 3 + 6 + 1, [&](int i, double *out) {
+    for (int k = 0; k < 3; ++k) *out++ = atom->x[i][k];
+    for (int k = 0; k < 3; ++k) *out++ = atom->v[i][k];
     const SDPDVE::Mat3 c = SDPDVE::tensor_from_eigenpairs(av->lambda[i], av->evec[i]);
-    for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)})
-      mine.push_back(ck);
-    mine.push_back(av->energy[i]);
-  }
-  const std::vector<double> all = allgather(mine, comm);
-  std::map<tagint, std::vector<double>> s;
-  for (size_t k = 0; k < all.size(); k += stride)
-    s[static_cast<tagint>(all[k])] =
-        std::vector<double>(all.begin() + k + 1, all.begin() + k + stride);
-  return s;
+    for (const double ck : {c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(0, 2), c(1, 2)}) *out++ = ck;
+    *out = av->energy[i];
+  });
 }
 
 // largest difference between two states (x differences taken modulo the unit box)
@@ -175,7 +165,7 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
                   "variable py0 equal c_p[2]", "variable pabs atom mass*(abs(vx)+abs(vy))",
                   "compute pa all reduce sum v_pabs", "thermo_style custom step c_p[1] c_p[2] c_pa",
                   "run 0"});
-    const auto s0 = gather_state(lmp, MPI_COMM_WORLD);
+    const auto s0 = gather_state(lmp);
     const double scale = lmp->input->variable->compute_equal("c_pa");
     const double px0 = lmp->input->variable->compute_equal("c_p[1]");
     const double py0 = lmp->input->variable->compute_equal("c_p[2]");
@@ -186,7 +176,7 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
     // summation of ~N terms of size ~|p|, i.e. ~1e-16 * N * scale
     EXPECT_NEAR(px1, px0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
     EXPECT_NEAR(py1, py0, 1e-13 * scale) << "newton " << newton << " noise " << noise;
-    EXPECT_GT(max_difference(s0, gather_state(lmp, MPI_COMM_WORLD)), 1e-6);    // it did move
+    EXPECT_GT(max_difference(s0, gather_state(lmp)), 1e-6);    // it did move
     if (noise == "thermal") {
       // kinetic + internal energy with all noises on: conserved to round-off within a run (each
       // run's setup recomputes the forces with the full-step velocities, which shifts the
@@ -207,20 +197,20 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   auto reference = make_lammps(MPI_COMM_WORLD);
   run_commands(reference, system_commands("on", noise));
   run_commands(reference, {"run 40"});
-  const auto s_ref = gather_state(reference, MPI_COMM_WORLD);
+  const auto s_ref = gather_state(reference);
   delete reference;
 
   auto off = make_lammps(MPI_COMM_WORLD);
   run_commands(off, system_commands("off", noise));
   run_commands(off, {"run 40"});
-  EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
+  EXPECT_LT(max_difference(s_ref, gather_state(off)), ROUNDOFF);
   delete off;
 
   // with atoms sorted differently (spatial sort every step) the neighbour order changes
   auto sorted = make_lammps(MPI_COMM_WORLD);
   run_commands(sorted, system_commands("on", noise));
   run_commands(sorted, {"atom_modify sort 1 0.1", "run 40"});
-  EXPECT_LT(max_difference(s_ref, gather_state(sorted, MPI_COMM_WORLD)), ROUNDOFF);
+  EXPECT_LT(max_difference(s_ref, gather_state(sorted)), ROUNDOFF);
   delete sorted;
 
   // a much larger neighbour skin (5 dr: ~140 entries per atom in the half list, so the pair
@@ -229,7 +219,7 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   auto long_lists = make_lammps(MPI_COMM_WORLD);
   run_commands(long_lists, system_commands("on", noise));
   run_commands(long_lists, {fmt::format("neighbor {} bin", 5.0 / N), "run 40"});
-  EXPECT_LT(max_difference(s_ref, gather_state(long_lists, MPI_COMM_WORLD)), ROUNDOFF);
+  EXPECT_LT(max_difference(s_ref, gather_state(long_lists)), ROUNDOFF);
   auto half = long_lists->neighbor->lists[0];
   int longest = 0;
   for (int ii = 0; ii < half->inum; ++ii)
@@ -238,10 +228,10 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   delete long_lists;
 
   // the same run on rank 0 alone
-  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm single) {
+  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm) {
     run_commands(one, system_commands("on", noise));
     run_commands(one, {"run 40"});
-    EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+    EXPECT_LT(max_difference(s_ref, gather_state(one)), ROUNDOFF);
   });
 }
 
@@ -331,14 +321,14 @@ TEST_P(Restart, SplitRunsContinueTheStraightRun)
   run_commands(straight, system_commands("on", std::get<0>(GetParam())));
   run_commands(straight, shear());
   run_commands(straight, {"run 40"});
-  const auto s_straight = gather_state(straight, MPI_COMM_WORLD);
+  const auto s_straight = gather_state(straight);
   delete straight;
 
   auto split = make_lammps(MPI_COMM_WORLD);
   run_commands(split, system_commands("on", std::get<0>(GetParam())));
   run_commands(split, shear());
   run_commands(split, {"run 20", "run 20"});
-  const double d_split = max_difference(s_straight, gather_state(split, MPI_COMM_WORLD));
+  const double d_split = max_difference(s_straight, gather_state(split));
   EXPECT_LT(d_split, ROUNDOFF) << "run 20; run 20";
   delete split;
 
@@ -355,7 +345,7 @@ TEST_P(Restart, SplitRunsContinueTheStraightRun)
     run_commands(resumed, {"read_restart " + file});
     run_commands(resumed, after_read_restart());
     run_commands(resumed, {"run 20"});
-    const double d = max_difference(s_straight, gather_state(resumed, MPI_COMM_WORLD));
+    const double d = max_difference(s_straight, gather_state(resumed));
     delete resumed;
     return d;
   };
@@ -418,17 +408,17 @@ void expect_newton_and_rank_count_agree(
   auto reference = make_lammps(MPI_COMM_WORLD);
   run_commands(reference, commands("on"));
   run_commands(reference, {"run 40"});
-  const auto s_ref = gather_state(reference, MPI_COMM_WORLD);
+  const auto s_ref = gather_state(reference);
   delete reference;
   auto off = make_lammps(MPI_COMM_WORLD);
   run_commands(off, commands("off"));
   run_commands(off, {"run 40"});
-  EXPECT_LT(max_difference(s_ref, gather_state(off, MPI_COMM_WORLD)), ROUNDOFF);
+  EXPECT_LT(max_difference(s_ref, gather_state(off)), ROUNDOFF);
   delete off;
-  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm single) {
+  on_rank0_alone([&](LAMMPS_NS::LAMMPS *one, MPI_Comm) {
     run_commands(one, commands("on"));
     run_commands(one, {"run 40"});
-    EXPECT_LT(max_difference(s_ref, gather_state(one, single)), ROUNDOFF);
+    EXPECT_LT(max_difference(s_ref, gather_state(one)), ROUNDOFF);
   });
 }
 

@@ -259,7 +259,7 @@ TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
   const int n = dim == 2 ? 10 : 8;
   const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, rate = 0.3, eta = 0.5, dt = 0.005;
   const double mass = std::pow(dr, dim), t0 = 10.0 * mass * rate * rate;
-  // per atom ID: xu, yu, zu, vx - rate (y - ylo), vy, vz
+  // by atom ID: xu, yu, zu, vx - rate (y - ylo), vy, vz
   auto run = [&](bool flip, bool noise) {
     restart_instance();
     cmds(lattice_box(dim, n, true));
@@ -276,19 +276,14 @@ TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
                       flip ? "yes" : "no"),
           fmt::format("neighbor {} bin", dr), "fix integrate all sdpd/ve",
           fmt::format("timestep {}", dt), "run 120"});
-    std::map<LAMMPS_NS::tagint, std::array<double, 6>> state;
     auto *atom = lmp->atom;
     auto *domain = lmp->domain;
-    for (int i = 0; i < atom->nlocal; i++) {
-      double xu[3];
-      domain->unmap(atom->x[i], atom->image[i], xu);
-      state[atom->tag[i]] = {xu[0],
-                             xu[1],
-                             xu[2],
-                             atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]),
-                             atom->v[i][1],
-                             atom->v[i][2]};
-    }
+    const auto state = gather_by_tag(lmp, 6, [&](int i, double *out) {
+      domain->unmap(atom->x[i], atom->image[i], out);
+      out[3] = atom->v[i][0] - rate * (atom->x[i][1] - domain->boxlo[1]);
+      out[4] = atom->v[i][1];
+      out[5] = atom->v[i][2];
+    });
     return std::make_pair(state, domain->xy);
   };
   for (bool noise : {true, false}) {

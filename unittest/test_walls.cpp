@@ -416,7 +416,7 @@ TEST_F(WallTest, AcceleratingWallsAreGravity)
   // straight one to round-off.
   const int n = 10, steps = 200;
   const double dr = 1.0 / n, a = 0.2, dt = 0.01;
-  // the fluid's y (unwrapped, relative to the walls) and vy (relative to them) by atom ID
+  // by atom ID: y (unwrapped, relative to the walls), vy (relative to them), type
   // split: 1 = run N/2, run N/2; 2 = run N/2, write_restart, read_restart in a new instance
   auto run = [&](bool accelerating, bool term, int split = 0) {
     restart_instance();
@@ -457,21 +457,22 @@ TEST_F(WallTest, AcceleratingWallsAreGravity)
       cmd(fmt::format("run {}", steps));
     const double t = steps * dt, shift = accelerating ? 0.5 * a * t * t : 0.0;
     const double vshift = accelerating ? a * t : 0.0;
-    std::map<LAMMPS_NS::tagint, std::pair<double, double>> state;
     auto *atom = lmp->atom;
-    for (int i = 0; i < atom->nlocal; i++) {
-      if (atom->type[i] != 1) continue;
+    auto state = gather_by_tag(lmp, 3, [&](int i, double *out) {
       double unwrapped[3];
       lmp->domain->unmap(atom->x[i], atom->image[i], unwrapped);
-      state[atom->tag[i]] = {unwrapped[1] - shift, atom->v[i][1] - vshift};
-    }
+      out[0] = unwrapped[1] - shift;
+      out[1] = atom->v[i][1] - vshift;
+      out[2] = atom->type[i];
+    });
     return state;
   };
   auto worst = [](const auto &p, const auto &q) {
     double dy = 0.0, dv = 0.0;
     for (const auto &[id, yv] : p) {
-      dy = std::max(dy, std::fabs(yv.first - q.at(id).first));
-      dv = std::max(dv, std::fabs(yv.second - q.at(id).second));
+      if (yv[2] != 1) continue;    // the fluid
+      dy = std::max(dy, std::fabs(yv[0] - q.at(id)[0]));
+      dv = std::max(dv, std::fabs(yv[1] - q.at(id)[1]));
     }
     return std::make_pair(dy, dv);
   };
