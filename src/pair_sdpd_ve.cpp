@@ -1396,6 +1396,11 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
   for (int k = 0; k < n; k++) density[first + k] = buf[k];
 }
 
+int PairSDPDVE::wall_sum_count() const
+{
+  return hydrostatic_term() ? WALL_SUMS : WALL_SUMS_BASE;
+}
+
 // the per-atom sums of solid atoms that the reverse stage in progress moves, and their width
 double **PairSDPDVE::solid_sums(int &ncol) const
 {

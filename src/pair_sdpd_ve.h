@@ -105,7 +105,7 @@ class PairSDPDVE : public Pair {
     return wall_acceleration || gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
   }
   // the per-atom wall sums a step forms and communicates (the hydrostatic moment only with it)
-  int wall_sum_count() const { return hydrostatic_term() ? 19 : 16; }
+  int wall_sum_count() const;
 
   int comm_stage;    // which array the comm calls pack
   int nmax;
