@@ -1457,13 +1457,10 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[8] = {static_cast<int>(kernel_type), noise_flag ? 1 : 0,
-                       seed,
-                       gaussian_noise ? 1 : 0,
-                       thermal_flag ? 1 : 0,
-                       central_friction ? 1 : 0,
-                       momentum_flux_virial ? 1 : 0,
-                       wall_acceleration ? 1 : 0};
+  const int ints[8] = {
+      static_cast<int>(kernel_type), noise_flag ? 1 : 0,       seed,
+      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0,     central_friction ? 1 : 0,
+      momentum_flux_virial ? 1 : 0,  wall_acceleration ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), 8, fp);
   fwrite(gravity, sizeof(double), 3, fp);

@@ -108,7 +108,7 @@ inline std::vector<double> allgather(const std::vector<double> &mine, MPI_Comm c
 // `width` values of owned atom i.
 template <typename Row>
 std::map<LAMMPS_NS::tagint, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp, int width,
-                                                              Row row)
+                                                               Row row)
 {
   std::vector<double> mine, values(width);
   for (int i = 0; i < lmp->atom->nlocal; ++i) {

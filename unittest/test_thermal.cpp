@@ -271,8 +271,7 @@ TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
     if (!noise)    // the top row (y = 1 - dr) reaches y = 1 at step 62
       cmds({fmt::format("velocity all set NULL {} NULL sum yes units box", dr / (62 * dt)),
             "neigh_modify every 20 delay 0 check no"});
-    cmds({
-          fmt::format("fix shear all deform 1 xy erate {} remap v flip {}", rate,
+    cmds({fmt::format("fix shear all deform 1 xy erate {} remap v flip {}", rate,
                       flip ? "yes" : "no"),
           fmt::format("neighbor {} bin", dr), "fix integrate all sdpd/ve",
           fmt::format("timestep {}", dt), "run 120"});

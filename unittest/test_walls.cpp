@@ -438,8 +438,7 @@ TEST_F(WallTest, AcceleratingWallsAreGravity)
     if (accelerating) {
       cmd(fmt::format("velocity wall set 0 {} 0 units box", -0.5 * a * dt));
       cmds(lift);
-    }
-    else
+    } else
       cmds({fmt::format("variable gy atom -mass*{}", a), "fix body fluid addforce 0 v_gy 0"});
     if (split == 1) {
       cmds({fmt::format("run {}", steps / 2), fmt::format("run {}", steps - steps / 2)});
