@@ -504,6 +504,10 @@ void PairSDPDVE::init_style()
   // by a fix STORE/ATOM, which migrates them and writes them to restart files (created again
   // here after read_restart, it takes them back); kept when the pair style is re-issued
   wall_acceleration_store = nullptr;
+  if (wall_acceleration && !any_solid && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style sdpd/ve: wall_acceleration yes has no effect without "
+                   "solid types (pair_coeff I I h solid)");
   if (wall_acceleration && any_solid) {
     wall_acceleration_store =
         dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(WALL_ACCELERATION_STORE_ID));
