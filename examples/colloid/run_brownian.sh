@@ -5,8 +5,10 @@
 # its creep and recoil under a step force (active microrheology), against the closed forms of
 # Howto_sdpd_ve sections 6.11 and 6.12. Writes brownian.txt, brownian_ob.txt, creep.txt, the
 # MSD tables and fig_brownian.png/.pdf; gser.txt (G', G'' by GSER) for examples/microrheology.
-#   ./run_brownian.sh          (LMP=path/to/lmp, OUT=dir; TN, TOB = run lengths in time units)
-# About 25 minutes on one core at the defaults (TN = 2000, TOB = 3000).
+#   ./run_brownian.sh          (LMP=path/to/lmp, OUT=dir; TN, TOB = run lengths in time units;
+#                               N = particles across, default 8)
+# About 25 minutes on one core at the defaults (TN = 2000, TOB = 3000); N = 12 (a = 2.5 dr, the
+# resolution at which the MSD and GSER meet their closed forms) with TOB = 2000: about 75.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -15,7 +17,7 @@ out=${OUT:-$PWD}
 tn=${TN:-2000}
 tob=${TOB:-3000}
 mkdir -p "$out" && cd "$out"
-common=(-var N 8 -var aL 0.21 -var dtfac 0.5 -log none -screen none)
+common=(-var N "${N:-8}" -var aL 0.21 -var dtfac 0.5 -log none -screen none)
 run() {    # run OUTFILE ARGS...: skip what is already there
   local file=$1
   shift

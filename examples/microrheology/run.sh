@@ -5,7 +5,7 @@
 # (examples/colloid/run_brownian.sh: GSER from its MSD), over the closed forms; then
 # fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
-# About 50 minutes on one core at the defaults (half of it the Brownian sphere).
+# About 100 minutes on one core at the defaults (three quarters of it the Brownian sphere).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -27,6 +27,7 @@ if [[ ! -s gk_tensor.dat ]]; then
 fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
 # passive microrheology: the Brownian sphere in Oldroyd-B (and its Newtonian runs), same directory
-OUT="$out" LMP="$lmp" "$here/../colloid/run_brownian.sh"
+# at 12 across (a = 2.5 dr), in passive_n12/
+N=12 TOB=2000 OUT="$out/passive_n12" LMP="$lmp" "$here/../colloid/run_brownian.sh"
 /usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 \
-  --gser gser.txt --out fig_moduli
+  --gser passive_n12/gser.txt --out fig_moduli
