@@ -210,7 +210,8 @@ TEST_P(Thermal, LeesEdwardsMomentumThroughBoxFlipsWithNoise)
   // atom. With momentum noise atoms cross the sheared planes at every step, so a flip without
   // the package's wrap beforehand (sdpd_ve_box.h) catches some; on main before that change the
   // run below failed at its first flip (jumps of one or more m rate L_y). Three flips in 2D, two
-  // in 3D (8 across, h = dr); bound: a millionth of one atom's jump (round-off is ~1e-16 of it per atom).
+  // in 3D (8 across, h = dr); bound: a millionth of one atom's jump (round-off is ~1e-16 of it
+  // per atom).
   const int dim = GetParam();
   const int n = dim == 2 ? 10 : 8, flips_wanted = dim == 2 ? 3 : 2;
   const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, rate = 0.3, eta = 0.5, dt = 0.005;
@@ -245,9 +246,10 @@ TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
   // with flip yes and flip no (the tilt then passes half the box) gives the same trajectory -
   // unwrapped positions, and velocities relative to the shear flow at the wrapped positions -
   // with momentum noise (keyed on IDs and steps, so the same numbers) to round-off. This catches
-  // a flip that wraps atoms without their velocity shift (LeesEdwardsMomentumThroughBoxFlipsWithNoise) and
-  // one that moves atoms at a step whose neighbour lists still hold the old positions (wrong
-  // forces for a step; momentum is still conserved). The box starts at a tilt of 0.4 and the
+  // a flip that wraps atoms without their velocity shift (as
+  // LeesEdwardsMomentumThroughBoxFlipsWithNoise does) and one that moves atoms at a step whose
+  // neighbour lists still hold the old positions (wrong forces for a step; momentum is still
+  // conserved). The box starts at a tilt of 0.4 and the
   // flip is due at step 67; 120 steps; bound 1e-9 of a spacing and of the shear velocity. Two
   // cases: (a) momentum noise, atoms crossing the sheared planes at every step; (b) no noise, the
   // fluid drifting up so that its top row crosses y = L at step 62, the neighbour lists rebuilt
