@@ -20,12 +20,17 @@ bugs=(
   "6|src/pair_sdpd_ve.cpp|s/const double g = -pp.n_polymers \* t \/ d;/const double g = pp.n_polymers * t \/ d;/|test_stress"
   "7|src/sdpd_ve_wall.h|s/    if (xi) y += /    if (false \&\& xi) y += /|test_noise|test_colloid"
   "8|src/sdpd_ve_wall.h|s/(q(0, k) \* xi\[0\] + q(1, k) \* xi\[1\] + q(2, k) \* xi\[2\])/xi[k]/|test_determinism_np1"
+  "9|src/sdpd_ve_box.h|s/  domain->pbc();/  \/\/ domain->pbc();/|test_thermal"
+  "10|src/fix_rigid_small_le.cpp|s/  flip_body_images();/  \/\/ flip_body_images();/|test_colloid"
+  "11|src/pair_sdpd_ve.cpp|s/g_rel\[c\] -= accel_state\[i\]\[3 + c\];/g_rel[c] += accel_state[i][3 + c];/|test_walls"
 )
 describe=(
   "" "friction b without the (D+2) factor on zeta" "friction a x 1.02 (the noise follows)"
   "FENE-P Peterlin factor 1 in the pair force" "the -1 of f c - 1 dropped (an extra pressure)"
   "pair noise variance x 1.04" "polymer stress sign flipped"
   "the wall mirror's noise left out" "mirror noise by eigenvectors (sign-dependent)"
+  "box flip without wrapping the atoms first" "bodies' image flags not relabelled at a flip"
+  "the wall's acceleration with the wrong sign"
 )
 selected=("$@")
 
