@@ -50,7 +50,6 @@ constexpr int WALL_SUMS_BASE = 16, WALL_MOMENT = 16, WALL_SUMS = 19;
 // the fix STORE/ATOM of pair_style ... wall_acceleration yes (sdpd_ve_wall.h
 // update_wall_acceleration: v, a, step, tag)
 const char *const WALL_ACCELERATION_STORE_ID = "SDPD_VE_WALL_ACCELERATION";
-constexpr int WAS_COLUMNS = SDPDVE::WALL_ACCELERATION_COLUMNS;
 constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
 constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
 constexpr int RIGID_FORWARD = 9;    // the rigid velocity gradient L
@@ -512,8 +511,9 @@ void PairSDPDVE::init_style()
     wall_acceleration_store =
         dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(WALL_ACCELERATION_STORE_ID));
     if (!wall_acceleration_store)
-      wall_acceleration_store = dynamic_cast<FixStoreAtom *>(modify->add_fix(
-          fmt::format("{} all STORE/ATOM {} 0 0 1", WALL_ACCELERATION_STORE_ID, WAS_COLUMNS)));
+      wall_acceleration_store = dynamic_cast<FixStoreAtom *>(
+          modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", WALL_ACCELERATION_STORE_ID,
+                                      SDPDVE::WALL_ACCELERATION_COLUMNS)));
   }
   // every pair counts in the density sums (solid-solid pairs too, for the density of solid
   // particles); the pair style itself skips solid-solid pairs in the forces
@@ -1575,10 +1575,12 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); the wall sums, slip and velocities
-  // (16), the rigid sums and gradient (27); the in-range bits; the row scratch
-  return Pair::memory_usage() + (any_solid ? 52.0 : 9.0) * nmax * sizeof(double) -
-      (thermal_flag ? 0.0 : 3.0 * nmax * sizeof(double)) +
+  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); with solid types the wall sums, slip,
+  // mirror noise and velocities seen, the rigid sums and gradient (as allocated in
+  // compute_stress_over_density); the in-range bits; the row scratch
+  const int solid_columns = WALL_SUMS + 3 + 3 + 3 + RIGID_SUMS + 9;
+  const int columns = 6 + (thermal_flag ? 3 : 0) + (any_solid ? solid_columns : 0);
+  return Pair::memory_usage() + (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) columns_.capacity() * sizeof(double);
