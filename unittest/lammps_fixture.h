@@ -124,6 +124,18 @@ std::map<LAMMPS_NS::tagint, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS
   return by_tag;
 }
 
+// The largest |a - b| over the columns [first, last) of two states by atom ID (gather_by_tag),
+// over the atoms of a.
+inline double largest_difference(const std::map<LAMMPS_NS::tagint, std::vector<double>> &a,
+                                 const std::map<LAMMPS_NS::tagint, std::vector<double>> &b,
+                                 int first, int last)
+{
+  double largest = 0.0;
+  for (const auto &[id, row] : a)
+    for (int k = first; k < last; k++) largest = std::max(largest, std::fabs(row[k] - b.at(id)[k]));
+  return largest;
+}
+
 // Commands for a periodic unit box of fluid, rho = 1: a square (2D) or simple-cubic (3D) lattice of
 // n particles across, spacing dr = 1/n, mass dr^dim. 3D: the cube, or with nz > 0 the thin slab
 // 1 x 1 x nz dr. prism: a triclinic box, for Lees-Edwards shear with fix deform. 2D adds enforce2d.
@@ -153,30 +165,32 @@ inline std::vector<std::string> lattice_box(int dim, int n, bool prism, int nz =
 // in x (width lx), fluid rows at y = (j + 1/2) dr for j < n (the no-slip planes at y = 0 and
 // y = 1, half a spacing beyond the last fluid rows), walls of 5 rows on the same lattice above and
 // below (the support 3h = 4.5 dr at h = 1.5 dr), periodic in y through the walls; groups fluid,
-// wall and top (the upper wall), mass dr^2 for both types.
-inline std::vector<std::string> wall_channel(int n, double lx)
+// wall and top (the upper wall), mass dr^2 for both types. gap > 0 leaves the gap fluid rows next
+// to each wall empty.
+inline std::vector<std::string> wall_channel(int n, double lx, int gap = 0)
 {
   const double dr = 1.0 / n;
   const int layers = 5;
-  return {"units lj",
-          "dimension 2",
-          "atom_style sdpd/ve",
-          "atom_modify map array",
-          "comm_modify vel yes",
-          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-          fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
-                      1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
-          "create_box 2 box",
-          "region fluid block INF INF 0 1 INF INF units box",
-          "create_atoms 1 region fluid",
-          fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
-          fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
-          "create_atoms 2 region top",
-          "create_atoms 2 region bottom",
-          "group fluid type 1",
-          "group wall type 2",
-          "group top region top",
-          fmt::format("mass * {}", dr * dr)};
+  return {
+      "units lj",
+      "dimension 2",
+      "atom_style sdpd/ve",
+      "atom_modify map array",
+      "comm_modify vel yes",
+      fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+      fmt::format("region box block 0 {} {} {} {} {} units box", lx, -layers * dr,
+                  1.0 + layers * dr, -0.5 * dr, 0.5 * dr),
+      "create_box 2 box",
+      fmt::format("region fluid block INF INF {} {} INF INF units box", gap * dr, 1.0 - gap * dr),
+      "create_atoms 1 region fluid",
+      fmt::format("region top block INF INF 1 {} INF INF units box", 1.0 + layers * dr),
+      fmt::format("region bottom block INF INF {} 0 INF INF units box", -layers * dr),
+      "create_atoms 2 region top",
+      "create_atoms 2 region bottom",
+      "group fluid type 1",
+      "group wall type 2",
+      "group top region top",
+      fmt::format("mass * {}", dr * dr)};
 }
 
 // Mean of a sample and its standard error (independent samples: block means, snapshots).

@@ -465,12 +465,8 @@ TEST_F(ColloidTest, BrownianDiskThroughABoxFlip)
   const auto [straight, tilt_straight] = run(false);
   EXPECT_LT(tilt_flipped, 0.0);
   EXPECT_GT(tilt_straight, 0.5);
-  double dx = 0.0, dv = 0.0;
-  for (const auto &[id, a] : flipped) {
-    const auto &b = straight.at(id);
-    for (int k = 0; k < 2; k++) dx = std::max(dx, std::fabs(a[k] - b[k]));
-    for (int k = 2; k < 5; k++) dv = std::max(dv, std::fabs(a[k] - b[k]));
-  }
+  const double dx = largest_difference(flipped, straight, 0, 2);
+  const double dv = largest_difference(flipped, straight, 2, 5);
   RecordProperty("position_over_dr", fmt::format("{:.2e}", dx / dr));
   RecordProperty("velocity_over_rate_L", fmt::format("{:.2e}", dv / rate));
   EXPECT_LT(dx, 1e-9 * dr);

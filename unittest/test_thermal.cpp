@@ -292,14 +292,8 @@ TEST_P(Thermal, LeesEdwardsFlipLeavesTheTrajectory)
     const auto [straight, tilt_straight] = run(false, noise);
     EXPECT_LT(tilt_flipped, 0.0);    // it flipped
     EXPECT_GT(tilt_straight, 0.5);
-    double dx = 0.0, dv = 0.0;
-    for (const auto &[id, a] : flipped) {
-      const auto &b = straight.at(id);
-      for (int k = 0; k < 3; k++) {
-        dx = std::max(dx, std::fabs(a[k] - b[k]));
-        dv = std::max(dv, std::fabs(a[3 + k] - b[3 + k]));
-      }
-    }
+    const double dx = largest_difference(flipped, straight, 0, 3);
+    const double dv = largest_difference(flipped, straight, 3, 6);
     const std::string name = noise ? "noise" : "drift";
     RecordProperty(name + "_position_over_dr", fmt::format("{:.2e}", dx / dr));
     RecordProperty(name + "_velocity_over_rate_L", fmt::format("{:.2e}", dv / rate));

@@ -12,7 +12,6 @@
 #include "variable.h"
 
 #include <complex>
-#include <map>
 
 using namespace SDPDVETest;
 
@@ -63,10 +62,11 @@ double couette(double eta, double T, double E, double beta)
 // The channel of wall_channel (lammps_fixture.h), h = 1.5 dr, fix sdpd/ve on the fluid.
 class WallTest : public LammpsTest {
  protected:
-  void channel(int n, const std::string &pair_style, const std::string &fluid, double lx = 0.5)
+  void channel(int n, const std::string &pair_style, const std::string &fluid, double lx = 0.5,
+               int gap = 0)
   {
     const double dr = 1.0 / n;
-    cmds(wall_channel(n, lx));
+    cmds(wall_channel(n, lx, gap));
     cmds({pair_style, fmt::format("pair_coeff 1 1 {} {}", 1.5 * dr, fluid),
           fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
           fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate fluid sdpd/ve",
@@ -420,17 +420,10 @@ TEST_F(WallTest, AcceleratingWallsAreGravity)
   // split: 1 = run N/2, run N/2; 2 = run N/2, write_restart, read_restart in a new instance
   auto run = [&](bool accelerating, bool term, int split = 0) {
     restart_instance();
-    auto channel_cmds = wall_channel(n, 0.5);
-    for (auto &c : channel_cmds)
-      if (c == "region fluid block INF INF 0 1 INF INF units box")
-        c = fmt::format("region fluid block INF INF {} {} INF INF units box", 4 * dr, 1 - 4 * dr);
-    cmds(channel_cmds);
     std::string style = "pair_style sdpd/ve temperature 1e-3";
     if (term) style += accelerating ? " wall_acceleration yes" : fmt::format(" gravity 0 {} 0", -a);
-    cmds({style, fmt::format("pair_coeff 1 1 {} viscosity 0.1 eos ideal 1.0", 1.5 * dr),
-          fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr),
-          fmt::format("neighbor {} bin", 0.3 * dr), "fix integrate fluid sdpd/ve",
-          "fix plane all enforce2d", fmt::format("timestep {}", dt)});
+    channel(n, style, "viscosity 0.1 eos ideal 1.0", 0.5, 4);
+    cmd(fmt::format("timestep {}", dt));
     const std::vector<std::string> lift = {
         fmt::format("variable wy equal 0.5*{}*time^2", a),
         fmt::format("variable wv equal {}*(time-{})", a, 0.5 * dt),
