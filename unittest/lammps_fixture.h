@@ -193,6 +193,42 @@ inline std::vector<std::string> wall_channel(int n, double lx, int gap = 0)
       fmt::format("mass * {}", dr * dr)};
 }
 
+// Commands for a 2D periodic unit box (triclinic, for Lees-Edwards) of fluid (type 1, group
+// fluid) on a square lattice of n across, with a disk of lattice particles (type 2, group disk,
+// i_body 1 for fix rigid/small custom) of the given radius centred at (0.5, yc) next to the
+// sheared boundary y = 0: its atoms above the middle of the box are its periodic image, given
+// image -1 in y so that the body is whole; comm_modify cutoff as given, mass dr^2 for both types.
+inline std::vector<std::string> straddling_disk(int n, double radius, double yc, double comm_cutoff)
+{
+  const double dr = 1.0 / n;
+  return {
+      "units lj",
+      "dimension 2",
+      "atom_style sdpd/ve",
+      "atom_modify map array",
+      fmt::format("comm_modify vel yes cutoff {}", comm_cutoff),
+      fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
+      fmt::format("region box prism 0 1 0 1 {} {} 0 0 0 units box", -0.5 * dr, 0.5 * dr),
+      "create_box 2 box",
+      fmt::format("region d1 cylinder z 0.5 {} {} INF INF units box", yc, radius),
+      fmt::format("region d2 cylinder z 0.5 {} {} INF INF units box", yc + 1.0, radius),
+      "region body union 2 d1 d2",
+      "create_atoms 2 region body",
+      fmt::format("region o1 cylinder z 0.5 {} {} INF INF side out units box", yc, radius),
+      fmt::format("region o2 cylinder z 0.5 {} {} INF INF side out units box", yc + 1.0, radius),
+      "region fluid intersect 2 o1 o2",
+      "create_atoms 1 region fluid",
+      "group fluid type 1",
+      "group disk type 2",
+      fmt::format("mass * {}", dr * dr),
+      "region upper block INF INF 0.5 INF INF INF units box",
+      "group upper region upper",
+      "group disktop intersect disk upper",
+      "set group disktop image NULL -1 NULL",
+      "fix bprop all property/atom i_body",
+      "set group disk i_body 1"};
+}
+
 // Mean of a sample and its standard error (independent samples: block means, snapshots).
 struct Sample {
   double mean = 0.0, error = 0.0;

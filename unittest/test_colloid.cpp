@@ -406,46 +406,18 @@ TEST_F(ColloidTest, BrownianDiskThroughABoxFlip)
   const double kT = dr * dr * rate * rate;    // thermal velocity rate L: atoms cross y = 0
   auto run = [&](bool flip) {
     restart_instance();
-    cmds({"units lj",
-          "dimension 2",
-          "atom_style sdpd/ve",
-          "atom_modify map array",
-          fmt::format("comm_modify vel yes cutoff {}", 2.0 * radius + 3.0 * h),
-          fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-          fmt::format("region box prism 0 1 0 1 {} {} 0 0 0 units box", -0.5 * dr, 0.5 * dr),
-          "create_box 2 box",
-          fmt::format("region d1 cylinder z 0.5 0.0 {} INF INF units box", radius),
-          fmt::format("region d2 cylinder z 0.5 1.0 {} INF INF units box", radius),
-          "region body union 2 d1 d2",
-          "create_atoms 2 region body",
-          fmt::format("region o1 cylinder z 0.5 0.0 {} INF INF side out units box", radius),
-          fmt::format("region o2 cylinder z 0.5 1.0 {} INF INF side out units box", radius),
-          "region fluid intersect 2 o1 o2",
-          "create_atoms 1 region fluid",
-          "group fluid type 1",
-          "group disk type 2",
-          fmt::format("mass * {}", dr * dr),
-          "region upper block INF INF 0.5 INF INF INF units box",
-          "group upper region upper",
-          "group disktop intersect disk upper",
-          "set group disktop image NULL -1 NULL",
-          "change_box all xy final 0.4 remap units box",
+    cmds(straddling_disk(n, radius, 0.0, 2.0 * radius + 3.0 * h));
+    cmds({"change_box all xy final 0.4 remap units box",
           fmt::format("pair_style sdpd/ve temperature {} noise yes seed 771 friction central", kT),
           fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 {} 7.0", h, eta, 2.0 * eta / h),
-          fmt::format("pair_coeff 2 2 {} solid", h),
-          fmt::format("neighbor {} bin", 0.3 * dr),
+          fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.3 * dr),
           fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", rate),
-          "fix bprop all property/atom i_body",
-          "set group disk i_body 1",
-          "fix integrate fluid sdpd/ve",
-          "fix rig disk rigid/small/le custom i_body",
+          "fix integrate fluid sdpd/ve", "fix rig disk rigid/small/le custom i_body",
           fmt::format("fix shear all deform 1 xy erate {} remap v flip {}", rate,
                       flip ? "yes" : "no"),
-          "fix plane all enforce2d",
-          fmt::format("timestep {}", dt),
+          "fix plane all enforce2d", fmt::format("timestep {}", dt),
           "compute rl all rigid/local rig vx vy omegaz",
-          "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] inputs local",
-          "run 120"});
+          "compute b all reduce sum c_rl[1] c_rl[2] c_rl[3] inputs local", "run 120"});
     auto *atom = lmp->atom;
     auto *domain = lmp->domain;
     auto state = gather_by_tag(lmp, 5, [&](int i, double *out) {

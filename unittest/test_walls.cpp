@@ -342,26 +342,11 @@ TEST_F(WallTest, DiskAcrossLeesEdwardsBoundary)
   const int n = 40;
   const double dr = 1.0 / n, eta = 0.1, rate = 0.01, radius = 0.1,
                dt = 0.1 * std::pow(1.5 * dr, 2) / eta;
-  cmds({"units lj", "dimension 2", "atom_style sdpd/ve", "atom_modify map array",
-        fmt::format("comm_modify vel yes cutoff {}", 2.5 * radius),
-        fmt::format("lattice sq {} origin 0.5 0.5 0.0", 1.0 / (dr * dr)),
-        fmt::format("region box prism 0 1 0 1 {} {} 0 0 0 units box", -0.5 * dr, 0.5 * dr),
-        "create_box 2 box",
-        fmt::format("region disk cylinder z 0.5 0.03 {} INF INF units box", radius),
-        fmt::format("region disk2 cylinder z 0.5 1.03 {} INF INF units box", radius),
-        "region body union 2 disk disk2", "create_atoms 2 region body",
-        fmt::format("region out1 cylinder z 0.5 0.03 {} INF INF side out units box", radius),
-        fmt::format("region out2 cylinder z 0.5 1.03 {} INF INF side out units box", radius),
-        "region fluid intersect 2 out1 out2", "create_atoms 1 region fluid", "group fluid type 1",
-        "group disk type 2", fmt::format("mass * {}", dr * dr),
-        "pair_style sdpd/ve temperature 1.0 friction central",
+  cmds(straddling_disk(n, radius, 0.03, 2.5 * radius));
+  cmds({"pair_style sdpd/ve temperature 1.0 friction central",
         fmt::format("pair_coeff 1 1 {} viscosity {} eos tait 1.0 1.0 7.0", 1.5 * dr, eta),
         fmt::format("pair_coeff 2 2 {} solid", 1.5 * dr), fmt::format("neighbor {} bin", 0.3 * dr),
         fmt::format("velocity fluid ramp vx 0 {} y 0 1 units box", rate),
-        "fix bprop all property/atom i_body", "set group disk i_body 1",
-        // the disk's atoms above the middle are its periodic image: unwrapped below y = 0
-        "region upper block INF INF 0.5 INF INF INF units box", "group upper region upper",
-        "group disktop intersect disk upper", "set group disktop image NULL -1 NULL",
         "fix integrate fluid sdpd/ve"});
   // the plain fix rigid/small is refused under remap v (rigid fixes come before fix deform)
   const std::string deform =
