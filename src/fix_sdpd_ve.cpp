@@ -21,6 +21,7 @@
 #include "sdpd_ve_box.h"
 #include "sdpd_ve_conformation_noise.h"
 #include "sdpd_ve_find_pair.h"
+#include "sdpd_ve_keywords.h"
 #include "sdpd_ve_simd.h"
 
 #include "sdpd_ve_citation.h"
@@ -99,7 +100,7 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix sdpd/ve: noise must be none, eigen or tensor (got {})", m);
     } else if (key == "seed") {
-      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      seed = SDPDVE::keyword_integer(lmp, "Fix sdpd/ve", key, arg[iarg + 1]);
       if (seed <= 0)
         error->all(FLERR, "Fix sdpd/ve: seed must be a positive integer (got {})", seed);
     } else

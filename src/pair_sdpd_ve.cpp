@@ -24,6 +24,7 @@
 
 #include "sdpd_ve_eigenpairs.h"
 #include "sdpd_ve_in_range.h"
+#include "sdpd_ve_keywords.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
 #include "sdpd_ve_wall.h"
@@ -49,6 +50,8 @@ enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS
 constexpr int WALL_SUMS_BASE = 16, WALL_MOMENT = 16, WALL_SUMS = 19;
 // the fix STORE/ATOM of pair_style ... wall_acceleration yes (sdpd_ve_wall.h
 // update_wall_acceleration: v, a, step, tag)
+// how the messages of settings() and coeff() start
+const char *const STYLE = "Pair style sdpd/ve", *const COEFF = "Pair_coeff sdpd/ve";
 const char *const WALL_ACCELERATION_STORE_ID = "SDPD_VE_WALL_ACCELERATION";
 constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
 constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
@@ -152,7 +155,7 @@ void PairSDPDVE::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
     if (key == "temperature") {
-      kT = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      kT = SDPDVE::keyword_number(lmp, STYLE, key, arg[iarg + 1]);
       if (!(kT > 0.0))
         error->all(FLERR, "Pair style sdpd/ve: temperature must be > 0 (got {})", kT);
       have_temperature = true;
@@ -165,7 +168,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
     } else if (key == "noise") {
-      noise_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      noise_flag = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "friction") {
       const std::string fr = arg[iarg + 1];
       if (fr == "full")
@@ -183,7 +186,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
     } else if (key == "thermal") {
-      thermal_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      thermal_flag = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "distribution") {
       const std::string d = arg[iarg + 1];
       if (d == "uniform")
@@ -196,13 +199,13 @@ void PairSDPDVE::settings(int narg, char **arg)
     } else if (key == "gravity") {
       if (iarg + 4 > narg)
         error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
-      // (utils::numeric refuses inf, nan and out-of-range numbers)
-      for (int c = 0; c < 3; c++) gravity[c] = utils::numeric(FLERR, arg[iarg + 1 + c], false, lmp);
+      for (int c = 0; c < 3; c++)
+        gravity[c] = SDPDVE::keyword_number(lmp, STYLE, key, arg[iarg + 1 + c]);
       iarg += 2;    // + 2 below
     } else if (key == "wall_acceleration") {
-      wall_acceleration = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      wall_acceleration = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "seed") {
-      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      seed = SDPDVE::keyword_integer(lmp, STYLE, key, arg[iarg + 1]);
       if (seed <= 0)
         error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
       have_seed = true;
@@ -242,7 +245,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const double h_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double h_one = SDPDVE::keyword_number(lmp, COEFF, "smoothing length h", arg[2]);
   if (!(h_one > 0.0))
     error->all(FLERR, "Pair_coeff sdpd/ve: smoothing length h must be > 0 (got {})", h_one);
 
@@ -258,7 +261,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
         error->all(FLERR, "Pair_coeff sdpd/ve: keyword {} needs {} value(s)", key, n);
     };
     auto positive = [&](const char *what, const char *s) {
-      const double v = utils::numeric(FLERR, s, false, lmp);
+      const double v = SDPDVE::keyword_number(lmp, COEFF, what, s);
       if (!(v > 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
       return v;
     };
@@ -271,7 +274,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
       iarg += 2;
     } else if (key == "conductivity") {
       need(1);
-      conductivity_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      conductivity_one = SDPDVE::keyword_number(lmp, COEFF, key, arg[iarg + 1]);
       if (!(conductivity_one >= 0.0))
         error->all(FLERR, "Pair_coeff sdpd/ve: conductivity must be >= 0 (got {})",
                    conductivity_one);
@@ -282,7 +285,7 @@ void PairSDPDVE::coeff(int narg, char **arg)
       iarg += 2;
     } else if (key == "bulk") {
       need(1);
-      zeta_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      zeta_one = SDPDVE::keyword_number(lmp, COEFF, key, arg[iarg + 1]);
       if (!(zeta_one >= 0.0))
         error->all(FLERR, "Pair_coeff sdpd/ve: bulk viscosity must be >= 0 (got {})", zeta_one);
       iarg += 2;

@@ -50,6 +50,19 @@ TEST_F(InputErrors, PairStyleSettings)
                       "stress must be symmetric or flux");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 gravity 0 -1"},
                       "gravity needs three values gx gy gz");
+  // a bad value names the command and the keyword (utils::numeric/logical alone do not)
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise maybe seed 3"},
+                      "Pair style sdpd/ve: noise must be yes or no \\(got 'maybe'\\)");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 thermal 2"},
+                      "Pair style sdpd/ve: thermal must be yes or no");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 wall_acceleration si"},
+                      "Pair style sdpd/ve: wall_acceleration must be yes or no");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature warm"},
+                      "Pair style sdpd/ve: temperature must be a number \\(got 'warm'\\)");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 gravity 0 down 0"},
+                      "Pair style sdpd/ve: gravity must be a number");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 noise yes seed 2.5"},
+                      "Pair style sdpd/ve: seed must be an integer");
 }
 
 TEST_F(InputErrors, PairCoeffRanges)
@@ -59,6 +72,12 @@ TEST_F(InputErrors, PairCoeffRanges)
                       "smoothing length h must be > 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity -1 eos ideal 1"}, "viscosity must be > 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 eos ideal 1"}, "viscosity is required");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * small viscosity 0.1 eos ideal 1"},
+                      "Pair_coeff sdpd/ve: smoothing length h must be a number \\(got 'small'\\)");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal fast"},
+                      "Pair_coeff sdpd/ve: eos ideal sound speed must be a number");
+  EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 conductivity high"},
+                      "Pair_coeff sdpd/ve: conductivity must be a number");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 bulk -0.1 eos ideal 1"},
                       "bulk viscosity must be >= 0");
   EXPECT_LAMMPS_ERROR({"pair_coeff * * 0.1 viscosity 0.1 eos ideal 1 polymer hookean 0 1"},
@@ -121,6 +140,8 @@ TEST_F(InputErrors, FixKeywords)
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise tensor seed 4 rotation cayley"},
                       "use rotation jacobi");
   EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve speed 4"}, "unknown keyword speed");
+  EXPECT_LAMMPS_ERROR({"fix f all sdpd/ve noise eigen seed one"},
+                      "Fix sdpd/ve: seed must be an integer \\(got 'one'\\)");
 }
 
 TEST_F(InputErrors, TensorNoiseNeedsEnoughDumbbells)

@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The value of one keyword of an input command, checked so that a bad value names the command
+// and the keyword: LAMMPS' utils::numeric, inumeric and logical say only "Expected floating
+// point parameter instead of 'x'". After the syntax check the utils functions convert (they
+// also refuse inf, nan and out-of-range numbers, with their own message).
+
+#ifndef SDPD_VE_KEYWORDS_H
+#define SDPD_VE_KEYWORDS_H
+
+#include "error.h"
+#include "lammps.h"
+#include "utils.h"
+
+#include <string>
+
+namespace SDPDVE {
+
+// command: as it starts the message ("Pair style sdpd/ve"); what: the keyword or the value's name
+inline double keyword_number(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
+                             const std::string &what, const std::string &text)
+{
+  if (!LAMMPS_NS::utils::is_double(text))
+    lmp->error->all(FLERR, "{}: {} must be a number (got '{}')", command, what, text);
+  return LAMMPS_NS::utils::numeric(FLERR, text, false, lmp);
+}
+
+inline int keyword_integer(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
+                           const std::string &what, const std::string &text)
+{
+  if (!LAMMPS_NS::utils::is_integer(text))
+    lmp->error->all(FLERR, "{}: {} must be an integer (got '{}')", command, what, text);
+  return LAMMPS_NS::utils::inumeric(FLERR, text, false, lmp);
+}
+
+// the words utils::logical takes
+inline bool keyword_yes_no(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
+                           const std::string &what, const std::string &text)
+{
+  if (text == "yes" || text == "on" || text == "true" || text == "1") return true;
+  if (text == "no" || text == "off" || text == "false" || text == "0") return false;
+  lmp->error->all(FLERR, "{}: {} must be yes or no (got '{}')", command, what, text);
+  return false;
+}
+
+}    // namespace SDPDVE
+
+#endif
