@@ -277,6 +277,81 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   RecordProperty("same_with_nominal_eta_p", fmt::format("{:.4f}", worst_nominal / largest));
 }
 
+TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
+{
+  // Passive against active microrheology by the fluctuation-dissipation theorem (Howto_sdpd_ve
+  // §6.11), exact in linear response whatever the resolution, the fluid's inertia or the box: the
+  // sphere of BrownianSphereEquipartition (Newtonian, 8 across) at rest has per component
+  //   <dx^2(t)> = (1 - M/M_total) 2 kB T x_F(t)/F,
+  // x_F the displacement under the step force F on the body and -F on the fluid. The factor is the
+  // box's momentum, held at zero: the fluid recoils (M V + M_fluid V_fluid = 0), the same factor
+  // as in equipartition. x_F must be the response of the thermal fluid: a pull of the fluid at
+  // rest on its lattice moves the sphere 6-11% less than one of the same fluid after its noise has
+  // disordered it (t = 0.2-1.6). So x_F is measured from thermally disordered states: 20 time
+  // units with noise, then at rest without noise, pulled by +F and by -F from the same state (half
+  // the difference cancels the state's own relaxation), averaged over 4 states. The MSD is the
+  // time average over 600 time units. Measured, the ratio with the factor: 0.9957 +- 0.0077,
+  // 0.9911 +- 0.0129, 0.9909 +- 0.0191 at t = 0.2, 0.4, 0.8 (standard errors from 10 block means
+  // of the MSD and the 4 states' spread; 0.981 +- 0.026 at 1.6); without the factor 0.93 (8
+  // standard errors at t = 0.2), against the fluid pulled on its lattice 1.02-1.03. Checked:
+  // within three standard errors at each lag, and the errors below 2.5%.
+  auto brownian = [&](std::map<std::string, std::string> vars) {
+    for (const auto &kv : std::map<std::string, std::string>{
+             {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"model", "newtonian"}, {"nout", "2"}})
+      vars.insert(kv);
+    for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
+    lmp->input->file(SDPD_VE_EXAMPLES_DIR "/colloid/in.brownian");
+    restart_instance();
+    return vars["out"];
+  };
+  const std::string passive_file = brownian({{"trun", "600"}, {"out", "fdt_passive.dat"}});
+  const double kT = header_value(passive_file, "kT"), M = header_value(passive_file, "M");
+  const double recoil = 1.0 - M / header_value(passive_file, "Mtotal");
+  const auto passive = body_rows(passive_file);
+  ASSERT_GT(passive.size(), 20000u);
+  const double dt_out = passive[1][0] - passive[0][0];
+
+  const double F = 0.002;
+  const std::vector<double> lags = {0.2, 0.4, 0.8};
+  std::vector<std::vector<double>> response(lags.size());    // x_F(t) per state
+  for (int state = 0; state < 4; ++state) {
+    std::array<BodyTrack, 2> pulled;
+    for (int sign = 0; sign < 2; ++sign)
+      pulled[sign] = read_track(brownian({{"quench", "yes"},
+                                          {"tequil", "20"},
+                                          {"seed", fmt::format("{}", 7001 + 2 * state)},
+                                          {"F", fmt::format("{}", sign ? -F : F)},
+                                          {"trun", "0.9"},
+                                          {"out", fmt::format("fdt_pull{}{}.dat", state, sign)}}));
+    for (size_t l = 0; l < lags.size(); ++l) {
+      const size_t k = static_cast<size_t>(std::lround(lags[l] / dt_out));
+      ASSERT_LT(k, pulled[1].x.size());
+      const double plus = pulled[0].x[k] - pulled[0].x[0], minus = pulled[1].x[k] - pulled[1].x[0];
+      response[l].push_back(0.5 * (plus - minus));
+    }
+  }
+  for (size_t l = 0; l < lags.size(); ++l) {
+    const size_t k = static_cast<size_t>(std::lround(lags[l] / dt_out));
+    std::vector<double> squares;
+    for (size_t i = 0; i + k < passive.size(); ++i) {
+      double sq = 0.0;
+      for (int mu = 0; mu < 3; ++mu)
+        sq += (passive[i + k][1 + mu] - passive[i][1 + mu]) *
+            (passive[i + k][1 + mu] - passive[i][1 + mu]);
+      squares.push_back(sq / 3.0);
+    }
+    const auto [msd, msd_err] = block_mean(squares, 10);
+    const auto [x_F, x_F_err] = block_mean(response[l], 4);
+    const double expected = recoil * 2.0 * kT * x_F / F;
+    const double ratio = msd / expected;
+    const double err = ratio * std::hypot(msd_err / msd, x_F_err / x_F);
+    EXPECT_NEAR(ratio, 1.0, 3.0 * err) << "t = " << k * dt_out;
+    EXPECT_LT(err, 0.025) << "t = " << k * dt_out;
+    RecordProperty(fmt::format("msd_over_fdt_t{}", lags[l]),
+                   fmt::format("{:.4f} +- {:.4f}", ratio, err));
+  }
+}
+
 TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
 {
   // The 3D counterpart of WallTest.DiskAcrossLeesEdwardsBoundary: Lees-Edwards shear (fix deform

@@ -17,7 +17,10 @@ lattice sphere). Errors are one standard error from block averages (--blocks).
 
 Diffusion: D from the slope of the MSD over the lag window --fit (time units), and from the time
 integral of the velocity autocorrelation up to the window's end (Green-Kubo). The Einstein relation
-is D = kT mu with mu the mobility of the same body in the same box (a pulled run).
+is D = (1 - M/M_total) kT mu with mu the mobility of the same body in the same box (a pulled run,
+F on the body and -F on the fluid): with the box's momentum held at zero the fluid recoils, and
+by fluctuation-dissipation the MSD is (1 - M/M_total) 2 kT x_F(t)/F, x_F the displacement under
+the pull (Howto section 6.11). The closed forms below carry the same factor.
 
 With --mobility mu (measured in a Newtonian fluid of viscosity --eta-mobility) the script also
 prints the closed-form MSD of a bead in Oldroyd-B (section 6.12, with the bead's mass, fluid
@@ -216,6 +219,7 @@ def main():
     header, data = read(args.file)
     data = data[data[:, 0] >= args.skip]
     kT, M = header["kT"], header["M"]
+    momentum_factor = 1.0 - M / header["Mtotal"]    # the fluid's recoil with the box's momentum at zero
     print(f"# {args.file}: {len(data)} rows, t = {data[0, 0]:g} ... {data[-1, 0]:g}, kT {kT:g}, "
           f"M {M:g}, M/Mtotal {M / header['Mtotal']:.4f}")
     oldroyd = header.get("eta0", header["eta"]) != header["eta"]
@@ -253,13 +257,14 @@ def main():
     closed = None
     if args.mobility is not None:
         eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-        print(f"Einstein kT mu: {kT * args.mobility:.5g}  D_msd / (kT mu) = {np.mean(d_msd) / (kT * args.mobility):.4f}"
-              f"  D_vacf / (kT mu) = {np.mean(d_vacf) / (kT * args.mobility):.4f}")
+        einstein = momentum_factor * kT * args.mobility
+        print(f"Einstein (1 - M/Mtot) kT mu: {einstein:.5g}  D_msd / that = {np.mean(d_msd) / einstein:.4f}"
+              f"  D_vacf / that = {np.mean(d_vacf) / einstein:.4f}")
         scale = 1.0 / (eta_m * args.mobility)     # zeta per unit viscosity in this box
         if oldroyd:
-            closed = oldroyd_b_msd(lags, kT, M, scale * header["eta"], scale * header["eta0"], header["tau"])
+            closed = momentum_factor * oldroyd_b_msd(lags, kT, M, scale * header["eta"], scale * header["eta0"], header["tau"])
         else:
-            closed = newtonian_msd(lags, kT, M, scale * header["eta"])
+            closed = momentum_factor * newtonian_msd(lags, kT, M, scale * header["eta"])
         mean_msd = m.mean(axis=0)
         sel = lags > 0
         ratio = mean_msd[sel] / closed[sel]
@@ -277,9 +282,10 @@ def main():
         tail = lags >= 0.5 * lags[-1]
         slope = np.polyfit(lags[tail], msd3[tail], 1)[0]
         slope_closed = np.polyfit(lags[tail], closed3[tail], 1)[0]
-        direct = direct_gser(lags, msd3, kT, a, omegas, slope)
-        direct_closed = direct_gser(lags, closed3, kT, a, omegas, slope_closed)
-        mason = mason_gser(lags, msd3, kT, a, omegas)
+        # GSER holds for the body's MSD with the box's momentum free: kT (1 - M/M_total) in its place
+        direct = direct_gser(lags, msd3, momentum_factor * kT, a, omegas, slope)
+        direct_closed = direct_gser(lags, closed3, momentum_factor * kT, a, omegas, slope_closed)
+        mason = mason_gser(lags, msd3, momentum_factor * kT, a, omegas)
         tau = header.get("tau", 1.0)
         g_eff = (header["eta0"] - header["eta"]) / tau    # effective with --mobility0
         with open(args.gser, "w") as f:
