@@ -212,7 +212,7 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   // with tau = 6 (eta_s = eta_p = 0.1): creep for 2 tau, release, recoil for 2 tau, against
   // x(t) = (F/c_s) [J(t) - J(t - t_release)] with the creep compliance of Oldroyd-B of
   // viscosities eta_s and eta_p' = (c_p/c_s) eta_p, fluid inertia neglected (a^2/nu = 0.6 against
-  // the retardation time 3.7). Measured: max |x - exact| 1.7% of the largest displacement
+  // the retardation time 3.7). Measured: max |x - exact| 1.6% of the largest displacement
   // (with eta_p' = eta_p: 16%). Checked: 3%.
   const std::map<std::string, std::string> common = {{"N", "8"},       {"aL", "0.21"},
                                                      {"dtfac", "0.5"}, {"noise", "no"},
