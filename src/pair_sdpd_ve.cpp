@@ -56,6 +56,7 @@ const char *const WALL_ACCELERATION_STORE_ID = "SDPD_VE_WALL_ACCELERATION";
 constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
 constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
 constexpr int RIGID_FORWARD = 9;    // the rigid velocity gradient L
+constexpr int RESTART_INTS = 9;     // the integer settings in restart files
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -94,6 +95,7 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(v_eff);
   memory->destroy(rigid_sums);
   memory->destroy(rigid_gradient);
+  memory->destroy(pressure_d2_);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -151,6 +153,7 @@ void PairSDPDVE::settings(int narg, char **arg)
   momentum_flux_virial = false;
   for (double &g : gravity) g = 0.0;
   wall_acceleration = false;
+  wall_polymer_mirror = true;
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -204,6 +207,15 @@ void PairSDPDVE::settings(int narg, char **arg)
       iarg += 2;    // + 2 below
     } else if (key == "wall_acceleration") {
       wall_acceleration = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
+    } else if (key == "wall_polymer") {
+      const std::string wp = arg[iarg + 1];
+      if (wp == "mirror")
+        wall_polymer_mirror = true;
+      else if (wp == "extrapolate")
+        wall_polymer_mirror = false;
+      else
+        error->all(FLERR, "Pair style sdpd/ve: wall_polymer must be mirror or extrapolate (got {})",
+                   wp);
     } else if (key == "seed") {
       seed = SDPDVE::keyword_integer(lmp, STYLE, key, arg[iarg + 1]);
       if (seed <= 0)
@@ -213,7 +225,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       error->all(FLERR,
                  "Pair style sdpd/ve: unknown keyword {} (allowed: temperature, kernel, "
                  "noise, seed, distribution, thermal, friction, stress, gravity, "
-                 "wall_acceleration)",
+                 "wall_acceleration, wall_polymer)",
                  key);
     iarg += 2;
   }
@@ -842,7 +854,9 @@ void PairSDPDVE::compute_stress_over_density()
   const int nall = atom->nlocal + atom->nghost;
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
   // the arrays of solid atoms only where there are solid types
-  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums) || (thermal_flag != !!energy_rate_)) {
+  const bool want_pressure = any_solid && wall_polymer_mirror;
+  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums) || (thermal_flag != !!energy_rate_) ||
+      (want_pressure != !!pressure_d2_)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
     memory->destroy(temperature_);
@@ -854,6 +868,8 @@ void PairSDPDVE::compute_stress_over_density()
     memory->destroy(v_eff);
     memory->destroy(rigid_sums);
     memory->destroy(rigid_gradient);
+    memory->destroy(pressure_d2_);
+    if (want_pressure) memory->create(pressure_d2_, nmax, "pair:pressure_d2");
     if (any_solid) {
       memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
       memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
@@ -899,6 +915,7 @@ void PairSDPDVE::compute_stress_over_density()
     if (thermal_flag) temperature_[i] = t;
     double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
+    if (pressure_d2_) pressure_d2_[i] = p_over_d2;
     double *s = stress_d2[i];
     s[0] = s[1] = s[2] = p_over_d2;
     s[3] = s[4] = s[5] = 0.0;
@@ -948,6 +965,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   compute_wall_extrapolation();     //    solid atoms: Pi and velocity seen by the fluid
   compute_forces();                 // 3: forces, kappa and thermal sums, virial
   apply_wall_noise();               //    fluid-solid pairs: the noise of the mirror velocity
+  apply_wall_polymer_mirror();      //    fluid-solid pairs: the polymer (wall_polymer mirror)
   finish_pair_sums();               //    reverse comm, kappa_i /= d_i, reversible work
 }
 
@@ -1099,7 +1117,10 @@ void PairSDPDVE::compute_wall_extrapolation()
     const double d2 = density[fluid] * density[fluid];
     double *sum = wall_sums[wall];
     sum[0] += w;
-    for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
+    if (pressure_d2_)    // wall_polymer mirror: the solid atom carries the pressure only
+      for (int c = 0; c < 3; c++) sum[1 + c] += w * d2 * pressure_d2_[fluid];
+    else
+      for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
     if (hydrostatic) {    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
       const double rho_w = w * mass[type[fluid]] * density[fluid];
       for (int c = 0; c < 3; c++) sum[WALL_MOMENT + c] += rho_w * r[c];
@@ -1191,6 +1212,74 @@ void PairSDPDVE::apply_wall_noise()
           : SDPDVE::pair_virial(dimension, r, zero, fi,
                                 rows_.virial_weight[(size_t) type[p.i] * stride + type[p.j]]);
       v_tally_tensor(p.i, p.j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   wall_polymer mirror (Howto_sdpd_ve §14, "The polymer at walls"): in each fluid-solid pair f-w
+   the solid atom carries the fluid atom's own polymer stress, so the pair's reversible force is
+   (Pi_f/d_f^2 + P_w/d_w^2 + Pi^p_f/d_w^2) . omega_fw (compute_forces applied the first two: the
+   wall sums carry the pressure only), and kappa_f counts the pair as
+   (1 + d_f^2/d_w^2) (v_f - v_w) (x) omega_fw with the solid atom's own velocity (compute_forces
+   summed (v_f - v_w - slip_w) (x) omega_fw). The polymer's power in the pair,
+   (1/d_f^2 + 1/d_w^2) Pi^p_f : (v_f - v_w) (x) omega_fw, is then V_f Pi^p_f contracted with the
+   pair's part of kappa_f, the rate of the polymer free energy through the conformation (§4): the
+   reversible coupling conserves energy at walls as in the bulk. Formed here, over the
+   fluid-solid pairs in range, before kappa's reverse comm.
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::apply_wall_polymer_mirror()
+{
+  if (!pressure_d2_ || !kappa_flag) return;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **kappa = avec->kappa;
+  const int *type = atom->type;
+  const double *density = avec->density;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int dimension = domain->dimension;
+  const int stride = rows_.stride;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (const auto &[i, j] : wall_candidates_) {
+    const int itype = type[i], jtype = type[j];
+    const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
+    double r[3];    // x_f - x_w
+    for (int c = 0; c < 3; c++) r[c] = x[fluid][c] - x[wall][c];
+    const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
+    const double fr = kernel[itype][jtype].gradient_factor(std::sqrt(rsq));
+    const double omega[3] = {fr * r[0], fr * r[1], fr * r[2]};
+    const double ratio = density[fluid] * density[fluid] / (density[wall] * density[wall]);
+    // Pi^p_f / d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1) d_f^2/d_w^2
+    const double *s = stress_d2[fluid];
+    const double p = pressure_d2_[fluid];
+    const double sp[6] = {ratio * (s[0] - p), ratio * (s[1] - p), ratio * (s[2] - p),
+                          ratio * s[3],       ratio * s[4],       ratio * s[5]};
+    const double on_fluid[3] = {sp[0] * omega[0] + sp[3] * omega[1] + sp[4] * omega[2],
+                                sp[3] * omega[0] + sp[1] * omega[1] + sp[5] * omega[2],
+                                sp[4] * omega[0] + sp[5] * omega[1] + sp[2] * omega[2]};
+    const double sign = fluid == i ? 1.0 : -1.0;    // the force on i
+    const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
+    for (int c = 0; c < 3; c++) f[i][c] += fi[c];
+    if (j < nlocal || newton_pair)
+      for (int c = 0; c < 3; c++) f[j][c] -= fi[c];
+    if (fluid < nlocal || newton_pair) {
+      double dv[3];    // (d_f^2/d_w^2)(v_f - v_w) + slip_w: what kappa_f adds for this pair
+      for (int c = 0; c < 3; c++) dv[c] = ratio * (v[fluid][c] - v[wall][c]) + wall_slip[wall][c];
+      double *k = kappa[fluid];
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) k[3 * a + b] += dv[a] * omega[b];
+    }
+    if (vflag_either) {
+      const double rij[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
+          ? SDPDVE::pair_momentum_flux(rij, fi)
+          : SDPDVE::pair_virial(dimension, rij, zero, fi,
+                                rows_.virial_weight[(size_t) itype * stride + jtype]);
+      v_tally_tensor(i, j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
     }
   }
 }
@@ -1464,25 +1553,25 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
-  const int ints[8] = {
-      static_cast<int>(kernel_type), noise_flag ? 1 : 0,       seed,
-      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0,     central_friction ? 1 : 0,
-      momentum_flux_virial ? 1 : 0,  wall_acceleration ? 1 : 0};
+  const int ints[RESTART_INTS] = {
+      static_cast<int>(kernel_type), noise_flag ? 1 : 0,        seed,
+      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0,      central_friction ? 1 : 0,
+      momentum_flux_virial ? 1 : 0,  wall_acceleration ? 1 : 0, wall_polymer_mirror ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
-  fwrite(ints, sizeof(int), 8, fp);
+  fwrite(ints, sizeof(int), RESTART_INTS, fp);
   fwrite(gravity, sizeof(double), 3, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
-  int ints[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  int ints[RESTART_INTS] = {};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, ints, sizeof(int), 8, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), RESTART_INTS, fp, nullptr, error);
     utils::sfread(FLERR, gravity, sizeof(double), 3, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(ints, 8, MPI_INT, 0, world);
+  MPI_Bcast(ints, RESTART_INTS, MPI_INT, 0, world);
   MPI_Bcast(gravity, 3, MPI_DOUBLE, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
@@ -1492,6 +1581,7 @@ void PairSDPDVE::read_restart_settings(FILE *fp)
   central_friction = ints[5] != 0;
   momentum_flux_virial = ints[6] != 0;
   wall_acceleration = ints[7] != 0;
+  wall_polymer_mirror = ints[8] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)
@@ -1582,7 +1672,8 @@ double PairSDPDVE::memory_usage()
   // mirror noise and velocities seen, the rigid sums and gradient (as allocated in
   // compute_stress_over_density); the in-range bits; the row scratch
   const int solid_columns = WALL_SUMS + 3 + 3 + 3 + RIGID_SUMS + 9;
-  const int columns = 6 + (thermal_flag ? 3 : 0) + (any_solid ? solid_columns : 0);
+  const int columns =
+      6 + (thermal_flag ? 3 : 0) + (any_solid ? solid_columns : 0) + (pressure_d2_ ? 1 : 0);
   return Pair::memory_usage() + (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +

@@ -100,6 +100,12 @@ class PairSDPDVE : public Pair {
   // their velocities at successive force evaluations, kept by a fix STORE/ATOM
   bool wall_acceleration = false;
   class FixStoreAtom *wall_acceleration_store = nullptr;
+  // pair_style ... wall_polymer mirror (default): the polymer stress of each fluid atom mirrored
+  // onto its solid neighbours pair by pair, and kappa counting those pairs accordingly, so that
+  // the reversible polymer coupling conserves energy (apply_wall_polymer_mirror); extrapolate:
+  // Adami's Shepard average of the polymer stress on the solid atom, the mirror velocity in kappa
+  bool wall_polymer_mirror = true;
+  double *pressure_d2_ = nullptr;    // P_i / d_i^2 (wall_polymer mirror with solid types)
   bool hydrostatic_term() const
   {
     return wall_acceleration || gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
@@ -160,6 +166,7 @@ class PairSDPDVE : public Pair {
   double **solid_sums(int &ncol) const;
   void compute_wall_extrapolation();
   void apply_wall_noise();
+  void apply_wall_polymer_mirror();
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

@@ -288,7 +288,7 @@ TEST_F(LammpsTest, SetCommandErrors)
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"sdpd/ve/set all energy v_missing"}),
                       "variable missing does not exist");
   EXPECT_LAMMPS_ERROR(std::vector<std::string>({"sdpd/ve/set all energy abc"}),
-                      "Expected floating point");
+                      "Sdpd/ve/set: energy must be a number \\(got 'abc'\\)");
 }
 
 TEST_F(LammpsTest, SetRequiresAtomStyle)

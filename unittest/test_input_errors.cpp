@@ -48,6 +48,8 @@ TEST_F(InputErrors, PairStyleSettings)
                       "friction must be full or central");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 stress antisymmetric"},
                       "stress must be symmetric or flux");
+  EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 wall_polymer shepard"},
+                      "wall_polymer must be mirror or extrapolate \\(got shepard\\)");
   EXPECT_LAMMPS_ERROR({"pair_style sdpd/ve temperature 1 gravity 0 -1"},
                       "gravity needs three values gx gy gz");
   // a bad value names the command and the keyword (utils::numeric/logical alone do not)

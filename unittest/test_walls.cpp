@@ -8,6 +8,7 @@
 #include "lammps_fixture.h"
 
 #include "atom.h"
+#include "atom_vec_sdpd_ve.h"
 #include "domain.h"
 #include "variable.h"
 
@@ -475,6 +476,68 @@ TEST_F(WallTest, AcceleratingWallsAreGravity)
   RecordProperty("restarted_dy_over_dr", fmt::format("{:.2e}", restarted.first / dr));
   EXPECT_LT(restarted.first, 1e-9 * dr);
   EXPECT_LT(restarted.second, 1e-9 * v_scale);
+}
+
+TEST_F(WallTest, PolymerPowerBalance)
+{
+  // GENERIC's reversible structure, exactly: the power of the polymer forces on all atoms equals
+  // minus the rate of the polymer free energy through the conformation's reversible change,
+  //   sum_i v_i . F_i^p = -kB T N_p sum_f (c_f - 1) : kappa_f   (Hookean; Howto_sdpd_ve §4, §14),
+  // which is what makes the Gibbs distribution stationary and fluctuation-dissipation hold for
+  // bodies in a viscoelastic fluid. F^p = F(c) - F(1): two run 0 at the same positions and
+  // velocities (pressure and friction cancel). The channel of wall_channel with moving walls,
+  // random fluid velocities and a conformation field. In the bulk this holds to round-off with
+  // either wall_polymer; at the walls only with wall_polymer mirror (the default: the fluid's
+  // polymer stress mirrored pairwise, kappa counting the solid neighbours accordingly). With
+  // wall_polymer extrapolate (Adami's Shepard average of the fluid's stress on each solid atom,
+  // the mirror velocity in kappa) the balance is off: measured -4.8e-3 of sum |v . F^p| (the
+  // mirror: 2e-17).
+  const int n = 10;
+  const double kT = 1.0e-4, np = 10.0;
+  auto power = [&](const std::string &option) {
+    restart_instance();
+    channel(n, "pair_style sdpd/ve temperature 1.0e-4 " + option,
+            "viscosity 0.1 eos ideal 1.0 polymer hookean 10 0.5");
+    cmds({"velocity fluid create 2.0e-4 4928 loop geom", "velocity wall set 0.003 -0.001 0.0",
+          "variable a atom 1.0+0.2*sin(2*PI*x)*cos(PI*y)", "variable b atom 1.0+0.1*cos(4*PI*x)",
+          "variable s atom 0.1*sin(2*PI*(x+y))", "sdpd/ve/set fluid conformation v_a v_b v_s",
+          "run 0"});
+    auto *av = dynamic_cast<LAMMPS_NS::AtomVecSDPDVE *>(lmp->atom->avec);
+    const auto polymer = gather_by_tag(lmp, 15, [&](int i, double *row) {
+      const double *x = lmp->atom->x[i];
+      const double a = 1.0 + 0.2 * std::sin(2 * M_PI * x[0]) * std::cos(M_PI * x[1]);
+      const double b = 1.0 + 0.1 * std::cos(4 * M_PI * x[0]);
+      const double c = 0.1 * std::sin(2 * M_PI * (x[0] + x[1]));
+      const bool fluid = lmp->atom->type[i] == 1;
+      row[0] = fluid ? a - 1.0 : 0.0, row[1] = fluid ? b - 1.0 : 0.0, row[2] = fluid ? c : 0.0;
+      for (int k = 0; k < 3; k++) row[3 + k] = lmp->atom->v[i][k];
+      for (int k = 0; k < 3; k++) row[6 + k] = lmp->atom->f[i][k];
+      for (int k = 0; k < 4; k++) row[9 + k] = av->kappa[i][k < 2 ? k : k + 1];    // xx xy yx yy
+      row[13] = row[14] = 0.0;
+    });
+    cmds({"sdpd/ve/set fluid conformation 1.0 1.0 0.0", "run 0"});
+    const auto identity = gather_by_tag(lmp, 3, [&](int i, double *row) {
+      for (int k = 0; k < 3; k++) row[k] = lmp->atom->f[i][k];
+    });
+    double work = 0.0, free_energy_rate = 0.0, scale = 0.0;
+    for (const auto &[id, r] : polymer) {
+      for (int k = 0; k < 3; k++) {
+        const double term = r[3 + k] * (r[6 + k] - identity.at(id)[k]);
+        work += term;
+        scale += std::fabs(term);
+      }
+      free_energy_rate += kT * np * (r[0] * r[9] + r[2] * (r[10] + r[11]) + r[1] * r[12]);
+    }
+    return std::make_pair((work + free_energy_rate) / scale, scale);
+  };
+  const auto [mirror, mirror_scale] = power("wall_polymer mirror");
+  const auto [extrapolate, extrapolate_scale] = power("wall_polymer extrapolate");
+  EXPECT_GT(mirror_scale, 0.0);
+  EXPECT_LT(std::fabs(mirror), 1e-12);
+  // the walls take part: the coupling without the mirror does not balance
+  EXPECT_GT(std::fabs(extrapolate), 1e-4);
+  RecordProperty("imbalance_mirror", fmt::format("{:.3e}", mirror));
+  RecordProperty("imbalance_extrapolate", fmt::format("{:.3e}", extrapolate));
 }
 
 TEST_F(WallTest, InputErrors)
