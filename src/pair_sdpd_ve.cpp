@@ -1050,7 +1050,8 @@ void PairSDPDVE::compute_rigid_gradient()
 /* ----------------------------------------------------------------------
    stage 2, solid atoms (Howto_sdpd_ve §14): the generalized wall boundary condition of Adami,
    Hu & Adams (2012). For each solid atom w, over its fluid neighbours f: the Shepard average
-   (weights W(r_wf)) of the fluid's reversible stress, Pi_w = sum Pi_f W / sum W; and the fluid's
+   (weights W(r_wf)) of the fluid's reversible stress, Pi_w = sum Pi_f W / sum W (of its pressure
+   alone with wall_polymer mirror, apply_wall_polymer_mirror() adds the polymer); and the fluid's
    velocity relative to the body's rigid motion averaged with the pairs' friction tensors as
    weights, s_w = Gamma_w^-1 sum A_fw (v_f - v_w - L_w r_fw), Gamma_w = sum A_fw: the viscous
    terms see the solid at v_w - s_w, which makes the velocity vanish on the surface. With noise,

@@ -206,14 +206,14 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   // in the Laplace domain, where c_s = 1/(eta mu) is the drag per unit viscosity of this body in
   // this box (mu its mobility in the solvent alone, eta = 0.1) and c_p that of the polymer stress.
   // c_p is not c_s at this resolution: the polymer stress acts through the velocity gradient and
-  // its divergence, a stencil twice as wide as the friction's, and comes out 38% low at
-  // a = 2 dr (24% at 2.5 dr, 13% at 3.4 dr: falling as (dr/a)^2; Howto §15). Both are measured in
+  // its divergence, a stencil twice as wide as the friction's, and comes out 28% low at
+  // a = 2 dr (38% with wall_polymer extrapolate; falling with resolution, Howto §15). Both are measured in
   // steady pulls: the solvent alone, and Oldroyd-B with tau = 0.1 (eta_p = 0.1). Then Oldroyd-B
   // with tau = 6 (eta_s = eta_p = 0.1): creep for 2 tau, release, recoil for 2 tau, against
   // x(t) = (F/c_s) [J(t) - J(t - t_release)] with the creep compliance of Oldroyd-B of
   // viscosities eta_s and eta_p' = (c_p/c_s) eta_p, fluid inertia neglected (a^2/nu = 0.6 against
-  // the retardation time 3.7). Measured: max |x - exact| 1.6% of the largest displacement
-  // (with eta_p' = eta_p: 16%). Checked: 3%.
+  // the retardation time 3.7). Measured: max |x - exact| 1.65% of the largest displacement
+  // (with eta_p' = eta_p: 12%; with wall_polymer extrapolate 1.6% and 16%). Checked: 3%.
   const std::map<std::string, std::string> common = {{"N", "8"},       {"aL", "0.21"},
                                                      {"dtfac", "0.5"}, {"noise", "no"},
                                                      {"nout", "10"},   {"eta", "0.1"}};

@@ -151,8 +151,8 @@ TEST_F(WallTest, OldroydBPoiseuilleStartupWatersKing)
 {
   // E = tau eta0 / (rho h^2) = 1, beta = 1/9, h = 0.5, tau = 1 (eta0 = 0.25, G = 2/9), Ubar =
   // 0.01 (g = 3 nu0 Ubar / h^2), cs = 1: peak 2.551 Ubar at T = 1.22, 2.466 at T = 1, 1.5 at
-  // steady state. Measured max error over T <= 4: 3.7% at 20 across, 1.26% at 40 across (the
-  // measured peak 2.7% and 1.0% high). Checked: within 2% at 40 across, and the error at 40 below
+  // steady state. Measured max error over T <= 4: 3.2% at 20 across, 0.87% at 40 across (the
+  // measured peak 2.5% and 0.8% high; with wall_polymer extrapolate 3.7%, 1.26%, 2.7%, 1.0%). Checked: within 2% at 40 across, and the error at 40 below
   // 0.6 of that at 20 (it falls faster than 1/N; examples/walls goes further).
   const auto [coarse, coarse_peak] = run_waters_king(20);
   restart_instance();
@@ -172,9 +172,9 @@ TEST_F(WallTest, OldroydBCouetteStartupMovingWall)
   // H = 1, beta = 1/9, tau = 1 (eta0 = 0.25), 40 across. The velocity at mid-height against
   // §6.9 over T <= 10: measured max error 2.17% of U/2 (6.7% at 20 across: the error is at the
   // shear-wave front, T < 1), checked to 3%. At T = 10 the shear is steady (transients e^-5):
-  // c_xy = tau U / H and c_xx - c_yy = 2 (tau U/H)^2 in the central half (measured 0.2% and
-  // 0.3% low) and in the two fluid rows next to the moving wall, where the extrapolated polymer
-  // stress of the wall acts (measured 0.2% and 0.7% low; at T = 6, 1.5% high), checked to 3%.
+  // c_xy = tau U / H and c_xx - c_yy = 2 (tau U/H)^2 in the central half and in the two fluid
+  // rows next to the moving wall, where the wall's polymer coupling acts: c_xy measured 0.09% and
+  // 0.13% high (with wall_polymer extrapolate 0.2% and 0.2% low), checked to 3%.
   const int n = 40;
   const double dr = 1.0 / n, rho = 1.0, tau = 1.0, E = 0.25, beta = 1.0 / 9.0, U = 0.01;
   const double eta0 = E * rho / tau, eta_s = beta * eta0, G = (1 - beta) * eta0 / tau;
