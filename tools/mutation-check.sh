@@ -23,6 +23,7 @@ bugs=(
   "9|src/sdpd_ve_box.h|s/  domain->pbc();/  \/\/ domain->pbc();/|test_thermal"
   "10|src/fix_rigid_small_le.cpp|s/  flip_body_images();/  \/\/ flip_body_images();/|test_colloid"
   "11|src/pair_sdpd_ve.cpp|s/g_rel\[c\] -= accel_state\[i\]\[3 + c\];/g_rel[c] += accel_state[i][3 + c];/|test_walls"
+  "12|src/pair_sdpd_ve.cpp|s/ + wall_slip\[wall\]\[c\];/;/|test_walls"
 )
 describe=(
   "" "friction b without the (D+2) factor on zeta" "friction a x 1.02 (the noise follows)"
@@ -31,6 +32,7 @@ describe=(
   "the wall mirror's noise left out" "mirror noise by eigenvectors (sign-dependent)"
   "box flip without wrapping the atoms first" "bodies' image flags not relabelled at a flip"
   "the wall's acceleration with the wrong sign"
+  "wall_polymer mirror: kappa keeps the mirror velocity"
 )
 selected=("$@")
 

@@ -76,9 +76,10 @@ sdpd_ve_add_test(test_colloid LAMMPS SOURCES test_colloid.cpp LABELS validation)
 # rheometry: oscillatory shear (examples/microrheology/in.saos) against Oldroyd-B
 sdpd_ve_add_test(test_rheology LAMMPS SOURCES test_rheology.cpp LABELS validation)
 # the box-flip and accelerating-wall equivalences (flip yes = flip no, walls accelerating =
-# gravity) also across two ranks: bodies and walls spanning subdomains
+# gravity) and the polymer's power balance at walls also across two ranks: bodies and walls
+# spanning subdomains
 foreach(_case "test_thermal;*FlipLeavesTheTrajectory*" "test_colloid;*ThroughABoxFlip*"
-              "test_walls;*AcceleratingWallsAreGravity*")
+              "test_walls;*AcceleratingWallsAreGravity*:*PolymerPowerBalance*")
   list(GET _case 0 _exe)
   list(GET _case 1 _filter)
   add_test(NAME ${_exe}_equivalences_np2
