@@ -3,12 +3,12 @@
 # mobility in this box (steady pulls, noise off), equipartition, diffusion and the Einstein
 # relation in the Newtonian solvent; its MSD in an Oldroyd-B fluid (passive microrheology) and
 # its creep and recoil under a step force (active microrheology), against the closed forms of
-# Howto_sdpd_ve sections 6.11 and 6.12. Writes brownian.txt, brownian_ob.txt, creep.txt, the
+# Howto_sdpd_ve sections 6.11 and 6.12. Writes brownian.txt, brownian_ob.txt, creep.txt, fdt.txt, the
 # MSD tables and fig_brownian.png/.pdf; gser.txt (G', G'' by GSER) for examples/microrheology.
 #   ./run_brownian.sh          (LMP=path/to/lmp, OUT=dir; TN, TOB = run lengths in time units;
 #                               N = particles across, default 8)
 # About 25 minutes on one core at the defaults (TN = 2000, TOB = 3000); N = 12 (a = 2.5 dr, the
-# resolution at which the MSD and GSER meet their closed forms) with TOB = 2000: about 75.
+# MSD within 6% of its closed form, see README.md) with TOB = 2000: about 75.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -48,4 +48,6 @@ run creep.dat -var noise no -var F 0.002 -var trun $((4 * tau)) -var trelease $(
   -var tequil 0 -var model oldroydb -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau
 /usr/bin/python3 "$tools/brownian.py" creep.dat --mobility "$mu" --eta-mobility $eta \
   --mobility0 "$mu0" | tee creep.txt
+# 5. passive against active: the MSD of 3. against the creep of 4. (fluctuation-dissipation)
+/usr/bin/python3 "$tools/brownian.py" brownian_oldroydb.dat --fdt creep.dat | sed -n '1,/^<M V/p' | sed '$d' | tee fdt.txt
 /usr/bin/python3 "$here/plot_brownian.py" --out fig_brownian

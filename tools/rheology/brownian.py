@@ -10,6 +10,7 @@ velocity (vx vy vz), angular velocity (wx wy wz) and angular momentum (Lx Ly Lz)
     tools/rheology/brownian.py pulled.dat --skip 2               mobility V/F (a pulled run)
     tools/rheology/brownian.py creep.dat --mobility 1.05 --eta-mobility 0.1   creep and recoil
     tools/rheology/brownian.py brownian_ob.dat --mobility 2.1 --eta-mobility 0.1 --gser moduli.txt
+    tools/rheology/brownian.py brownian_ob.dat --fdt creep.dat   passive against active (section 6.11)
 
 Equipartition (section 6.7, with the box's momentum fixed at zero): <M V_mu^2> = kT (1 - M/M_total)
 per component; <L_mu w_mu> = kT per component for a body with equal principal moments (the
@@ -75,6 +76,28 @@ def block_mean(values, blocks):
     n = len(values) // blocks * blocks
     means = values[:n].reshape(blocks, -1).mean(axis=1)
     return means.mean(), means.std(ddof=1) / math.sqrt(blocks)
+
+
+def fluctuation_dissipation(header, data, pulled_path, lags, blocks=10):
+    """Passive against active microrheology (Howto section 6.11): the per-component MSD of this
+    run at rest against (1 - M/M_total) 2 kT x_F(t)/F, x_F the displacement along x in the
+    pulled run `pulled_path` (in.brownian with F, started at rest). Returns rows (t, ratio,
+    standard error of the MSD from `blocks` block means)."""
+    pulled_header, pulled = read(pulled_path)
+    force = pulled_header["F"]
+    factor = 1.0 - header["M"] / header["Mtotal"]
+    dt = data[1, 0] - data[0, 0]
+    x_f = pulled[:, 1] - pulled[0, 1]
+    out = []
+    for lag in lags:
+        k = int(round(lag / dt))
+        if k < 1 or k >= len(data):
+            continue
+        d = data[k:, 1:4] - data[:-k, 1:4]
+        mean, err = block_mean((d * d).mean(axis=1), blocks)
+        expected = factor * 2.0 * header["kT"] * np.interp(k * dt, pulled[:, 0], x_f) / force
+        out.append((k * dt, mean / expected, err / expected))
+    return out
 
 
 def equipartition(header, data, blocks):
@@ -214,6 +237,9 @@ def main():
                         "polymer's effective viscosity eta_p' = eta_mobility mu / mu0 - eta_s")
     p.add_argument("--gser", default=None, help="write G', G'' by GSER to this file")
     p.add_argument("--msd-out", default=None, help="write lag, MSD per component (and closed form)")
+    p.add_argument("--fdt", default=None, metavar="PULLED",
+                   help="passive against active: the MSD over (1 - M/M_total) 2 kT x_F/F from this pulled run")
+    p.add_argument("--fdt-lags", type=float, nargs="+", default=[0.5, 1, 1.5, 3, 6, 12])
     args = p.parse_args()
 
     header, data = read(args.file)
@@ -246,6 +272,10 @@ def main():
         scale = np.abs(exact).max()
         print(f"max |x - x_closed_form| / max x_closed_form = {np.abs(x - exact).max() / scale:.4f}")
         return
+    if args.fdt:
+        print(f"# MSD / ((1 - M/M_total) 2 kT x_F/F) against {args.fdt} (standard errors from 10 blocks)")
+        for t, ratio, err in fluctuation_dissipation(header, data, args.fdt, args.fdt_lags):
+            print(f"  t {t:8.4g}  {ratio:.4f} +- {err:.4f}")
     trans, rot = equipartition(header, data, args.blocks)
     print("<M V^2>/(kT (1-M/Mtot)): " + "  ".join(f"{m:.4f} +- {e:.4f}" for m, e in trans))
     print("<L w>/kT:                " + "  ".join(f"{m:.4f} +- {e:.4f}" for m, e in rot))
