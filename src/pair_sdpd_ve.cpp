@@ -1080,6 +1080,7 @@ void PairSDPDVE::compute_wall_extrapolation()
   for (int i = 0; i < nclear; i++)
     for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
   wall_pairs_.clear();
+  const bool keep_pairs = noise_flag || (pressure_d2_ && kappa_flag);
 
   // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
   // (neighbor->ago == 0; in list order, so that the sums below are formed in the order of the
@@ -1109,10 +1110,10 @@ void PairSDPDVE::compute_wall_extrapolation()
     const SDPDVE::Kernel &kern = kernel[itype][jtype];
     const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
     const size_t pair = (size_t) itype * stride + jtype;
+    const double fr = kern.gradient_factor(dist);
     const SDPDVE::SymmetricMatrix a = SDPDVE::friction_tensor(
-        dimension, kern.gradient_factor(dist) / (density[fluid] * density[wall]), rows_.a[pair],
-        rows_.b[pair], e);
-    if (noise_flag) wall_pairs_.push_back({i, j, a});
+        dimension, fr / (density[fluid] * density[wall]), rows_.a[pair], rows_.b[pair], e);
+    if (keep_pairs) wall_pairs_.push_back({i, j, fr, a});
     if (wall >= nclear) continue;
     const double w = kern.value(dist);
     const double d2 = density[fluid] * density[fluid];
@@ -1189,32 +1190,37 @@ void PairSDPDVE::compute_wall_extrapolation()
 void PairSDPDVE::apply_wall_noise()
 {
   if (!any_solid || !noise_flag) return;
-  double **x = atom->x;
-  double **f = atom->f;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int dimension = domain->dimension;
-  const int stride = rows_.stride;
-  const double zero[3] = {0.0, 0.0, 0.0};
   for (const WallPair &p : wall_pairs_) {
     const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
     double on_fluid[3];
     SDPDVE::symmetric_times(p.a, wall_noise[wall], on_fluid);
     const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
     const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
-    for (int c = 0; c < 3; c++) f[p.i][c] += fi[c];
-    if (p.j < nlocal || newton_pair)
-      for (int c = 0; c < 3; c++) f[p.j][c] -= fi[c];
-    if (vflag_either) {
-      const double r[3] = {x[p.i][0] - x[p.j][0], x[p.i][1] - x[p.j][1], x[p.i][2] - x[p.j][2]};
-      const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
-          ? SDPDVE::pair_momentum_flux(r, fi)
-          : SDPDVE::pair_virial(dimension, r, zero, fi,
-                                rows_.virial_weight[(size_t) type[p.i] * stride + type[p.j]]);
-      v_tally_tensor(p.i, p.j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
-    }
+    add_wall_pair_force(p.i, p.j, fi);
   }
+}
+
+// the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi on j (owned,
+// or a ghost with newton on), and its virial (sdpd_ve_virial.h)
+void PairSDPDVE::add_wall_pair_force(int i, int j, const double *fi)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  for (int c = 0; c < 3; c++) f[i][c] += fi[c];
+  if (j < nlocal || newton_pair)
+    for (int c = 0; c < 3; c++) f[j][c] -= fi[c];
+  if (!vflag_either) return;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
+      ? SDPDVE::pair_momentum_flux(r, fi)
+      : SDPDVE::pair_virial(
+            domain->dimension, r, zero, fi,
+            rows_.virial_weight[(size_t) atom->type[i] * rows_.stride + atom->type[j]]);
+  v_tally_tensor(i, j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
 }
 
 /* ----------------------------------------------------------------------
@@ -1227,7 +1233,7 @@ void PairSDPDVE::apply_wall_noise()
    (1/d_f^2 + 1/d_w^2) Pi^p_f : (v_f - v_w) (x) omega_fw, is then V_f Pi^p_f contracted with the
    pair's part of kappa_f, the rate of the polymer free energy through the conformation (§4): the
    reversible coupling conserves energy at walls as in the bulk. Formed here, over the
-   fluid-solid pairs in range, before kappa's reverse comm.
+   fluid-solid pairs in range (wall_pairs_), before kappa's reverse comm.
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::apply_wall_polymer_mirror()
@@ -1235,52 +1241,33 @@ void PairSDPDVE::apply_wall_polymer_mirror()
   if (!pressure_d2_ || !kappa_flag) return;
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
   double **kappa = avec->kappa;
   const int *type = atom->type;
   const double *density = avec->density;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int dimension = domain->dimension;
-  const int stride = rows_.stride;
-  const double zero[3] = {0.0, 0.0, 0.0};
-  for (const auto &[i, j] : wall_candidates_) {
-    const int itype = type[i], jtype = type[j];
-    const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
-    double r[3];    // x_f - x_w
-    for (int c = 0; c < 3; c++) r[c] = x[fluid][c] - x[wall][c];
-    const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
-    const double fr = kernel[itype][jtype].gradient_factor(std::sqrt(rsq));
-    const double omega[3] = {fr * r[0], fr * r[1], fr * r[2]};
+  for (const WallPair &p : wall_pairs_) {    // in range (compute_wall_extrapolation)
+    const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
+    double omega[3];    // omega_fw = F_fw (x_f - x_w)
+    for (int c = 0; c < 3; c++) omega[c] = p.fr * (x[fluid][c] - x[wall][c]);
     const double ratio = density[fluid] * density[fluid] / (density[wall] * density[wall]);
     // Pi^p_f / d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1) d_f^2/d_w^2
     const double *s = stress_d2[fluid];
-    const double p = pressure_d2_[fluid];
-    const double sp[6] = {ratio * (s[0] - p), ratio * (s[1] - p), ratio * (s[2] - p),
-                          ratio * s[3],       ratio * s[4],       ratio * s[5]};
+    const double pf = pressure_d2_[fluid];
+    const double sp[6] = {ratio * (s[0] - pf), ratio * (s[1] - pf), ratio * (s[2] - pf),
+                          ratio * s[3],        ratio * s[4],        ratio * s[5]};
     const double on_fluid[3] = {sp[0] * omega[0] + sp[3] * omega[1] + sp[4] * omega[2],
                                 sp[3] * omega[0] + sp[1] * omega[1] + sp[5] * omega[2],
                                 sp[4] * omega[0] + sp[5] * omega[1] + sp[2] * omega[2]};
-    const double sign = fluid == i ? 1.0 : -1.0;    // the force on i
+    const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
     const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
-    for (int c = 0; c < 3; c++) f[i][c] += fi[c];
-    if (j < nlocal || newton_pair)
-      for (int c = 0; c < 3; c++) f[j][c] -= fi[c];
+    add_wall_pair_force(p.i, p.j, fi);
     if (fluid < nlocal || newton_pair) {
       double dv[3];    // (d_f^2/d_w^2)(v_f - v_w) + slip_w: what kappa_f adds for this pair
       for (int c = 0; c < 3; c++) dv[c] = ratio * (v[fluid][c] - v[wall][c]) + wall_slip[wall][c];
       double *k = kappa[fluid];
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) k[3 * a + b] += dv[a] * omega[b];
-    }
-    if (vflag_either) {
-      const double rij[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
-          ? SDPDVE::pair_momentum_flux(rij, fi)
-          : SDPDVE::pair_virial(dimension, rij, zero, fi,
-                                rows_.virial_weight[(size_t) itype * stride + jtype]);
-      v_tally_tensor(i, j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
     }
   }
 }

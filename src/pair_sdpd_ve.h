@@ -122,9 +122,10 @@ class PairSDPDVE : public Pair {
   // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
   // plus v - v_mirror for solid atoms)
   double **wall_sums, **wall_slip, **wall_noise, **v_eff;
-  // the fluid-solid pairs of this step and their friction tensors, for the mirror's noise
+  // the fluid-solid pairs in range this step, for the mirror's noise and wall_polymer mirror
   struct WallPair {
     int i, j;                     // as in the neighbour list
+    double fr;                    // F_fw = -W'(r)/r
     SDPDVE::SymmetricMatrix a;    // A_fw
   };
   std::vector<WallPair> wall_pairs_;
@@ -167,6 +168,7 @@ class PairSDPDVE : public Pair {
   void compute_wall_extrapolation();
   void apply_wall_noise();
   void apply_wall_polymer_mirror();
+  void add_wall_pair_force(int i, int j, const double *fi);
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();
