@@ -20,6 +20,7 @@
 
 #include "sdpd_ve_box.h"
 #include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_conformation_noise_lanes.h"
 #include "sdpd_ve_find_pair.h"
 #include "sdpd_ve_keywords.h"
 #include "sdpd_ve_simd.h"
@@ -49,6 +50,15 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
                    double *const *evec, SDPDVE::StepStatus *status)
 {
   SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
+}
+
+SDPD_VE_CLONES __attribute__((flatten)) void
+simd_tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
+                           const std::uint64_t *tag, const double *const *lambda,
+                           const SDPDVE::PolymerParams *const *polymer, double dt, int dimension,
+                           SDPDVE::Mat3 *out)
+{
+  SDPDVE::tensor_noise_matrices(seed, step, count, tag, lambda, polymer, dt, dimension, out);
 }
 }    // namespace
 
@@ -268,17 +278,21 @@ void FixSDPDVE::conformation_noise_step()
       }
       return;
     }
-    // tensor: the Wishart sub-step's matrices, rediagonalised in lanes
+    // tensor: the Wishart sub-step's matrices drawn and rediagonalised in lanes
     SDPDVE::Mat3 m[SDPDVE::LANES];
     double *lane_lambda[SDPDVE::LANES], *lane_evec[SDPDVE::LANES];
+    const SDPDVE::PolymerParams *lane_polymer[SDPDVE::LANES];
+    std::uint64_t lane_tag[SDPDVE::LANES];
     SDPDVE::StepStatus status[SDPDVE::LANES];
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];
-      SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-      m[a] = SDPDVE::tensor_noise_matrix(lambda[i], dtv, pair->polymer(type[i]), dimension, rng);
       lane_lambda[a] = lambda[i];
       lane_evec[a] = evec[i];
+      lane_polymer[a] = &pair->polymer(type[i]);
+      lane_tag[a] = static_cast<std::uint64_t>(tag[i]);
     }
+    simd_tensor_noise_matrices(seed, step, n, lane_tag, lane_lambda, lane_polymer, dtv, dimension,
+                               m);
     simd_rediagonalise(m, n, dimension, lane_lambda, lane_evec, status);
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];

@@ -24,27 +24,32 @@ namespace SDPDVE {
 
 #ifdef SDPD_VE_PHILOX_X86_SIMD
 // Eight pairs at once: 32-bit lanes, _mm256_mul_epu32 multiplies the even lanes, and the odd
-// lanes after a shift; the high and low words are blended back into lane order.
-__attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i &c0, __m256i &c1,
-                                                               __m256i &c2, __m256i &c3,
-                                                               std::uint32_t k0, std::uint32_t k1)
+// lanes after a shift; the high and low words are blended back into lane order. N independent
+// states (words c[4s] .. c[4s + 3]) go round by round together: one state's ten rounds are a chain
+// of multiply latencies, and two (the pair's two blocks) keep the multiplier busy (-20% per pair).
+template <int N>
+__attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i *c, std::uint32_t k0,
+                                                               std::uint32_t k1)
 {
   const __m256i m0 = _mm256_set1_epi64x(0xD2511F53u), m1 = _mm256_set1_epi64x(0xCD9E8D57u);
   for (int round = 0; round < 10; ++round) {
-    const __m256i even0 = _mm256_mul_epu32(c0, m0);
-    const __m256i odd0 = _mm256_mul_epu32(_mm256_srli_epi64(c0, 32), m0);
-    const __m256i even1 = _mm256_mul_epu32(c2, m1);
-    const __m256i odd1 = _mm256_mul_epu32(_mm256_srli_epi64(c2, 32), m1);
-    const __m256i hi0 = _mm256_blend_epi32(_mm256_srli_epi64(even0, 32), odd0, 0xAA);
-    const __m256i lo0 = _mm256_blend_epi32(even0, _mm256_slli_epi64(odd0, 32), 0xAA);
-    const __m256i hi1 = _mm256_blend_epi32(_mm256_srli_epi64(even1, 32), odd1, 0xAA);
-    const __m256i lo1 = _mm256_blend_epi32(even1, _mm256_slli_epi64(odd1, 32), 0xAA);
     const __m256i key0 = _mm256_set1_epi32(static_cast<int>(k0));
     const __m256i key1 = _mm256_set1_epi32(static_cast<int>(k1));
-    c0 = _mm256_xor_si256(_mm256_xor_si256(hi1, c1), key0);
-    c2 = _mm256_xor_si256(_mm256_xor_si256(hi0, c3), key1);
-    c1 = lo1;
-    c3 = lo0;
+    for (int s = 0; s < N; ++s) {
+      __m256i *w = c + 4 * s;
+      const __m256i even0 = _mm256_mul_epu32(w[0], m0);
+      const __m256i odd0 = _mm256_mul_epu32(_mm256_srli_epi64(w[0], 32), m0);
+      const __m256i even1 = _mm256_mul_epu32(w[2], m1);
+      const __m256i odd1 = _mm256_mul_epu32(_mm256_srli_epi64(w[2], 32), m1);
+      const __m256i hi0 = _mm256_blend_epi32(_mm256_srli_epi64(even0, 32), odd0, 0xAA);
+      const __m256i lo0 = _mm256_blend_epi32(even0, _mm256_slli_epi64(odd0, 32), 0xAA);
+      const __m256i hi1 = _mm256_blend_epi32(_mm256_srli_epi64(even1, 32), odd1, 0xAA);
+      const __m256i lo1 = _mm256_blend_epi32(even1, _mm256_slli_epi64(odd1, 32), 0xAA);
+      w[0] = _mm256_xor_si256(_mm256_xor_si256(hi1, w[1]), key0);
+      w[2] = _mm256_xor_si256(_mm256_xor_si256(hi0, w[3]), key1);
+      w[1] = lo1;
+      w[3] = lo0;
+    }
     k0 += 0x9E3779B9u;
     k1 += 0xBB67AE85u;
   }
@@ -62,56 +67,104 @@ __attribute__((target("avx2"))) inline void unit_uniforms_avx2(__m256i words, do
   _mm256_storeu_pd(out + 4, _mm256_mul_pd(_mm256_add_pd(b, half), scale));
 }
 
-__attribute__((target("avx2"))) inline void
-pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
-                       const std::uint32_t *hi, int n, int stride, double *out)
+// the eight numbers of the eight pairs (lo, hi): blocks b = 0, 1 of each pair's counter
+__attribute__((target("avx2"))) inline void pair_uniforms_avx2(std::uint32_t seed,
+                                                               std::uint64_t timestep, __m256i lo,
+                                                               __m256i hi, double *out, int stride)
 {
   const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
   const __m256i step_lo = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
   const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
-  int k = 0;
-  for (; k + 8 <= n; k += 8) {
-    const __m256i tlo = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(lo + k));
-    const __m256i thi = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(hi + k));
-    for (std::uint32_t b = 0; b < 2; ++b) {
-      __m256i c0 = tlo, c1 = thi, c2 = step_lo;
-      __m256i c3 = _mm256_set1_epi32(static_cast<int>(step_hi | b));
-      philox4x32_10_avx2(c0, c1, c2, c3, seed, stream);
-      unit_uniforms_avx2(c0, out + (4 * b + 0) * stride + k);
-      unit_uniforms_avx2(c1, out + (4 * b + 1) * stride + k);
-      unit_uniforms_avx2(c2, out + (4 * b + 2) * stride + k);
-      unit_uniforms_avx2(c3, out + (4 * b + 3) * stride + k);
-    }
+  __m256i c[8];
+  for (std::uint32_t b = 0; b < 2; ++b) {
+    c[4 * b] = lo;
+    c[4 * b + 1] = hi;
+    c[4 * b + 2] = step_lo;
+    c[4 * b + 3] = _mm256_set1_epi32(static_cast<int>(step_hi | b));
   }
-  for (; k < n; ++k) {
-    double u[8];
-    pair_uniforms(seed, timestep, lo[k], hi[k], u);
-    for (int c = 0; c < 8; ++c) out[c * stride + k] = u[c];
-  }
+  philox4x32_10_avx2<2>(c, seed, stream);
+  for (int w = 0; w < 8; ++w) unit_uniforms_avx2(c[w], out + w * stride);
 }
+
+__attribute__((target("avx2"))) inline void
+pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                       const std::uint32_t *hi, int n, int stride, double *out)
+{
+  int k = 0;
+  for (; k + 8 <= n; k += 8)
+    pair_uniforms_avx2(
+        seed, timestep, _mm256_loadu_si256(reinterpret_cast<const __m256i *>(lo + k)),
+        _mm256_loadu_si256(reinterpret_cast<const __m256i *>(hi + k)), out + k, stride);
+  if (k == n) return;
+  // the tail of 1 to 7 pairs in padded lanes (a scalar Philox costs four times a lane)
+  alignas(32) std::uint32_t tail_lo[8] = {}, tail_hi[8] = {};
+  alignas(32) double tail[8 * 8];
+  const int m = n - k;
+  for (int l = 0; l < m; ++l) {
+    tail_lo[l] = lo[k + l];
+    tail_hi[l] = hi[k + l];
+  }
+  pair_uniforms_avx2(seed, timestep, _mm256_load_si256(reinterpret_cast<const __m256i *>(tail_lo)),
+                     _mm256_load_si256(reinterpret_cast<const __m256i *>(tail_hi)), tail, 8);
+  for (int w = 0; w < 8; ++w)
+    for (int l = 0; l < m; ++l) out[w * stride + k + l] = tail[w * 8 + l];
+}
+// The conformation noise's words (sdpd_ve_conformation_noise_lanes.h): blocks first .. first + 3
+// of four particles' counters (tag_lo, tag_hi, step_lo, step_hi | block), word w of block
+// first + j to out[4 j + w][particle]; lanes 0-3 hold the particles at one block, 4-7 at the next
+__attribute__((target("avx2"))) inline void
+conformation_words_avx2(std::uint32_t seed, std::uint32_t stream, std::uint32_t step_lo,
+                        std::uint32_t step_hi, const std::uint32_t *tag_lo,
+                        const std::uint32_t *tag_hi, int first, std::uint32_t (*out)[4])
+{
+  const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_lo));
+  const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_hi));
+  __m256i c[8];
+  for (int s = 0; s < 2; ++s) {
+    const std::uint32_t block = step_hi | static_cast<std::uint32_t>(first + 2 * s);
+    c[4 * s] = _mm256_set_m128i(lo, lo);
+    c[4 * s + 1] = _mm256_set_m128i(hi, hi);
+    c[4 * s + 2] = _mm256_set1_epi32(static_cast<int>(step_lo));
+    c[4 * s + 3] = _mm256_set_m128i(_mm_set1_epi32(static_cast<int>(block + 1)),
+                                    _mm_set1_epi32(static_cast<int>(block)));
+  }
+  philox4x32_10_avx2<2>(c, seed, stream);
+  for (int s = 0; s < 2; ++s)
+    for (int w = 0; w < 4; ++w) {
+      alignas(32) std::uint32_t lanes[8];
+      _mm256_store_si256(reinterpret_cast<__m256i *>(lanes), c[4 * s + w]);
+      for (int l = 0; l < 4; ++l) {
+        out[4 * (2 * s) + w][l] = lanes[l];
+        out[4 * (2 * s + 1) + w][l] = lanes[4 + l];
+      }
+    }
+}
+
 // The same with 16 lanes (AVX-512F): twice the pairs per instruction
-__attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i &c0, __m512i &c1,
-                                                                    __m512i &c2, __m512i &c3,
-                                                                    std::uint32_t k0,
+template <int N>
+__attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
                                                                     std::uint32_t k1)
 {
   const __m512i m0 = _mm512_set1_epi64(0xD2511F53u), m1 = _mm512_set1_epi64(0xCD9E8D57u);
   constexpr __mmask16 odd = 0xAAAA;
   for (int round = 0; round < 10; ++round) {
-    const __m512i even0 = _mm512_mul_epu32(c0, m0);
-    const __m512i odd0 = _mm512_mul_epu32(_mm512_srli_epi64(c0, 32), m0);
-    const __m512i even1 = _mm512_mul_epu32(c2, m1);
-    const __m512i odd1 = _mm512_mul_epu32(_mm512_srli_epi64(c2, 32), m1);
-    const __m512i hi0 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even0, 32), odd0);
-    const __m512i lo0 = _mm512_mask_blend_epi32(odd, even0, _mm512_slli_epi64(odd0, 32));
-    const __m512i hi1 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even1, 32), odd1);
-    const __m512i lo1 = _mm512_mask_blend_epi32(odd, even1, _mm512_slli_epi64(odd1, 32));
     const __m512i key0 = _mm512_set1_epi32(static_cast<int>(k0));
     const __m512i key1 = _mm512_set1_epi32(static_cast<int>(k1));
-    c0 = _mm512_xor_si512(_mm512_xor_si512(hi1, c1), key0);
-    c2 = _mm512_xor_si512(_mm512_xor_si512(hi0, c3), key1);
-    c1 = lo1;
-    c3 = lo0;
+    for (int s = 0; s < N; ++s) {
+      __m512i *w = c + 4 * s;
+      const __m512i even0 = _mm512_mul_epu32(w[0], m0);
+      const __m512i odd0 = _mm512_mul_epu32(_mm512_srli_epi64(w[0], 32), m0);
+      const __m512i even1 = _mm512_mul_epu32(w[2], m1);
+      const __m512i odd1 = _mm512_mul_epu32(_mm512_srli_epi64(w[2], 32), m1);
+      const __m512i hi0 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even0, 32), odd0);
+      const __m512i lo0 = _mm512_mask_blend_epi32(odd, even0, _mm512_slli_epi64(odd0, 32));
+      const __m512i hi1 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even1, 32), odd1);
+      const __m512i lo1 = _mm512_mask_blend_epi32(odd, even1, _mm512_slli_epi64(odd1, 32));
+      w[0] = _mm512_xor_si512(_mm512_xor_si512(hi1, w[1]), key0);
+      w[2] = _mm512_xor_si512(_mm512_xor_si512(hi0, w[3]), key1);
+      w[1] = lo1;
+      w[3] = lo0;
+    }
     k0 += 0x9E3779B9u;
     k1 += 0xBB67AE85u;
   }
@@ -138,16 +191,15 @@ pair_uniform_rows_avx512(std::uint32_t seed, std::uint64_t timestep, const std::
   const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
   int k = 0;
   for (; k + 16 <= n; k += 16) {
-    const __m512i tlo = _mm512_loadu_si512(lo + k), thi = _mm512_loadu_si512(hi + k);
+    __m512i c[8];
     for (std::uint32_t b = 0; b < 2; ++b) {
-      __m512i c0 = tlo, c1 = thi, c2 = step_lo;
-      __m512i c3 = _mm512_set1_epi32(static_cast<int>(step_hi | b));
-      philox4x32_10_avx512(c0, c1, c2, c3, seed, stream);
-      unit_uniforms_avx512(c0, out + (4 * b + 0) * stride + k);
-      unit_uniforms_avx512(c1, out + (4 * b + 1) * stride + k);
-      unit_uniforms_avx512(c2, out + (4 * b + 2) * stride + k);
-      unit_uniforms_avx512(c3, out + (4 * b + 3) * stride + k);
+      c[4 * b] = _mm512_loadu_si512(lo + k);
+      c[4 * b + 1] = _mm512_loadu_si512(hi + k);
+      c[4 * b + 2] = step_lo;
+      c[4 * b + 3] = _mm512_set1_epi32(static_cast<int>(step_hi | b));
     }
+    philox4x32_10_avx512<2>(c, seed, stream);
+    for (int w = 0; w < 8; ++w) unit_uniforms_avx512(c[w], out + w * stride + k);
   }
   pair_uniform_rows_avx2(seed, timestep, lo + k, hi + k, n - k, stride, out + k);
 }

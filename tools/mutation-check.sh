@@ -24,6 +24,7 @@ bugs=(
   "10|src/fix_rigid_small_le.cpp|s/  flip_body_images();/  \/\/ flip_body_images();/|test_colloid"
   "11|src/pair_sdpd_ve.cpp|s/g_rel\[c\] -= accel_state\[i\]\[3 + c\];/g_rel[c] += accel_state[i][3 + c];/|test_walls"
   "12|src/pair_sdpd_ve.cpp|s/ + wall_slip\[wall\]\[c\];/;/|test_walls"
+  "13|src/sdpd_ve_conformation_noise_lanes.h|s/            gamma = dd \* v;/            gamma = 1.1 * dd * v;/|test_noise|test_fluctuations"
 )
 describe=(
   "" "friction b without the (D+2) factor on zeta" "friction a x 1.02 (the noise follows)"
@@ -33,6 +34,7 @@ describe=(
   "box flip without wrapping the atoms first" "bodies' image flags not relabelled at a flip"
   "the wall's acceleration with the wrong sign"
   "wall_polymer mirror: kappa keeps the mirror velocity"
+  "tensor noise lanes: the chi-squared variates x 1.1"
 )
 selected=("$@")
 

@@ -7,6 +7,7 @@
 // seeds are fixed, so each test is deterministic; 5 sigma keeps a correct implementation from
 // failing by bad luck when a seed or sample size changes).
 #include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_conformation_noise_lanes.h"
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_noise_simd.h"
 #include "sdpd_ve_wall.h"
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 using namespace SDPDVE;
@@ -86,29 +88,34 @@ TEST(PairUniforms, PhiloxIsRandom123s)
 
 TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
 {
-  // a row of 29 pairs: 16 for AVX-512, 8 for AVX2, a scalar tail of 5 (what the CPU has runs),
-  // steps across the 2^32 boundary
-  constexpr int n = 29, stride = 32;
-  std::uint32_t lo[n], hi[n];
-  for (int k = 0; k < n; ++k) {
+  // rows of 1 to 40 pairs: blocks of 16 for AVX-512, 8 for AVX2, a padded tail of 1 to 7 (what
+  // the CPU has runs), which must not write past the row; steps across the 2^32 boundary
+  constexpr int longest = 40, stride = 48;
+  constexpr double untouched = 1234.5;
+  std::uint32_t lo[longest], hi[longest];
+  for (int k = 0; k < longest; ++k) {
     lo[k] = 3 + 17 * k;
     hi[k] = 1000 + 5 * k * k;
   }
-  for (std::uint64_t step : {0ull, 99ull, (1ull << 32) + 5}) {
-    std::vector<double> simd(8 * stride), plain(8 * stride);
-    pair_uniform_rows(42, step, lo, hi, n, stride, simd.data(), true);
-    pair_uniform_rows(42, step, lo, hi, n, stride, plain.data(), false);
-    for (int k = 0; k < n; ++k) {
-      double ref[8], swapped[8];
-      pair_uniforms(42, step, lo[k], hi[k], ref);
-      pair_uniforms(42, step, hi[k], lo[k], swapped);    // j-i draws what i-j draws
-      for (int c = 0; c < 8; ++c) {
-        EXPECT_EQ(simd[c * stride + k], ref[c]) << "pair " << k << " number " << c;
-        EXPECT_EQ(plain[c * stride + k], ref[c]) << "pair " << k << " number " << c;
-        EXPECT_EQ(swapped[c], ref[c]);
+  for (int n = 1; n <= longest; ++n)
+    for (std::uint64_t step : {0ull, 99ull, (1ull << 32) + 5}) {
+      std::vector<double> simd(8 * stride, untouched), plain(8 * stride, untouched);
+      pair_uniform_rows(42, step, lo, hi, n, stride, simd.data(), true);
+      pair_uniform_rows(42, step, lo, hi, n, stride, plain.data(), false);
+      for (int k = 0; k < stride; ++k) {
+        double ref[8], swapped[8];
+        if (k < n) {
+          pair_uniforms(42, step, lo[k], hi[k], ref);
+          pair_uniforms(42, step, hi[k], lo[k], swapped);    // j-i draws what i-j draws
+        }
+        for (int c = 0; c < 8; ++c) {
+          const double want = k < n ? ref[c] : untouched;
+          ASSERT_EQ(simd[c * stride + k], want) << n << " pairs: pair " << k << " number " << c;
+          ASSERT_EQ(plain[c * stride + k], want) << n << " pairs: pair " << k << " number " << c;
+          if (k < n) ASSERT_EQ(swapped[c], ref[c]);
+        }
       }
     }
-  }
   // another step, seed or pair gives other numbers
   double a[8], b[8], c[8], d[8];
   pair_uniforms(42, 99, 3, 1000, a);
@@ -448,6 +455,122 @@ TEST(ConformationNoise, TensorSubStepHasTheExactTransitionMoments)
   EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(var_xy / samples));
   EXPECT_NEAR(xy.variance(), var_xy, 5.0 * variance_error(var_xy, 1.0, samples));
   EXPECT_NEAR(xx.variance(), var_xx, 5.0 * variance_error(var_xx, 1.0, samples));
+}
+
+TEST(ConformationNoise, LaneWordsAreEachParticlesPhiloxBlocks)
+{
+  // word w of block b of a particle: Random123's Philox4x32-10 of the counter
+  // (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + b) under (seed, 3),
+  // with and without AVX2; tags and steps past 2^32
+  const std::uint64_t tags[LANES] = {1, 77, (1ull << 32) + 9, 123456789};
+  std::uint32_t lo[LANES], hi[LANES];
+  for (int l = 0; l < LANES; ++l) {
+    lo[l] = static_cast<std::uint32_t>(tags[l]);
+    hi[l] = static_cast<std::uint32_t>(tags[l] >> 32);
+  }
+  for (std::uint64_t step : {0ull, 41ull, (3ull << 32) + 2})
+    for (int call : {0, 1, 5}) {
+      std::uint32_t simd[CONFORMATION_WORDS][LANES], plain[CONFORMATION_WORDS][LANES];
+      conformation_words(17, step, lo, hi, call, simd, true);
+      conformation_words(17, step, lo, hi, call, plain, false);
+      for (int l = 0; l < LANES; ++l)
+        for (int j = 0; j < 4; ++j) {
+          const r123::Philox4x32::ctr_type ctr = {{lo[l], hi[l], static_cast<std::uint32_t>(step),
+                                                   (static_cast<std::uint32_t>(step >> 32) << 8) |
+                                                       static_cast<std::uint32_t>(4 * call + j)}};
+          const r123::Philox4x32::ctr_type ref = r123::Philox4x32()(ctr, {{17u, 3u}});
+          for (int w = 0; w < 4; ++w) {
+            ASSERT_EQ(simd[4 * j + w][l], ref[w]) << "lane " << l << " block " << 4 * call + j;
+            ASSERT_EQ(plain[4 * j + w][l], ref[w]) << "lane " << l << " block " << 4 * call + j;
+          }
+        }
+    }
+}
+
+TEST(ConformationNoise, LogOfFractionIsWithinTwoUlp)
+{
+  // the polar method's logarithm against std::log over (0, 1]: 2^-64 (the smallest s of two
+  // 32-bit words) to 1, and both sides of the sqrt(1/2) switch
+  double worst = 0.0;
+  std::vector<double> xs = {1.0, 0x1.0p-64, 0.7071067811865475, 0.7071067811865476,
+                            std::nextafter(1.0, 0.0)};
+  for (int k = 0; k < 200000; ++k)
+    xs.push_back(std::ldexp(1.0 + (k % 1000) / 1000.0, -(k % 64) - 1));
+  for (double x : xs) {
+    const double want = std::log(x), got = log_of_fraction(x);
+    const double ulp = std::nextafter(std::fabs(want), 1e300) - std::fabs(want);
+    if (want != 0.0)
+      worst = std::fmax(worst, std::fabs(got - want) / ulp);
+    else
+      ASSERT_EQ(got, 0.0);
+  }
+  EXPECT_LE(worst, 2.0);
+}
+
+TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
+{
+  // as TensorSubStepHasTheExactTransitionMoments, for the matrices fix sdpd/ve draws four
+  // particles at a time: M = (diag(l)^1/2 + s B)(...)^T + s^2 W, W ~ Wishart_D(Np - D, 1):
+  // mean l + Np s^2, Var M_xy = s^2 (l_x + l_y) + Np s^4, Var M_xx = 4 l_x s^2 + 2 Np s^4.
+  // Np = 5 (3D: chi^2 shapes 1, 0.5, the second by the fallback), 6 (shapes 1.5, 1, 0.5),
+  // 4 (3D: the singular Wishart of n = 1), 10 in 2D.
+  struct Case {
+    int dim;
+    double np;
+  };
+  for (const Case c : {Case{3, 5.0}, Case{3, 6.0}, Case{3, 4.0}, Case{2, 10.0}}) {
+    const PolymerParams p = hookean(c.np, 1.0);
+    const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
+    double l0[3] = {1.5, 0.8, 1.2};
+    const double *lambda[LANES] = {l0, l0, l0, l0};
+    const PolymerParams *polymer[LANES] = {&p, &p, &p, &p};
+    Moments xx, xy, yy;
+    const int samples = 100000;
+    for (int id = 0; id < samples; id += LANES) {
+      const std::uint64_t tags[LANES] = {std::uint64_t(id + 1), std::uint64_t(id + 2),
+                                         std::uint64_t(id + 3), std::uint64_t(id + 4)};
+      Mat3 m[LANES];
+      tensor_noise_matrices(6, 2, LANES, tags, lambda, polymer, dt, c.dim, m);
+      for (const Mat3 &x : m) {
+        xx.add(x(0, 0));
+        xy.add(x(0, 1));
+        yy.add(x(1, 1));
+        if (c.dim == 2) ASSERT_EQ(x(2, 2), l0[2]);
+      }
+    }
+    const double var_xy = s2 * (l0[0] + l0[1]) + p.n_polymers * s2 * s2;
+    const double var_xx = 4.0 * l0[0] * s2 + 2.0 * p.n_polymers * s2 * s2;
+    const double var_yy = 4.0 * l0[1] * s2 + 2.0 * p.n_polymers * s2 * s2;
+    const std::string what = std::to_string(c.dim) + "D, Np " + std::to_string(c.np);
+    EXPECT_NEAR(xx.mean(), l0[0] + p.n_polymers * s2, 5.0 * std::sqrt(var_xx / samples)) << what;
+    EXPECT_NEAR(yy.mean(), l0[1] + p.n_polymers * s2, 5.0 * std::sqrt(var_yy / samples)) << what;
+    EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(var_xy / samples)) << what;
+    EXPECT_NEAR(xy.variance(), var_xy, 5.0 * variance_error(var_xy, 1.0, samples)) << what;
+    EXPECT_NEAR(xx.variance(), var_xx, 5.0 * variance_error(var_xx, 1.0, samples)) << what;
+  }
+}
+
+TEST(ConformationNoise, LanesNeverMix)
+{
+  // a particle's matrix depends on its own tag, eigenvalues and Np only: the same in any lane,
+  // alone, and with or without AVX2
+  const PolymerParams p10 = hookean(10.0, 1.0), p6 = hookean(6.0, 2.0);
+  double la[3] = {1.1, 0.9, 1.0}, lb[3] = {2.0, 0.5, 0.7}, lc[3] = {1.0, 1.0, 1.0};
+  const double *lambda[LANES] = {la, lb, lc, la};
+  const PolymerParams *polymer[LANES] = {&p10, &p6, &p10, &p6};
+  const std::uint64_t tags[LANES] = {5, 6, 7, (1ull << 33) + 1};
+  for (int dim : {2, 3}) {
+    Mat3 group[LANES], plain[LANES];
+    tensor_noise_matrices(9, 30, LANES, tags, lambda, polymer, 0.01, dim, group);
+    tensor_noise_matrices(9, 30, LANES, tags, lambda, polymer, 0.01, dim, plain, false);
+    for (int l = 0; l < LANES; ++l) {
+      Mat3 alone;
+      tensor_noise_matrices(9, 30, 1, tags + l, lambda + l, polymer + l, 0.01, dim, &alone);
+      EXPECT_EQ(group[l], alone) << "lane " << l;
+      EXPECT_EQ(plain[l], alone) << "lane " << l;
+    }
+    EXPECT_NE(group[0], group[3]);    // same eigenvalues, other tag and Np
+  }
 }
 
 namespace {

@@ -1,0 +1,210 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+------------------------------------------------------------------------- */
+
+// The tensor model's noise matrices (sdpd_ve_conformation_noise.h) for LANES particles at once,
+// as fix sdpd/ve draws them. The law is the same exact non-central Wishart transition,
+//   M = (diag(lambda)^(1/2) + s B)(diag(lambda)^(1/2) + s B)^T + s^2 L L^T,
+// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1); only the way
+// the numbers are made differs from tensor_noise_matrix, which draws them one particle at a time
+// from 64-bit Philox blocks (400 ns per particle, the tensor noise's main cost). Here:
+//  - the words come from Philox4x32-10 under the key (seed, stream 3) with the counter
+//    (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + block), blocks 0, 1, ...
+//    of each particle: eight lanes (four particles, two blocks) per AVX2 instruction, the same
+//    words without AVX2 (sdpd_ve_noise_simd.h). A pure function of (seed, step, tag): the result
+//    does not depend on ranks, sorting or restarts.
+//  - the normals by Marsaglia's polar method on pairs of 32-bit words, with a logarithm that the
+//    compiler vectorises (log_of_fraction below, within 2 ulp of std::log);
+//  - the chi-squared variates chi^2(n - a) = 2 Gamma((n - a)/2) by Marsaglia and Tsang's
+//    rejection with the words of block 0 as its uniforms. A rejected draw (under 2% of them for
+//    shapes >= 1), a shape below 1 or the singular Wishart of an integer n <= D - 1 (the
+//    smallest Np) is drawn instead by CounterRandom (seed, stream 3, step, tag, 1 + a): still a
+//    pure function of the particle, and an independent draw, so the sample stays exact.
+
+#ifndef SDPD_VE_CONFORMATION_NOISE_LANES_H
+#define SDPD_VE_CONFORMATION_NOISE_LANES_H
+
+#include "sdpd_ve_conformation.h"
+#include "sdpd_ve_conformation_noise.h"
+#include "sdpd_ve_noise_simd.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace SDPDVE {
+
+// words of one call per particle: blocks 4 call .. 4 call + 3
+constexpr int CONFORMATION_WORDS = 16;
+
+// The sixteen words of blocks 4 call + j (word 4 j + w) of each of the LANES particles:
+// out[4 j + w][l]. tag_lo / tag_hi: the particles' tags mod and div 2^32.
+inline void conformation_words(std::uint32_t seed, std::uint64_t step, const std::uint32_t *tag_lo,
+                               const std::uint32_t *tag_hi, int call, std::uint32_t (*out)[LANES],
+                               bool allow_simd = true)
+{
+  static_assert(LANES == 4, "two blocks of four particles fill the eight AVX2 lanes");
+  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::CONFORMATION);
+  const std::uint32_t step_lo = static_cast<std::uint32_t>(step);
+  const std::uint32_t step_hi = static_cast<std::uint32_t>(step >> 32) << 8;
+#ifdef SDPD_VE_PHILOX_X86_SIMD
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2 && allow_simd) {
+    conformation_words_avx2(seed, stream, step_lo, step_hi, tag_lo, tag_hi, 4 * call, out);
+    return;
+  }
+#endif
+  for (int j = 0; j < 4; ++j)
+    for (int l = 0; l < LANES; ++l) {
+      const PhiloxWords r =
+          philox4x32_10(tag_lo[l], tag_hi[l], step_lo,
+                        step_hi | static_cast<std::uint32_t>(4 * call + j), seed, stream);
+      for (int w = 0; w < 4; ++w) out[4 * j + w][l] = r.w[w];
+    }
+}
+
+// ln x for 0 < x <= 1 without branches (vectorisable): x = 2^e m with m in [sqrt(1/2), sqrt(2)),
+// ln m = 2 atanh(f), f = (m - 1)/(m + 1), |f| <= 0.1716, by its series to f^23 (the next term is
+// below 2^-57 of the sum); ln 2 in two parts so that e ln 2 is exact to the last bit.
+inline double log_of_fraction(double x)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  // the biased exponent as a double through the bits of 2^52 + exponent (AVX2 has no 64-bit
+  // integer to double conversion)
+  const std::uint64_t exponent_bits = (bits >> 52) | 0x4330000000000000ull;
+  double biased;
+  std::memcpy(&biased, &exponent_bits, sizeof biased);
+  bits = (bits & 0x000fffffffffffffull) | 0x3ff0000000000000ull;    // m in [1, 2)
+  double m;
+  std::memcpy(&m, &bits, sizeof m);
+  const bool high = m > 1.4142135623730951;
+  m = high ? 0.5 * m : m;
+  const double de = (biased - 0x1.0p52) - 1023.0 + (high ? 1.0 : 0.0);
+  const double f = (m - 1.0) / (m + 1.0), f2 = f * f;
+  double series = 1.0 / 23.0;
+  for (int k = 21; k >= 1; k -= 2) series = 1.0 / k + f2 * series;
+  constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+  return de * ln2_hi + (de * ln2_lo + 2.0 * f * series);
+}
+
+// a 32-bit word as a uniform on (0, 1) and on (-1, 1), never 0
+inline double unit_of_word(std::uint32_t w)
+{
+  return (static_cast<double>(w) + 0.5) * 0x1.0p-32;
+}
+inline double signed_unit_of_word(std::uint32_t w)
+{
+  return (static_cast<double>(static_cast<std::int32_t>(w ^ 0x80000000u)) + 0.5) * 0x1.0p-31;
+}
+
+// The tensor noise matrices M of count (<= LANES) particles, in the basis of their eigenvectors
+// (what tensor_noise_matrix returns), from the particles' eigenvalues, Np, tau and tags.
+inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
+                                  const std::uint64_t *tag, const double *const *lambda,
+                                  const PolymerParams *const *polymer, double dt, int dimension,
+                                  Mat3 *out, bool allow_simd = true)
+{
+  const int d = dimension;
+  // normals per particle: B (D^2), L below the diagonal, one per chi-squared attempt
+  const int wanted = d * d + d * (d - 1) / 2 + d;
+  constexpr int MOST = 16;    // 3D: 15
+  std::uint32_t tag_lo[LANES] = {}, tag_hi[LANES] = {};
+  for (int l = 0; l < count; ++l) {
+    tag_lo[l] = static_cast<std::uint32_t>(tag[l]);
+    tag_hi[l] = static_cast<std::uint32_t>(tag[l] >> 32);
+  }
+  double normal[LANES][MOST + 2 * CONFORMATION_WORDS];
+  int have[LANES] = {};
+  double uniform[3][LANES];    // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
+  std::uint32_t words[CONFORMATION_WORDS][LANES];
+  for (int call = 0;; ++call) {
+    conformation_words(static_cast<std::uint32_t>(seed), step, tag_lo, tag_hi, call, words,
+                       allow_simd);
+    // call 0 keeps its first block for the uniforms; the polar method takes word pairs
+    const int first = call == 0 ? 4 : 0;
+    if (call == 0)
+      for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < LANES; ++l) uniform[a][l] = unit_of_word(words[a][l]);
+    // the points (u, v) of words 2p, 2p + 1, lane by lane in one flat loop that vectorises
+    constexpr int POINTS = CONFORMATION_WORDS / 2, FLAT = POINTS * LANES;
+    std::uint32_t word_u[FLAT], word_v[FLAT];
+    for (int p = 0; p < POINTS; ++p)
+      for (int l = 0; l < LANES; ++l) {
+        word_u[p * LANES + l] = words[2 * p][l];
+        word_v[p * LANES + l] = words[2 * p + 1][l];
+      }
+    double nu[FLAT], nv[FLAT], inside[FLAT];
+#pragma omp simd
+    for (int q = first / 2 * LANES; q < FLAT; ++q) {
+      const double u = signed_unit_of_word(word_u[q]);
+      const double v = signed_unit_of_word(word_v[q]);
+      const double s = u * u + v * v;
+      inside[q] = s < 1.0 ? 1.0 : 0.0;
+      const double t = s < 1.0 ? s : 0.5;    // any value in (0, 1): the point is dropped
+      const double scale = std::sqrt(-2.0 * log_of_fraction(t) / t);
+      nu[q] = u * scale;
+      nv[q] = v * scale;
+    }
+    bool done = true;
+    for (int l = 0; l < count; ++l) {
+      for (int p = first / 2; p < POINTS && have[l] < wanted; ++p)
+        if (inside[p * LANES + l] != 0.0) {
+          normal[l][have[l]++] = nu[p * LANES + l];
+          normal[l][have[l]++] = nv[p * LANES + l];
+        }
+      done = done && have[l] >= wanted;
+    }
+    // 2^8 blocks per step; the chance of needing more than the first 64 is below 1e-300
+    if (done || call == 63) break;
+  }
+  for (int l = 0; l < count; ++l) {
+    const PolymerParams &p = *polymer[l];
+    const double s = std::sqrt(dt / (p.tau * p.n_polymers));
+    const double n = p.n_polymers - d;
+    const double *g = normal[l];
+    Mat3 a = Mat3::Zero();
+    for (int r = 0; r < d; ++r) {
+      a(r, r) = std::sqrt(lambda[l][r]);
+      for (int c = 0; c < d; ++c) a(r, c) += s * g[r * d + c];
+    }
+    Mat3 w = Mat3::Zero();
+    if (n > d - 1.0) {
+      // Bartlett: L_aa^2 ~ chi^2(n - a), L_ab ~ N(0, 1) below the diagonal
+      Mat3 factor = Mat3::Zero();
+      const double *below = g + d * d, *attempt = below + d * (d - 1) / 2;
+      for (int r = 0; r < d; ++r) {
+        const double shape = 0.5 * (n - r);
+        bool accepted = false;
+        double gamma = 0.0;
+        if (shape >= 1.0) {
+          const double dd = shape - 1.0 / 3.0, cc = 1.0 / std::sqrt(9.0 * dd);
+          const double x = attempt[r], t = 1.0 + cc * x, u = uniform[r][l];
+          if (t > 0.0) {
+            const double v = t * t * t, x2 = x * x;
+            accepted = u < 1.0 - 0.0331 * x2 * x2 ||
+                std::log(u) < 0.5 * x2 + dd - dd * v + dd * std::log(v);
+            gamma = dd * v;
+          }
+        }
+        if (!accepted) {
+          CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1 + r);
+          gamma = retry.gamma(shape);
+        }
+        factor(r, r) = std::sqrt(2.0 * gamma);
+        for (int c = 0; c < r; ++c) factor(r, c) = *below++;
+      }
+      w = factor * factor.transpose();
+    } else {
+      // the singular Wishart of an integer n <= D - 1: one particle at a time
+      CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1);
+      w = wishart_identity(d, n, retry);
+    }
+    out[l] = a * a.transpose() + s * s * w;
+    if (d == 2) out[l](2, 2) = lambda[l][2];    // the inert out-of-plane axis
+  }
+}
+
+}    // namespace SDPDVE
+
+#endif
