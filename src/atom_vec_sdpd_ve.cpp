@@ -55,13 +55,15 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
   register_peratom("sdpdve_evec", &evec, SDPDVE::NEVEC);
   register_peratom("sdpdve_kappa", &kappa, 9);
 
-  // The conformation and energy move with the positions every step (the pair needs them on
-  // ghosts); the density is forward-communicated by the pair style once it has computed it.
+  // The energy moves with the positions every step (the pair's temperatures of ghosts). The
+  // conformation stays with its owner: pair sdpd/ve sends the ghosts the stress it forms from it
+  // (6 values instead of 9, and only with a polymer), together with the density, which it
+  // forward-communicates once computed. So ghost copies of lambda and evec are not kept current.
   fields_grow = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec", "sdpdve_kappa"};
   fields_copy = fields_grow;
-  fields_comm = {"sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
+  fields_comm = {"sdpdve_energy"};
   fields_comm_vel = fields_comm;
-  fields_border = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
+  fields_border = {"sdpdve_density", "sdpdve_energy"};
   fields_border_vel = fields_border;
   fields_exchange = fields_grow;
   fields_restart = {"sdpdve_density", "sdpdve_energy", "sdpdve_lambda", "sdpdve_evec"};
@@ -73,6 +75,10 @@ AtomVecSDPDVE::AtomVecSDPDVE(LAMMPS *lmp) :
   fields_data_vel = {"id", "v", "sdpdve_evec"};
 
   setup_fields();
+  // LAMMPS 4Feb2025 sizes write_data's Velocities buffer by size_velocity + 1, and counts
+  // size_velocity from fields_comm_vel, not fields_data_vel: with the conformation no longer
+  // communicated (above) it would be 4, short of id, v and the eigenvectors (10 columns)
+  size_velocity = std::max(size_velocity, size_data_vel - 1);
   alias_custom_properties();
 }
 

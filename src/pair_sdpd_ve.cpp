@@ -64,11 +64,11 @@ constexpr int RESTART_INTS = 9;     // the integer settings in restart files
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
     eta(nullptr), zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), kappa_flag(true), central_friction(false), momentum_flux_virial(false),
-    seed(0), comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr), temperature_(nullptr),
-    energy_rate_(nullptr), entropy_rate_(nullptr), wall_sums(nullptr), wall_slip(nullptr),
-    wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr), rigid_gradient(nullptr),
-    any_solid(false), avec(nullptr)
+    thermal_flag(false), kappa_flag(true), any_polymer(false), central_friction(false),
+    momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr),
+    temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr), wall_sums(nullptr),
+    wall_slip(nullptr), wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr),
+    rigid_gradient(nullptr), any_solid(false), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
@@ -556,12 +556,15 @@ void PairSDPDVE::init_style()
   // of the thermal model, and output (compute property/atom asked the atom style for it);
   // a Newtonian isothermal fluid with no such output skips it. The force row relies on this:
   // without kappa the stress is isotropic
-  kappa_flag = thermal_flag || avec->kappa_requested;
+  any_polymer = false;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (polymer_[i].active()) kappa_flag = true;
+    if (polymer_[i].active()) any_polymer = true;
+  kappa_flag = thermal_flag || avec->kappa_requested || any_polymer;
   // the most values per atom a stage communicates (Comm sizes its buffers by them): the density
-  // (1), kappa and the thermal rates (9 + 2), the solid stages
-  comm_forward = any_solid ? std::max<int>(WALL_FORWARD, RIGID_FORWARD) : 1;
+  // (with the stress of a polymer fluid: 7), kappa and the thermal rates (9 + 2), the solid
+  // stages
+  comm_forward =
+      std::max(any_solid ? std::max<int>(WALL_FORWARD, RIGID_FORWARD) : 1, density_forward_size());
   comm_reverse = any_solid ? std::max<int>(WALL_SUMS, RIGID_SUMS)
                            : std::max(1, (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0));
   neighbor->add_request(this);
@@ -842,14 +845,28 @@ void PairSDPDVE::compute_density()
 
   comm_stage = STAGE_DENSITY;
   if (newton_pair) comm->reverse_comm(this, 1);
-  comm->forward_comm(this, 1);
+  // the owners' stress: from their conformation, which the atom style does not send to ghosts
+  // (eleven fewer values per ghost in every forward and border communication; Comm sizes its
+  // buffers by the largest); the ghosts receive it with the density
+  compute_stress_over_density(0, nlocal, true);
+  comm->forward_comm(this, density_forward_size());
+}
+
+/* ----------------------------------------------------------------------
+   stage 2, ghosts: a Newtonian fluid forms S = P/d^2 1 from the density it has received; a
+   polymer fluid has received S, and forms T and P/d^2 only
+------------------------------------------------------------------------- */
+
+void PairSDPDVE::compute_ghost_stress_over_density()
+{
+  compute_stress_over_density(atom->nlocal, atom->nlocal + atom->nghost, !any_polymer);
 }
 
 /* ----------------------------------------------------------------------
    stage 2: S_i = Pi_i / d_i^2 with Pi = P 1 - Np d kT (f c - 1) (Howto_sdpd_ve §3)
 ------------------------------------------------------------------------- */
 
-void PairSDPDVE::compute_stress_over_density()
+void PairSDPDVE::grow_per_atom_arrays()
 {
   const int nall = atom->nlocal + atom->nghost;
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
@@ -887,6 +904,12 @@ void PairSDPDVE::compute_stress_over_density()
       memory->create(entropy_rate_, nmax, "pair:entropy_rate");
     }
   }
+}
+
+// S_i for atoms first .. last - 1; with_polymer false: the isotropic part, T_i and P_i/d_i^2
+// only, S_i itself left as it is (ghosts of a polymer fluid, whose S_i their owner has sent)
+void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_polymer)
+{
   const int dimension = domain->dimension;
   const int *type = atom->type;
   const double *mass = atom->mass;
@@ -894,11 +917,12 @@ void PairSDPDVE::compute_stress_over_density()
   double **lambda = avec->lambda;
   double **evec = avec->evec;
   const double *energy = avec->energy;
-  for (int i = 0; i < nall; i++) {
+  for (int i = first; i < last; i++) {
     const int itype = type[i];
     const double d = density[i];
     if (solid_[itype]) {    // extrapolated from the fluid by compute_wall_extrapolation()
-      for (int k = 0; k < 6; k++) stress_d2[i][k] = 0.0;
+      if (with_polymer)
+        for (int k = 0; k < 6; k++) stress_d2[i][k] = 0.0;
       continue;
     }
     // thermal model: T_i = E_i / C_v and the ideal solvent P = cs^2 rho T_i / T0
@@ -916,6 +940,7 @@ void PairSDPDVE::compute_stress_over_density()
     double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
     if (pressure_d2_) pressure_d2_[i] = p_over_d2;
+    if (!with_polymer) continue;
     double *s = stress_d2[i];
     s[0] = s[1] = s[2] = p_over_d2;
     s[3] = s[4] = s[5] = 0.0;
@@ -959,14 +984,15 @@ void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   if (domain->box_change) check_noise_images();
-  compute_density();                // 1: d_i, reverse and forward comm
-  compute_stress_over_density();    // 2: Pi_i / d_i^2 on owned and ghost atoms
-  compute_rigid_gradient();         //    solid atoms: the rigid motion of their body
-  compute_wall_extrapolation();     //    solid atoms: Pi and velocity seen by the fluid
-  compute_forces();                 // 3: forces, kappa and thermal sums, virial
-  apply_wall_noise();               //    fluid-solid pairs: the noise of the mirror velocity
-  apply_wall_polymer_mirror();      //    fluid-solid pairs: the polymer (wall_polymer mirror)
-  finish_pair_sums();               //    reverse comm, kappa_i /= d_i, reversible work
+  grow_per_atom_arrays();
+  compute_density();    // 1: d_i (reverse comm), S_i = Pi_i / d_i^2 of owned atoms, forward comm
+  compute_ghost_stress_over_density();    // 2: S_i (Newtonian) or T_i, P_i / d_i^2 of ghosts
+  compute_rigid_gradient();               //    solid atoms: the rigid motion of their body
+  compute_wall_extrapolation();           //    solid atoms: Pi and velocity seen by the fluid
+  compute_forces();                       // 3: forces, kappa and thermal sums, virial
+  apply_wall_noise();                     //    fluid-solid pairs: the noise of the mirror velocity
+  apply_wall_polymer_mirror();            //    fluid-solid pairs: the polymer (wall_polymer mirror)
+  finish_pair_sums();                     //    reverse comm, kappa_i /= d_i, reversible work
 }
 
 /* ----------------------------------------------------------------------
@@ -1455,8 +1481,17 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
     return m;
   }
   const double *density = avec->density;
-  for (int k = 0; k < n; k++) buf[k] = density[list[k]];
-  return n;
+  if (!any_polymer) {
+    for (int k = 0; k < n; k++) buf[k] = density[list[k]];
+    return n;
+  }
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    buf[m++] = density[i];
+    for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
+  }
+  return m;
 }
 
 void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
@@ -1477,7 +1512,15 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   double *density = avec->density;
-  for (int k = 0; k < n; k++) density[first + k] = buf[k];
+  if (!any_polymer) {
+    for (int k = 0; k < n; k++) density[first + k] = buf[k];
+    return;
+  }
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    density[i] = buf[m++];
+    for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
+  }
 }
 
 int PairSDPDVE::wall_sum_count() const

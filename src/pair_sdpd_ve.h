@@ -28,8 +28,10 @@ namespace LAMMPS_NS {
 // Viscoelastic SDPD forces (Howto_sdpd_ve §1-§4): summation density, reversible stress
 // Pi = P 1 - n kB T (f c - 1), dimension-general viscous friction, velocity gradient per particle.
 // The computation runs in explicit stages, each followed by its communication:
-//   1. number density d_i      -> reverse comm (newton on), forward comm to ghosts
-//   2. Pi_i / d_i^2 per atom   (owned and ghost: c and d are on the ghosts)
+//   1. number density d_i      -> reverse comm (newton on); Pi_i / d_i^2 of owned atoms;
+//      forward comm to ghosts of d_i, and of Pi_i / d_i^2 with a polymer (the conformation is
+//      not on the ghosts: the atom style does not send it)
+//   2. ghosts: T_i and P_i / d_i^2 (a Newtonian fluid: Pi_i / d_i^2 = P_i / d_i^2 1)
 //   3. pair forces (with the momentum noise, Howto_sdpd_ve §5.1, when on), the sum for kappa_i
 //      and, for the thermal model, dE_i/dt and dS_i/dt -> reverse comm (newton on);
 //      kappa_i /= d_i, then the reversible work -d_i (Pi_i/d_i^2) : kappa_i
@@ -56,6 +58,8 @@ class PairSDPDVE : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   void *extract(const char *, int &) override;
+  // Pi_i / d_i^2 of atom i (owned or ghost) from the last force computation
+  const double *stress_over_density(int i) const { return stress_d2[i]; }
   double memory_usage() override;
 
   // what the fix and the computes read
@@ -90,6 +94,7 @@ class PairSDPDVE : public Pair {
   bool gaussian_noise;                   // normal rather than variance-matched uniform numbers
   bool thermal_flag;                     // energies evolve (non-isothermal model)
   bool kappa_flag;                       // compute the velocity gradient (init_style decides)
+  bool any_polymer;                      // a type has a polymer (init_style)
   bool central_friction;                 // friction central: b e (e . v_ij) only
   bool momentum_flux_virial;             // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
   int seed;                              // of the counter-based generator (sdpd_ve_noise.h)
@@ -162,7 +167,11 @@ class PairSDPDVE : public Pair {
   std::vector<std::string> read_fluid(const std::string &file, const std::string &name);
   static std::string fluid_file_path(const std::string &file);
   void compute_density();
-  void compute_stress_over_density();
+  void grow_per_atom_arrays();
+  void compute_stress_over_density(int first, int last, bool with_polymer);
+  void compute_ghost_stress_over_density();
+  // values per ghost of the density stage: the density, and S = Pi/d^2 of a polymer fluid
+  int density_forward_size() const { return any_polymer ? 7 : 1; }
   void compute_rigid_gradient();
   double **solid_sums(int &ncol) const;
   void compute_wall_extrapolation();

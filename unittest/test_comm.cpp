@@ -1,10 +1,14 @@
-// Communication of atom style sdpd/ve: every ghost copy equals its owner (1 and 2 ranks), after
-// borders and after a forward communication, and ghost velocities across a Lees-Edwards boundary
-// carry the box-rate shift.
+// Communication of atom style sdpd/ve: every field a ghost carries (position, velocity, energy,
+// density) equals its owner's (1 and 2 ranks), after borders and after a forward communication,
+// ghost velocities across a Lees-Edwards boundary carry the box-rate shift, and the ghosts of a
+// polymer fluid get their owner's stress Pi/d^2 from pair sdpd/ve (the conformation itself is
+// not sent to ghosts).
 #include "lammps_fixture.h"
 
 #include "comm.h"
 #include "domain.h"
+#include "force.h"
+#include "pair_sdpd_ve.h"
 
 #include <cmath>
 #include <map>
@@ -92,8 +96,6 @@ class CommTest : public LammpsTest {
       EXPECT_DOUBLE_EQ(g.v[2], o.v[2] + dvz);
       EXPECT_EQ(g.energy, o.energy);
       EXPECT_EQ(g.density, o.density);
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(g.lambda[k], o.lambda[k]);
-      for (int k = 0; k < 6; ++k) EXPECT_EQ(g.evec[k], o.evec[k]);
     }
     int total = 0;
     MPI_Allreduce(&nsheared, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
@@ -133,6 +135,39 @@ TEST_F(CommTest, GhostsEqualOwnersUnderLeesEdwards)
   perturb_owners(1.7);    // new owner values reach the ghosts by forward comm alone
   lmp->comm->forward_comm();
   EXPECT_GT(check_ghosts(), 0);
+}
+
+TEST_F(CommTest, GhostsOfAPolymerFluidGetTheOwnersStress)
+{
+  // the owners' conformations perturbed (different on every atom), then one force computation:
+  // the pair's Pi/d^2 of each ghost is its owner's, bit for bit, and not the isotropic part alone
+  cmds({"units lj", "atom_style sdpd/ve", "atom_modify map array", "comm_modify vel yes",
+        "lattice sc 1.0", "region box block 0 6 0 6 0 6", "create_box 1 box", "create_atoms 1 box",
+        "mass 1 1.0", "pair_style sdpd/ve temperature 1.0", "neighbor 0.3 bin",
+        "pair_coeff 1 1 1.5 viscosity 1.0 eos ideal 1.0 polymer hookean 10 1.0"});
+  perturb_owners(0.9);
+  cmd("run 0");
+  auto pair = dynamic_cast<LAMMPS_NS::PairSDPDVE *>(lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+  auto atom = lmp->atom;
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    mine.push_back(static_cast<double>(atom->tag[i]));
+    for (int c = 0; c < 6; ++c) mine.push_back(pair->stress_over_density(i)[c]);
+  }
+  const std::vector<double> all = allgather(mine, MPI_COMM_WORLD);
+  std::map<tagint, std::vector<double>> owners;
+  for (size_t k = 0; k + 7 <= all.size(); k += 7)
+    owners[static_cast<tagint>(all[k])] =
+        std::vector<double>(all.begin() + k + 1, all.begin() + k + 7);
+  ASSERT_GT(atom->nghost, 0);
+  double largest_shear = 0.0;
+  for (int i = atom->nlocal; i < atom->nlocal + atom->nghost; ++i) {
+    const std::vector<double> &o = owners.at(atom->tag[i]);
+    for (int c = 0; c < 6; ++c) ASSERT_EQ(pair->stress_over_density(i)[c], o[c]) << c;
+    largest_shear = std::fmax(largest_shear, std::fabs(o[3]));
+  }
+  EXPECT_GT(largest_shear, 0.0);    // the polymer's shear stress reached the ghosts
 }
 
 TEST_F(CommTest, AtomsMigrateWithTheirState)
