@@ -53,12 +53,21 @@ simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *cons
 }
 
 SDPD_VE_CLONES __attribute__((flatten)) void
-simd_tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
-                           const std::uint64_t *tag, const double *const *lambda,
-                           const SDPDVE::PolymerParams *const *polymer, double dt, int dimension,
-                           SDPDVE::Mat3 *out)
+simd_step_matrices(bool implicit, int lanes, const double *const *lambda, const double *const *evec,
+                   const double *const *kappa, const SDPDVE::PolymerParams *const *p, double dt,
+                   int dimension, double source, SDPDVE::LaneMatrices &m)
 {
-  SDPDVE::tensor_noise_matrices(seed, step, count, tag, lambda, polymer, dt, dimension, out);
+  SDPDVE::step_matrices(implicit, lanes, lambda, evec, kappa, p, dt, dimension, source, m);
+}
+
+SDPD_VE_CLONES __attribute__((flatten)) void
+simd_tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
+                           const std::uint64_t *tag, const SDPDVE::Mat3 *root,
+                           const double *out_of_plane, const SDPDVE::PolymerParams *const *polymer,
+                           double dt, int dimension, SDPDVE::Mat3 *out)
+{
+  SDPDVE::tensor_noise_matrices(seed, step, count, tag, root, out_of_plane, polymer, dt, dimension,
+                                out);
 }
 }    // namespace
 
@@ -261,44 +270,79 @@ void FixSDPDVE::conformation_half_step(bool implicit)
 
 void FixSDPDVE::conformation_noise_step()
 {
-  if (noise_model == SDPDVE::ConformationNoise::NONE) return;
+  // noise tensor takes its sub-step with the explicit half step (below)
+  if (noise_model != SDPDVE::ConformationNoise::EIGEN) return;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int dimension = domain->dimension;
   const std::uint64_t step = update->ntimestep;
   double **lambda = avec->lambda;
-  double **evec = avec->evec;
   for_polymer_atoms([&](const int *atoms, int n) {
-    if (noise_model == SDPDVE::ConformationNoise::EIGEN) {
-      for (int a = 0; a < n; a++) {
-        const int i = atoms[a];
-        SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-        count_status(
-            SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension, rng), i);
-      }
-      return;
+    for (int a = 0; a < n; a++) {
+      const int i = atoms[a];
+      SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
+      count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension, rng),
+                   i);
     }
-    // tensor: the Wishart sub-step's matrices drawn and rediagonalised in lanes
-    SDPDVE::Mat3 m[SDPDVE::LANES];
+  });
+}
+
+/* ----------------------------------------------------------------------
+   noise tensor: the explicit half step and the Wishart sub-step with one rediagonalisation.
+   The half step's M, in the old eigenbasis, is c after it; its Cholesky factor is a square root
+   of c, which is all the noise sub-step needs (sdpd_ve_conformation_noise_lanes.h), and the
+   rediagonalisation of the noisy M' gives the new eigen-pairs. A lane whose M is not positive
+   definite (a discrete step left the cone) takes the separate path: rediagonalised and
+   repaired, then the noise from its eigenvalues.
+------------------------------------------------------------------------- */
+
+void FixSDPDVE::explicit_half_step_with_tensor_noise()
+{
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int dimension = domain->dimension;
+  const std::uint64_t step = update->ntimestep;
+  const double source = SDPDVE::relaxation_source(noise_model);
+  double **lambda = avec->lambda;
+  double **evec = avec->evec;
+  double **kappa = avec->kappa;
+  for_polymer_atoms([&](const int *atoms, int n) {
     double *lane_lambda[SDPDVE::LANES], *lane_evec[SDPDVE::LANES];
+    const double *lane_kappa[SDPDVE::LANES];
     const SDPDVE::PolymerParams *lane_polymer[SDPDVE::LANES];
     std::uint64_t lane_tag[SDPDVE::LANES];
-    SDPDVE::StepStatus status[SDPDVE::LANES];
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];
       lane_lambda[a] = lambda[i];
       lane_evec[a] = evec[i];
+      lane_kappa[a] = kappa[i];
       lane_polymer[a] = &pair->polymer(type[i]);
       lane_tag[a] = static_cast<std::uint64_t>(tag[i]);
     }
-    simd_tensor_noise_matrices(seed, step, n, lane_tag, lane_lambda, lane_polymer, dtv, dimension,
-                               m);
-    simd_rediagonalise(m, n, dimension, lane_lambda, lane_evec, status);
+    SDPDVE::LaneMatrices m;
+    simd_step_matrices(false, n, lane_lambda, lane_evec, lane_kappa, lane_polymer, 0.5 * dtv,
+                       dimension, source, m);
+    SDPDVE::Mat3 root[SDPDVE::LANES], noisy[SDPDVE::LANES];
+    double out_of_plane[SDPDVE::LANES];
     for (int a = 0; a < n; a++) {
-      const int i = atoms[a];
-      count_status(SDPDVE::check_extension(lambda[i], pair->polymer(type[i]), dimension, status[a]),
-                   i);
+      SDPDVE::Mat3 half_step;
+      for (int k = 0; k < SDPDVE::MATRIX_ELEMENTS; k++)
+        half_step(SDPDVE::element_row(k), SDPDVE::element_column(k)) = m.e[k][a];
+      out_of_plane[a] = half_step(2, 2);
+      if (SDPDVE::cholesky_factor(half_step, dimension, root[a])) continue;
+      count_status(SDPDVE::rediagonalise(half_step, dimension, lane_lambda[a], lane_evec[a]),
+                   atoms[a]);
+      root[a] = SDPDVE::Mat3::Zero();
+      for (int r = 0; r < dimension; r++) root[a](r, r) = std::sqrt(lane_lambda[a][r]);
+      out_of_plane[a] = lane_lambda[a][2];
     }
+    simd_tensor_noise_matrices(seed, step, n, lane_tag, root, out_of_plane, lane_polymer, dtv,
+                               dimension, noisy);
+    SDPDVE::StepStatus status[SDPDVE::LANES];
+    simd_rediagonalise(noisy, n, dimension, lane_lambda, lane_evec, status);
+    for (int a = 0; a < n; a++)
+      count_status(SDPDVE::check_extension(lane_lambda[a], *lane_polymer[a], dimension, status[a]),
+                   atoms[a]);
   });
 }
 
@@ -675,8 +719,12 @@ void FixSDPDVE::initial_integrate(int)
     for (int k = 0; k < 3; k++) x[i][k] += dtv * v[i][k];
   }
   energy_half_step(0.375);
-  conformation_half_step(false);
-  conformation_noise_step();
+  if (noise_model == SDPDVE::ConformationNoise::TENSOR) {
+    explicit_half_step_with_tensor_noise();
+  } else {
+    conformation_half_step(false);
+    conformation_noise_step();
+  }
 }
 
 void FixSDPDVE::final_integrate()

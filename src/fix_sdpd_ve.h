@@ -67,6 +67,7 @@ class FixSDPDVE : public Fix {
 
   void conformation_half_step(bool implicit);
   void conformation_noise_step();
+  void explicit_half_step_with_tensor_noise();
   template <class Step> void for_polymer_atoms(Step step);
   void energy_half_step(double kick_share);
   void count_status(SDPDVE::StepStatus, int i);

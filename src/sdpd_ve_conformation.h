@@ -452,6 +452,27 @@ void step_matrix(const StepLanes &in, bool implicit, double dt, double source, L
   }
 }
 
+// M of step_matrix for up to LANES particles (lane l of m: particle l), not rediagonalised:
+// the tensor noise sub-step that follows the explicit half step takes a Cholesky factor of M for
+// its square root of c, and one rediagonalisation serves both (fix sdpd/ve)
+inline void step_matrices(bool implicit, int lanes, const double *const *lambda,
+                          const double *const *evec, const double *const *kappa,
+                          const PolymerParams *const *p, double dt, int dimension, double source,
+                          LaneMatrices &m)
+{
+  StepLanes in;
+  for (int l = 0; l < LANES; ++l) {
+    if (l < lanes)
+      in.set(l, lambda[l], evec[l], kappa[l], *p[l]);
+    else
+      in.set_idle(l);
+  }
+  if (dimension == 3)
+    step_matrix<3>(in, implicit, dt, source, m);
+  else
+    step_matrix<2>(in, implicit, dt, source, m);
+}
+
 // Half steps of `count` particles, LANES at a time: M of step_matrix, rediagonalised into new
 // eigen-pairs; status as for rediagonalise, then FENE-P overextension.
 inline void conformation_steps(bool implicit, int count, double *const *lambda, double *const *evec,
@@ -460,18 +481,9 @@ inline void conformation_steps(bool implicit, int count, double *const *lambda, 
 {
   for (int first = 0; first < count; first += LANES) {
     const int lanes = std::min(LANES, count - first);
-    StepLanes in;
-    for (int l = 0; l < LANES; ++l) {
-      if (l < lanes)
-        in.set(l, lambda[first + l], evec[first + l], kappa[first + l], *p[first + l]);
-      else
-        in.set_idle(l);
-    }
     LaneMatrices m;
-    if (dimension == 3)
-      step_matrix<3>(in, implicit, dt, source, m);
-    else
-      step_matrix<2>(in, implicit, dt, source, m);
+    step_matrices(implicit, lanes, lambda + first, evec + first, kappa + first, p + first, dt,
+                  dimension, source, m);
     rediagonalise(m, lanes, dimension, lambda + first, evec + first, status + first);
     for (int l = 0; l < lanes; ++l)
       status[first + l] =

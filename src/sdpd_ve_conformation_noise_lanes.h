@@ -98,12 +98,33 @@ inline double signed_unit_of_word(std::uint32_t w)
   return (static_cast<double>(static_cast<std::int32_t>(w ^ 0x80000000u)) + 0.5) * 0x1.0p-31;
 }
 
-// The tensor noise matrices M of count (<= LANES) particles, in the basis of their eigenvectors
-// (what tensor_noise_matrix returns), from the particles' eigenvalues, Np, tau and tags.
+// Lower Cholesky factor of the DxD block of a symmetric m (upper triangle read), or false where
+// m is not positive definite (or not finite)
+inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
+{
+  root = Mat3::Zero();
+  for (int r = 0; r < dimension; ++r) {
+    for (int c = 0; c < r; ++c) {
+      double sum = m(c, r);
+      for (int k = 0; k < c; ++k) sum -= root(r, k) * root(c, k);
+      root(r, c) = sum / root(c, c);
+    }
+    double diagonal = m(r, r);
+    for (int k = 0; k < r; ++k) diagonal -= root(r, k) * root(r, k);
+    if (!(diagonal > 0.0) || !std::isfinite(diagonal)) return false;
+    root(r, r) = std::sqrt(diagonal);
+  }
+  return true;
+}
+
+// The tensor noise matrices M' = (A + s B)(A + s B)^T + s^2 W of count (<= LANES) particles from
+// square roots A A^T = c of their conformations (any root: B is isotropic, so (A Q + s B) has
+// the law of (A + s B) Q for orthogonal Q), in the basis that A is given in; in 2D
+// out-of-plane[l] is M'(2, 2), the inert axis. From tags, Np and tau.
 inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
-                                  const std::uint64_t *tag, const double *const *lambda,
-                                  const PolymerParams *const *polymer, double dt, int dimension,
-                                  Mat3 *out, bool allow_simd = true)
+                                  const std::uint64_t *tag, const Mat3 *root,
+                                  const double *out_of_plane, const PolymerParams *const *polymer,
+                                  double dt, int dimension, Mat3 *out, bool allow_simd = true)
 {
   const int d = dimension;
   // normals per particle: B (D^2), L below the diagonal, one per chi-squared attempt
@@ -163,11 +184,9 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
     const double s = std::sqrt(dt / (p.tau * p.n_polymers));
     const double n = p.n_polymers - d;
     const double *g = normal[l];
-    Mat3 a = Mat3::Zero();
-    for (int r = 0; r < d; ++r) {
-      a(r, r) = std::sqrt(lambda[l][r]);
+    Mat3 a = root[l];
+    for (int r = 0; r < d; ++r)
       for (int c = 0; c < d; ++c) a(r, c) += s * g[r * d + c];
-    }
     Mat3 w = Mat3::Zero();
     if (n > d - 1.0) {
       // Bartlett: L_aa^2 ~ chi^2(n - a), L_ab ~ N(0, 1) below the diagonal
@@ -201,8 +220,26 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
       w = wishart_identity(d, n, retry);
     }
     out[l] = a * a.transpose() + s * s * w;
-    if (d == 2) out[l](2, 2) = lambda[l][2];    // the inert out-of-plane axis
+    if (d == 2) out[l](2, 2) = out_of_plane[l];    // the inert out-of-plane axis
   }
+}
+
+// the same from the eigenvalues, in the eigenbasis (A = diag(lambda)^(1/2)): what
+// tensor_noise_matrix draws, four particles at a time
+inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
+                                  const std::uint64_t *tag, const double *const *lambda,
+                                  const PolymerParams *const *polymer, double dt, int dimension,
+                                  Mat3 *out, bool allow_simd = true)
+{
+  Mat3 root[LANES];
+  double out_of_plane[LANES];
+  for (int l = 0; l < count; ++l) {
+    root[l] = Mat3::Zero();
+    for (int r = 0; r < dimension; ++r) root[l](r, r) = std::sqrt(lambda[l][r]);
+    out_of_plane[l] = lambda[l][2];
+  }
+  tensor_noise_matrices(seed, step, count, tag, root, out_of_plane, polymer, dt, dimension, out,
+                        allow_simd);
 }
 
 }    // namespace SDPDVE

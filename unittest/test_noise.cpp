@@ -550,6 +550,55 @@ TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
   }
 }
 
+TEST(ConformationNoise, CholeskyRootGivesTheSameTransition)
+{
+  // fix sdpd/ve takes the noise on a Cholesky factor of the explicit half step's M (any root of
+  // c will do, B being isotropic): from a non-diagonal c, mean c + Np s^2 1 and
+  // Var M'_ab = s^2 (c_aa + c_bb) + Np s^4, Var M'_aa = 4 c_aa s^2 + 2 Np s^4 (the linear part in
+  // B sums c over the rows a and b; the quadratic part is B B^T + W ~ Wishart(Np))
+  Mat3 c;
+  c << 1.6, 0.4, -0.2, 0.4, 0.9, 0.1, -0.2, 0.1, 1.1;
+  Mat3 root;
+  ASSERT_TRUE(cholesky_factor(c, 3, root));
+  EXPECT_LT((root * root.transpose() - c).norm(), 1e-15);
+  EXPECT_EQ(root(0, 1), 0.0);    // lower triangular
+  Mat3 not_positive = c;
+  not_positive(1, 1) = 0.05;    // det of the 2x2 block < 0
+  EXPECT_FALSE(cholesky_factor(not_positive, 3, root));
+  ASSERT_TRUE(cholesky_factor(c, 3, root));
+  const PolymerParams p = hookean(8.0, 1.0);
+  const PolymerParams *polymer[LANES] = {&p, &p, &p, &p};
+  const Mat3 roots[LANES] = {root, root, root, root};
+  const double inert[LANES] = {1, 1, 1, 1};
+  const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
+  Moments xx, xy, yz, zz;
+  const int samples = 100000;
+  for (int id = 0; id < samples; id += LANES) {
+    const std::uint64_t tags[LANES] = {std::uint64_t(id + 1), std::uint64_t(id + 2),
+                                       std::uint64_t(id + 3), std::uint64_t(id + 4)};
+    Mat3 m[LANES];
+    tensor_noise_matrices(12, 7, LANES, tags, roots, inert, polymer, dt, 3, m);
+    for (const Mat3 &x : m) {
+      xx.add(x(0, 0));
+      xy.add(x(0, 1));
+      yz.add(x(1, 2));
+      zz.add(x(2, 2));
+    }
+  }
+  const double np = p.n_polymers;
+  const double var_xx = 4.0 * c(0, 0) * s2 + 2.0 * np * s2 * s2;
+  const double var_zz = 4.0 * c(2, 2) * s2 + 2.0 * np * s2 * s2;
+  const double var_xy = s2 * (c(0, 0) + c(1, 1)) + np * s2 * s2;
+  const double var_yz = s2 * (c(1, 1) + c(2, 2)) + np * s2 * s2;
+  EXPECT_NEAR(xx.mean(), c(0, 0) + np * s2, 5.0 * std::sqrt(var_xx / samples));
+  EXPECT_NEAR(zz.mean(), c(2, 2) + np * s2, 5.0 * std::sqrt(var_zz / samples));
+  EXPECT_NEAR(xy.mean(), c(0, 1), 5.0 * std::sqrt(var_xy / samples));
+  EXPECT_NEAR(yz.mean(), c(1, 2), 5.0 * std::sqrt(var_yz / samples));
+  EXPECT_NEAR(xx.variance(), var_xx, 5.0 * variance_error(var_xx, 1.0, samples));
+  EXPECT_NEAR(xy.variance(), var_xy, 5.0 * variance_error(var_xy, 1.0, samples));
+  EXPECT_NEAR(yz.variance(), var_yz, 5.0 * variance_error(var_yz, 1.0, samples));
+}
+
 TEST(ConformationNoise, LanesNeverMix)
 {
   // a particle's matrix depends on its own tag, eigenvalues and Np only: the same in any lane,
