@@ -846,7 +846,7 @@ void PairSDPDVE::compute_density()
   comm_stage = STAGE_DENSITY;
   if (newton_pair) comm->reverse_comm(this, 1);
   // the owners' stress: from their conformation, which the atom style does not send to ghosts
-  // (eleven fewer values per ghost in every forward and border communication; Comm sizes its
+  // (nine fewer values per ghost in every forward and border communication; Comm sizes its
   // buffers by the largest); the ghosts receive it with the density
   compute_stress_over_density(0, nlocal, true);
   comm->forward_comm(this, density_forward_size());
