@@ -16,8 +16,8 @@
 //  - the normals by Marsaglia's polar method on pairs of 32-bit words, with a logarithm that the
 //    compiler vectorises (log_of_fraction below, within 2 ulp of std::log);
 //  - the chi-squared variates chi^2(n - a) = 2 Gamma((n - a)/2) by Marsaglia and Tsang's
-//    rejection with the words of block 0 as its uniforms. A rejected draw (under 2% of them for
-//    shapes >= 1), a shape below 1 or the singular Wishart of an integer n <= D - 1 (the
+//    rejection with the words of block 0 as its uniforms. A rejected draw (4.8% of them at
+//    shape 1, 1.4% at 2.5, 0.3% at 10), a shape below 1 or the singular Wishart of an integer n <= D - 1 (the
 //    smallest Np) is drawn instead by CounterRandom (seed, stream 3, step, tag, 1 + a): still a
 //    pure function of the particle, and an independent draw, so the sample stays exact.
 
@@ -178,6 +178,11 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
     }
     // 2^8 blocks per step; the chance of needing more than the first 64 is below 1e-300
     if (done || call == 63) break;
+  }
+  for (int l = 0; l < count; ++l) {    // (never in practice: the rest one particle at a time)
+    if (have[l] >= wanted) continue;
+    CounterRandom more(seed, NoiseStream::CONFORMATION, step, tag[l], 4);
+    while (have[l] < wanted) normal[l][have[l]++] = more.gaussian();
   }
   for (int l = 0; l < count; ++l) {
     const PolymerParams &p = *polymer[l];
