@@ -325,15 +325,12 @@ void FixSDPDVE::explicit_half_step_with_tensor_noise()
     SDPDVE::Mat3 root[SDPDVE::LANES], noisy[SDPDVE::LANES];
     double out_of_plane[SDPDVE::LANES];
     for (int a = 0; a < n; a++) {
-      SDPDVE::Mat3 half_step;
-      for (int k = 0; k < SDPDVE::MATRIX_ELEMENTS; k++)
-        half_step(SDPDVE::element_row(k), SDPDVE::element_column(k)) = m.e[k][a];
+      const SDPDVE::Mat3 half_step = m.get(a);
       out_of_plane[a] = half_step(2, 2);
       if (SDPDVE::cholesky_factor(half_step, dimension, root[a])) continue;
       count_status(SDPDVE::rediagonalise(half_step, dimension, lane_lambda[a], lane_evec[a]),
                    atoms[a]);
-      root[a] = SDPDVE::Mat3::Zero();
-      for (int r = 0; r < dimension; r++) root[a](r, r) = std::sqrt(lane_lambda[a][r]);
+      root[a] = SDPDVE::eigenvalue_root(lane_lambda[a], dimension);
       out_of_plane[a] = lane_lambda[a][2];
     }
     simd_tensor_noise_matrices(seed, step, n, lane_tag, root, out_of_plane, lane_polymer, dtv,

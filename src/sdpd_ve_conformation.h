@@ -90,6 +90,13 @@ struct LaneMatrices {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) e[element(r, c)][lane] = m(r, c);
   }
+  Mat3 get(int lane) const
+  {
+    Mat3 m;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m(r, c) = e[element(r, c)][lane];
+    return m;
+  }
 };
 
 // One Jacobi rotation of the pair (a, b) in every lane with rotate[l] = 1: m <- J^T m J,

@@ -98,6 +98,14 @@ inline double signed_unit_of_word(std::uint32_t w)
   return (static_cast<double>(static_cast<std::int32_t>(w ^ 0x80000000u)) + 0.5) * 0x1.0p-31;
 }
 
+// The square root of c in its eigenbasis, diag(lambda)^(1/2), over the DxD block
+inline Mat3 eigenvalue_root(const double *lambda, int dimension)
+{
+  Mat3 root = Mat3::Zero();
+  for (int r = 0; r < dimension; ++r) root(r, r) = std::sqrt(lambda[r]);
+  return root;
+}
+
 // Lower Cholesky factor of the DxD block of a symmetric m (upper triangle read), or false where
 // m is not positive definite (or not finite)
 inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
@@ -239,8 +247,7 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
   Mat3 root[LANES];
   double out_of_plane[LANES];
   for (int l = 0; l < count; ++l) {
-    root[l] = Mat3::Zero();
-    for (int r = 0; r < dimension; ++r) root[l](r, r) = std::sqrt(lambda[l][r]);
+    root[l] = eigenvalue_root(lambda[l], dimension);
     out_of_plane[l] = lambda[l][2];
   }
   tensor_noise_matrices(seed, step, count, tag, root, out_of_plane, polymer, dt, dimension, out,
