@@ -46,28 +46,17 @@ simd_conformation_steps(bool implicit, int count, double *const *lambda, double 
 }
 
 SDPD_VE_CLONES __attribute__((flatten)) void
-simd_rediagonalise(const SDPDVE::Mat3 *m, int count, int dimension, double *const *lambda,
-                   double *const *evec, SDPDVE::StepStatus *status)
+simd_explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,
+                                          const std::uint64_t *tag, double *const *lambda,
+                                          double *const *evec, const double *const *kappa,
+                                          const SDPDVE::PolymerParams *const *polymer, double dt,
+                                          int dimension, double source,
+                                          SDPDVE::StepStatus *half_step_status,
+                                          SDPDVE::StepStatus *status)
 {
-  SDPDVE::rediagonalise(m, count, dimension, lambda, evec, status);
-}
-
-SDPD_VE_CLONES __attribute__((flatten)) void
-simd_step_matrices(bool implicit, int lanes, const double *const *lambda, const double *const *evec,
-                   const double *const *kappa, const SDPDVE::PolymerParams *const *p, double dt,
-                   int dimension, double source, SDPDVE::LaneMatrices &m)
-{
-  SDPDVE::step_matrices(implicit, lanes, lambda, evec, kappa, p, dt, dimension, source, m);
-}
-
-SDPD_VE_CLONES __attribute__((flatten)) void
-simd_tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
-                           const std::uint64_t *tag, const SDPDVE::Mat3 *root,
-                           const double *out_of_plane, const SDPDVE::PolymerParams *const *polymer,
-                           double dt, int dimension, SDPDVE::Mat3 *out)
-{
-  SDPDVE::tensor_noise_matrices(seed, step, count, tag, root, out_of_plane, polymer, dt, dimension,
-                                out);
+  SDPDVE::explicit_half_step_with_tensor_noise(seed, step, lanes, tag, lambda, evec, kappa,
+                                               polymer, dt, dimension, source, half_step_status,
+                                               status);
 }
 }    // namespace
 
@@ -288,12 +277,8 @@ void FixSDPDVE::conformation_noise_step()
 }
 
 /* ----------------------------------------------------------------------
-   noise tensor: the explicit half step and the Wishart sub-step with one rediagonalisation.
-   The half step's M, in the old eigenbasis, is c after it; its Cholesky factor is a square root
-   of c, which is all the noise sub-step needs (sdpd_ve_conformation_noise_lanes.h), and the
-   rediagonalisation of the noisy M' gives the new eigen-pairs. A lane whose M is not positive
-   definite (a discrete step left the cone) takes the separate path: rediagonalised and
-   repaired, then the noise from its eigenvalues.
+   noise tensor: the explicit half step and the Wishart sub-step with one rediagonalisation
+   (SDPDVE::explicit_half_step_with_tensor_noise, sdpd_ve_conformation_noise_lanes.h)
 ------------------------------------------------------------------------- */
 
 void FixSDPDVE::explicit_half_step_with_tensor_noise()
@@ -319,27 +304,14 @@ void FixSDPDVE::explicit_half_step_with_tensor_noise()
       lane_polymer[a] = &pair->polymer(type[i]);
       lane_tag[a] = static_cast<std::uint64_t>(tag[i]);
     }
-    SDPDVE::LaneMatrices m;
-    simd_step_matrices(false, n, lane_lambda, lane_evec, lane_kappa, lane_polymer, 0.5 * dtv,
-                       dimension, source, m);
-    SDPDVE::Mat3 root[SDPDVE::LANES], noisy[SDPDVE::LANES];
-    double out_of_plane[SDPDVE::LANES];
+    SDPDVE::StepStatus half_step_status[SDPDVE::LANES], status[SDPDVE::LANES];
+    simd_explicit_half_step_with_tensor_noise(seed, step, n, lane_tag, lane_lambda, lane_evec,
+                                              lane_kappa, lane_polymer, dtv, dimension, source,
+                                              half_step_status, status);
     for (int a = 0; a < n; a++) {
-      const SDPDVE::Mat3 half_step = m.get(a);
-      out_of_plane[a] = half_step(2, 2);
-      if (SDPDVE::cholesky_factor(half_step, dimension, root[a])) continue;
-      count_status(SDPDVE::rediagonalise(half_step, dimension, lane_lambda[a], lane_evec[a]),
-                   atoms[a]);
-      root[a] = SDPDVE::eigenvalue_root(lane_lambda[a], dimension);
-      out_of_plane[a] = lane_lambda[a][2];
+      count_status(half_step_status[a], atoms[a]);
+      count_status(status[a], atoms[a]);
     }
-    simd_tensor_noise_matrices(seed, step, n, lane_tag, root, out_of_plane, lane_polymer, dtv,
-                               dimension, noisy);
-    SDPDVE::StepStatus status[SDPDVE::LANES];
-    simd_rediagonalise(noisy, n, dimension, lane_lambda, lane_evec, status);
-    for (int a = 0; a < n; a++)
-      count_status(SDPDVE::check_extension(lane_lambda[a], *lane_polymer[a], dimension, status[a]),
-                   atoms[a]);
   });
 }
 

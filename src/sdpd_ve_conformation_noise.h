@@ -90,40 +90,8 @@ inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParam
   return check_extension(lambda, p, dimension, status);
 }
 
-// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, as M in the basis of
-// the current eigenvectors (rediagonalised by the caller, or by tensor_noise_step)
-inline Mat3 tensor_noise_matrix(const double *lambda, double dt, const PolymerParams &p,
-                                int dimension, CounterRandom &rng)
-{
-  const double s = std::sqrt(dt / (p.tau * p.n_polymers));
-  // in the eigenbasis c^(1/2) = diag(sqrt(lambda)); B and W are isotropic, so drawing them there
-  // is drawing them in the lab frame
-  Mat3 a = Mat3::Zero();
-  for (int m = 0; m < dimension; ++m) {
-    a(m, m) = std::sqrt(lambda[m]);
-    for (int n = 0; n < dimension; ++n) a(m, n) += s * rng.gaussian();
-  }
-  Mat3 m = a * a.transpose() + s * s * wishart_identity(dimension, p.n_polymers - dimension, rng);
-  if (dimension == 2) m(2, 2) = lambda[2];    // the inert out-of-plane axis
-  return m;
-}
-
-inline StepStatus tensor_noise_step(double *lambda, double *evec, double dt, const PolymerParams &p,
-                                    int dimension, CounterRandom &rng)
-{
-  const Mat3 m = tensor_noise_matrix(lambda, dt, p, dimension, rng);
-  return check_extension(lambda, p, dimension, rediagonalise(m, dimension, lambda, evec));
-}
-
-inline StepStatus conformation_noise_step(ConformationNoise model, double *lambda, double *evec,
-                                          double dt, const PolymerParams &p, int dimension,
-                                          CounterRandom &rng)
-{
-  if (model == ConformationNoise::EIGEN) return eigen_noise_step(lambda, dt, p, dimension, rng);
-  if (model == ConformationNoise::TENSOR)
-    return tensor_noise_step(lambda, evec, dt, p, dimension, rng);
-  return StepStatus::OK;
-}
+// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, drawn four particles
+// at a time with the explicit half step (sdpd_ve_conformation_noise_lanes.h)
 
 }    // namespace SDPDVE
 

@@ -5,9 +5,9 @@
 // The tensor model's noise matrices (sdpd_ve_conformation_noise.h) for LANES particles at once,
 // as fix sdpd/ve draws them. The law is the same exact non-central Wishart transition,
 //   M = (diag(lambda)^(1/2) + s B)(diag(lambda)^(1/2) + s B)^T + s^2 L L^T,
-// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1); only the way
-// the numbers are made differs from tensor_noise_matrix, which draws them one particle at a time
-// from 64-bit Philox blocks (400 ns per particle, the tensor noise's main cost). Here:
+// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1) (drawn one
+// particle at a time from 64-bit Philox blocks it cost 400 ns per particle, the tensor noise's
+// main cost). Here:
 //  - the words come from Philox4x32-10 under the key (seed, stream 3) with the counter
 //    (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + block), blocks 0, 1, ...
 //    of each particle: eight lanes (four particles, two blocks) per AVX2 instruction, the same
@@ -237,8 +237,7 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
   }
 }
 
-// the same from the eigenvalues, in the eigenbasis (A = diag(lambda)^(1/2)): what
-// tensor_noise_matrix draws, four particles at a time
+// the same from the eigenvalues, in the eigenbasis (A = diag(lambda)^(1/2))
 inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
                                   const std::uint64_t *tag, const double *const *lambda,
                                   const PolymerParams *const *polymer, double dt, int dimension,
@@ -252,6 +251,40 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
   }
   tensor_noise_matrices(seed, step, count, tag, root, out_of_plane, polymer, dt, dimension, out,
                         allow_simd);
+}
+
+// noise tensor in fix sdpd/ve: the explicit half step (dt/2, sdpd_ve_conformation.h) and the
+// Wishart sub-step (dt) of up to LANES particles with one rediagonalisation. The half step's M,
+// in the old eigenbasis, is c after it; its Cholesky factor is a square root of c, which is all
+// the noise needs (B is isotropic, so any root gives the same law), and the rediagonalisation of
+// the noisy M' gives the new eigen-pairs. A lane whose M is not positive definite (a discrete
+// step left the cone) is rediagonalised and repaired first (half_step_status[l]), then takes the
+// noise from its eigenvalues. status[l]: the final rediagonalisation, then FENE-P overextension.
+inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step,
+                                                 int lanes, const std::uint64_t *tag,
+                                                 double *const *lambda, double *const *evec,
+                                                 const double *const *kappa,
+                                                 const PolymerParams *const *polymer, double dt,
+                                                 int dimension, double source,
+                                                 StepStatus *half_step_status, StepStatus *status)
+{
+  LaneMatrices m;
+  step_matrices(false, lanes, lambda, evec, kappa, polymer, 0.5 * dt, dimension, source, m);
+  Mat3 root[LANES], noisy[LANES];
+  double out_of_plane[LANES];
+  for (int l = 0; l < lanes; ++l) {
+    const Mat3 half_step = m.get(l);
+    half_step_status[l] = StepStatus::OK;
+    out_of_plane[l] = half_step(2, 2);
+    if (cholesky_factor(half_step, dimension, root[l])) continue;
+    half_step_status[l] = rediagonalise(half_step, dimension, lambda[l], evec[l]);
+    root[l] = eigenvalue_root(lambda[l], dimension);
+    out_of_plane[l] = lambda[l][2];
+  }
+  tensor_noise_matrices(seed, step, lanes, tag, root, out_of_plane, polymer, dt, dimension, noisy);
+  rediagonalise(noisy, lanes, dimension, lambda, evec, status);
+  for (int l = 0; l < lanes; ++l)
+    status[l] = check_extension(lambda[l], *polymer[l], dimension, status[l]);
 }
 
 }    // namespace SDPDVE

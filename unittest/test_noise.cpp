@@ -428,35 +428,6 @@ TEST(ConformationNoise, EigenSubStepHasTheExactTransitionMoments)
   EXPECT_NEAR(m.variance(), var, 5.0 * variance_error(var, 1.0, samples));
 }
 
-TEST(ConformationNoise, TensorSubStepHasTheExactTransitionMoments)
-{
-  // c' = (c^1/2 + s B)(c^1/2 + s B)^T + s^2 W from c = diag(l): mean c + Np s^2 1,
-  // Var c'_xy = s^2 (l_x + l_y) + Np s^4, Var c'_xx = 4 l_x s^2 + 2 Np s^4
-  const PolymerParams p = hookean(5.0, 1.0);
-  const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
-  const double l0[3] = {1.5, 0.8, 1.2};
-  Moments xx, xy, zz;
-  const int samples = 100000;
-  for (int id = 0; id < samples; ++id) {
-    double lambda[3] = {l0[0], l0[1], l0[2]}, evec[NEVEC];
-    double dummy[3];
-    set_identity(dummy, evec);
-    CounterRandom r(6, NoiseStream::CONFORMATION, 2, id, 0);
-    EXPECT_EQ(tensor_noise_step(lambda, evec, dt, p, 3, r), StepStatus::OK);
-    const Mat3 c = tensor_from_eigenpairs(lambda, evec);
-    xx.add(c(0, 0));
-    xy.add(c(0, 1));
-    zz.add(c(2, 2));
-  }
-  const double var_xy = s2 * (l0[0] + l0[1]) + p.n_polymers * s2 * s2;
-  const double var_xx = 4.0 * l0[0] * s2 + 2.0 * p.n_polymers * s2 * s2;
-  EXPECT_NEAR(xx.mean(), l0[0] + p.n_polymers * s2, 5.0 * std::sqrt(var_xx / samples));
-  EXPECT_NEAR(zz.mean(), l0[2] + p.n_polymers * s2, 5.0 * std::sqrt(var_xx / samples));
-  EXPECT_NEAR(xy.mean(), 0.0, 5.0 * std::sqrt(var_xy / samples));
-  EXPECT_NEAR(xy.variance(), var_xy, 5.0 * variance_error(var_xy, 1.0, samples));
-  EXPECT_NEAR(xx.variance(), var_xx, 5.0 * variance_error(var_xx, 1.0, samples));
-}
-
 TEST(ConformationNoise, LaneWordsAreEachParticlesPhiloxBlocks)
 {
   // word w of block b of a particle: Random123's Philox4x32-10 of the counter
@@ -509,9 +480,10 @@ TEST(ConformationNoise, LogOfFractionIsWithinTwoUlp)
 
 TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
 {
-  // as TensorSubStepHasTheExactTransitionMoments, for the matrices fix sdpd/ve draws four
-  // particles at a time: M = (diag(l)^1/2 + s B)(...)^T + s^2 W, W ~ Wishart_D(Np - D, 1):
-  // mean l + Np s^2, Var M_xy = s^2 (l_x + l_y) + Np s^4, Var M_xx = 4 l_x s^2 + 2 Np s^4.
+  // the noise part of the tensor model from c = diag(l) over dt, as fix sdpd/ve draws it four
+  // particles at a time: M = (diag(l)^1/2 + s B)(...)^T + s^2 W, W ~ Wishart_D(Np - D, 1),
+  // s^2 = dt/(tau Np): mean l + Np s^2, Var M_xy = s^2 (l_x + l_y) + Np s^4,
+  // Var M_xx = 4 l_x s^2 + 2 Np s^4.
   // Np = 5 (3D: chi^2 shapes 1, 0.5, the second by the fallback), 6 (shapes 1.5, 1, 0.5),
   // 4 (3D: the singular Wishart of n = 1), 10 in 2D.
   struct Case {
@@ -623,8 +595,10 @@ TEST(ConformationNoise, LanesNeverMix)
 }
 
 namespace {
-// The fix's step at rest (kappa = 0): deterministic half step, noise step, deterministic half
-// step, for `chains` independent particles; returns the conformations after t_end.
+// The fix's step at rest (kappa = 0) for `chains` independent particles, LANES at a time as
+// fix sdpd/ve takes them: eigen: deterministic half step, noise step, deterministic half step;
+// tensor: the explicit half step fused with the noise step, then the implicit half step.
+// Returns the conformations after t_end.
 std::vector<Mat3> at_rest(ConformationNoise model, const PolymerParams &p, int dim, double dt,
                           double t_end, int chains)
 {
@@ -632,16 +606,42 @@ std::vector<Mat3> at_rest(ConformationNoise model, const PolymerParams &p, int d
   const double source = relaxation_source(model);
   const long steps = std::lround(t_end / dt);
   std::vector<Mat3> out;
-  for (int id = 0; id < chains; ++id) {
-    double lambda[3], evec[NEVEC];
-    set_identity(lambda, evec);
-    for (long s = 1; s <= steps; ++s) {
-      explicit_step(lambda, evec, kappa, 0.5 * dt, p, dim, source);
-      CounterRandom r(21, NoiseStream::CONFORMATION, s, id + 1, 0);
-      EXPECT_EQ(conformation_noise_step(model, lambda, evec, dt, p, dim, r), StepStatus::OK);
-      implicit_step(lambda, evec, kappa, 0.5 * dt, p, dim, source);
+  for (int first = 0; first < chains; first += LANES) {
+    const int lanes = std::min(LANES, chains - first);
+    double lambda[LANES][3], evec[LANES][NEVEC];
+    double *lane_lambda[LANES], *lane_evec[LANES];
+    const double *lane_kappa[LANES];
+    const PolymerParams *polymer[LANES];
+    std::uint64_t tag[LANES];
+    for (int l = 0; l < lanes; ++l) {
+      set_identity(lambda[l], evec[l]);
+      lane_lambda[l] = lambda[l];
+      lane_evec[l] = evec[l];
+      lane_kappa[l] = kappa;
+      polymer[l] = &p;
+      tag[l] = first + l + 1;
     }
-    out.push_back(tensor_from_eigenpairs(lambda, evec));
+    StepStatus half[LANES], status[LANES];
+    for (long s = 1; s <= steps; ++s) {
+      if (model == ConformationNoise::TENSOR) {
+        explicit_half_step_with_tensor_noise(21, s, lanes, tag, lane_lambda, lane_evec, lane_kappa,
+                                             polymer, dt, dim, source, half, status);
+        for (int l = 0; l < lanes; ++l) {
+          EXPECT_EQ(half[l], StepStatus::OK);
+          EXPECT_EQ(status[l], StepStatus::OK);
+        }
+      } else {
+        conformation_steps(false, lanes, lane_lambda, lane_evec, lane_kappa, polymer, 0.5 * dt,
+                           dim, source, status);
+        for (int l = 0; l < lanes; ++l) {
+          CounterRandom r(21, NoiseStream::CONFORMATION, s, tag[l], 0);
+          EXPECT_EQ(eigen_noise_step(lambda[l], dt, p, dim, r), StepStatus::OK);
+        }
+      }
+      conformation_steps(true, lanes, lane_lambda, lane_evec, lane_kappa, polymer, 0.5 * dt, dim,
+                         source, status);
+    }
+    for (int l = 0; l < lanes; ++l) out.push_back(tensor_from_eigenpairs(lambda[l], evec[l]));
   }
   return out;
 }
