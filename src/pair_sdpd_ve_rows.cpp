@@ -11,6 +11,7 @@
 
 #include "sdpd_ve_noise_simd.h"
 #include "sdpd_ve_pair.h"
+#include "sdpd_ve_scatter.h"
 #include "sdpd_ve_simd.h"
 
 #include <cmath>
@@ -220,6 +221,20 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
   const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
   const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
   const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
+  if constexpr (KAPPA && D == 3) {
+    // force and velocity gradient four neighbours at a time (sdpd_ve_scatter.h)
+    static_assert(COL_FY == COL_FX + 1 && COL_FZ == COL_FX + 2 && COL_VW == COL_FX + 3,
+                  "the force columns, then the nine kappa columns");
+    SDPDVE::scatter_force_kappa(jc, n, nlimit, columns + COL_FX * stride, stride, f, kappa);
+    if constexpr (THERMAL)
+      for (int k = 0; k < n; k++) {
+        const int j = jc[k];
+        if (j >= nlimit) continue;
+        energy_rate[j] += dej[k];
+        entropy_rate[j] += dsj[k];
+      }
+    return;
+  }
   for (int k = 0; k < n; k++) {
     const int j = jc[k];
     if (j >= nlimit) continue;
@@ -227,12 +242,9 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
     fj[0] -= fx[k];
     fj[1] -= fy[k];
     fj[2] -= fz[k];
-    if constexpr (KAPPA) {
+    if constexpr (KAPPA) {    // 2D (3D above): the in-plane components xx, xy, yx, yy
       double *kj = kappa + 9 * j;
-      if constexpr (D == 3)
-        for (int c = 0; c < 9; c++) kj[c] += vw[c * stride + k];
-      else    // the in-plane components xx, xy, yx, yy
-        for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
+      for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
     }
     if constexpr (THERMAL) {
       energy_rate[j] += dej[k];

@@ -5,6 +5,7 @@
 // in-range bits of a neighbour list (sdpd_ve_in_range.h).
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_pair.h"
+#include "sdpd_ve_scatter.h"
 #include "sdpd_ve_virial.h"
 
 #include <gtest/gtest.h>
@@ -200,6 +201,43 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
       ASSERT_EQ(count, (int) expected.size()) << "n " << n << " simd " << simd;
       out.resize(count);
       EXPECT_EQ(out, expected) << "n " << n << " simd " << simd;
+    }
+  }
+}
+
+// The 3D scatter of a chunk's force and velocity-gradient columns to the neighbours: f_j -= the
+// three force columns, kappa_j += the nine kappa columns, neighbours at or above nlimit skipped;
+// both paths (AVX2 four neighbours at a time, one at a time) against the direct sums, bit for
+// bit, for lengths around the groups of four and neighbours that are consecutive atoms (their
+// values adjoin in memory).
+TEST(Scatter, ForceAndVelocityGradientReachEachNeighbourOnce)
+{
+  const int stride = 128, atoms = 40, nlimit = 30;
+  std::uint64_t state = 777;
+  const auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double) (state >> 11) * 0x1.0p-53 - 0.5;
+  };
+  std::vector<double> columns(12 * stride);
+  for (double &c : columns) c = uniform();
+  for (const int n : {0, 1, 3, 4, 5, 8, 13, 36}) {
+    std::vector<int> jc(n);
+    for (int k = 0; k < n; k++) jc[k] = (k < 20) ? k + 2 : atoms - 1 - (k - 20);    // 2, 3, ...
+    std::vector<double> f0(3 * atoms), kappa0(9 * atoms);
+    for (double &v : f0) v = uniform();
+    for (double &v : kappa0) v = uniform();
+    std::vector<double> f_expected = f0, kappa_expected = kappa0;
+    for (int k = 0; k < n; k++) {
+      if (jc[k] >= nlimit) continue;
+      for (int c = 0; c < 3; c++) f_expected[3 * jc[k] + c] -= columns[c * stride + k];
+      for (int c = 0; c < 9; c++) kappa_expected[9 * jc[k] + c] += columns[(3 + c) * stride + k];
+    }
+    for (const bool simd : {true, false}) {
+      std::vector<double> f = f0, kappa = kappa0;
+      scatter_force_kappa(jc.data(), n, nlimit, columns.data(), stride, f.data(), kappa.data(),
+                          simd);
+      EXPECT_EQ(f, f_expected) << "n " << n << " simd " << simd;
+      EXPECT_EQ(kappa, kappa_expected) << "n " << n << " simd " << simd;
     }
   }
 }
