@@ -760,7 +760,24 @@ double PairSDPDVE::init_one(int i, int j)
     rows_.force_cutsq[k] = solid_[i] && solid_[j] ? 0.0 : cut[i][j] * cut[i][j];
   }
   for (const int t : {i, j}) rows_.cv[t] = thermal_flag && !solid_[t] ? heat_capacity_[t] : 1.0;
+  rows_.find_uniform();
   return cut[i][j];
+}
+
+void PairSDPDVE::TypeRows::find_uniform()
+{
+  uniform.assign(stride, 0);
+  bool same_cv = true;
+  for (int t = 2; t < stride; t++) same_cv = same_cv && cv[t] == cv[1];
+  for (int i = 1; i < stride; i++) {
+    bool same = same_cv;
+    for (const auto *row : {&inv_h, &w0, &w0_over_h, &a, &b, &amp_a, &amp_b, &conductivity,
+                            &force_cutsq}) {
+      const double *r = row->data() + (size_t) i * stride;
+      for (int j = 2; j < stride; j++) same = same && r[j] == r[1];
+    }
+    uniform[i] = same;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -806,7 +823,8 @@ void PairSDPDVE::compute_density()
   columns_.resize((size_t) NCOL * ROW_CHUNK);
   double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows_.stride;
-  const DensityRowFn density_row = density_row_for(kernel_type);
+  const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
+                                         density_row_for(kernel_type, true)};
   static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
 
   int next = 0;
@@ -818,6 +836,8 @@ void PairSDPDVE::compute_density()
     const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
     const double *w0 = rows_.w0.data() + (size_t) itype * stride;
     const double *force_cutsq = rows_.force_cutsq.data() + (size_t) itype * stride;
+    const bool uniform = rows_.uniform[itype];
+    const DensityRowFn density_row = density_rows[uniform];
     in_range_first[ii] = next;
     uint64_t *bits = in_range_bits.data() + next;
     double di = kernel[itype][itype].value(0.0);
@@ -833,7 +853,8 @@ void PairSDPDVE::compute_density()
         for (int k = first; k < first + mw; k++) {
           const int j = chunk[k] & NEIGHMASK;
           if (newton_pair || j < nlocal) density[j] += w[k];
-          word |= (uint64_t) ((rsq[k] < force_cutsq[type[j]]) & (rsq[k] > 0.0)) << (k - first);
+          const double cutsq = force_cutsq[uniform ? 1 : type[j]];
+          word |= (uint64_t) ((rsq[k] < cutsq) & (rsq[k] > 0.0)) << (k - first);
         }
         bits[(start + first) >> 6] = word;
       }
@@ -1346,8 +1367,11 @@ void PairSDPDVE::compute_forces()
   in.tag_all = tag;
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
-  const ForceRowFn row = force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
-                                       vflag_either != 0);
+  const ForceRowFn rows[2] = {
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
+                    vflag_either != 0, false),
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
+                    vflag_either != 0, true)};
   const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
   for (int ii = 0; ii < inum; ii++) {
@@ -1387,7 +1411,7 @@ void PairSDPDVE::compute_forces()
         gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
-      row(in, jc, n, columns, sums);
+      rows[rows_.uniform[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
       scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);

@@ -153,6 +153,10 @@ class PairSDPDVE : public Pair {
     std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight,
         force_cutsq;
     std::vector<double> cv;    // heat capacity per type (1 when isothermal)
+    // per type i: its row is the same for every type j (and so is cv), so that the row
+    // functions read the constants once (SDPDVERows, uniform)
+    std::vector<char> uniform;
+    void find_uniform();
   } rows_;
   // the in-range neighbours of list entry ii, found by the density pass, as one bit per entry of
   // its neighbour list (bit k of word k / 64 from in_range_first[ii], sdpd_ve_in_range.h): 16

@@ -22,7 +22,9 @@ using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
 
-template <SDPDVE::KernelType K>
+// UNIFORM: the per type pair constants of the row are the same for every type of j (one fluid
+// type, say), so they are read once instead of gathered by the type of each neighbour
+template <SDPDVE::KernelType K, bool UNIFORM>
 SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
                                   const int *__restrict jlist, int jnum, const int *__restrict type,
                                   const double *__restrict inv_h, const double *__restrict w0,
@@ -35,7 +37,7 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
     const int j = jlist[jj] & NEIGHMASK;
     const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const int jt = type[j];
+    const int jt = UNIFORM ? 1 : type[j];
     const double w = w0[jt] * SDPDVE::kernel_shape<K>(std::sqrt(rsq) * inv_h[jt]);
     w_out[jj] = w;
     rsq_out[jj] = rsq;
@@ -46,7 +48,9 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
 
 // The force row (ForceRowFn). D: the dimension (in 2D the noise has 3 numbers and the velocity
 // gradient 4 nonzero components). VIRIAL: the reversible part of each force is kept too.
-template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL>
+// UNIFORM: as for density_row (and the heat capacity the same for every type).
+template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL,
+          bool UNIFORM>
 SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
                               double *__restrict columns, ForceRowSums &sums)
 {
@@ -85,7 +89,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
 #pragma omp simd reduction(+ : dei, dsi)
   for (int k = 0; k < n; k++) {
     const int j = jc[k];
-    const int jt = type[j];
+    const int jt = UNIFORM ? 1 : type[j];
     SDPDVE::PairInput p;
     p.dx = xt - x[3 * j];
     p.dy = yt - x[3 * j + 1];
@@ -201,11 +205,11 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   sums.ds = dsi;
 }
 
-// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL> for the run-time flags, in that order: each flag
-// picks one of two instantiations
+// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL, UNIFORM> for the run-time flags, in that order:
+// each flag picks one of two instantiations
 template <SDPDVE::KernelType K, int D, bool... F> ForceRowFn select_force_row(const bool *flag)
 {
-  if constexpr (sizeof...(F) == 4)
+  if constexpr (sizeof...(F) == 5)
     return force_row<K, D, F...>;
   else
     return *flag ? select_force_row<K, D, F..., true>(flag + 1)
@@ -257,17 +261,20 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
 
 /* ---------------------------------------------------------------------- */
 
-DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel)
+DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel, bool uniform)
 {
-  return kernel == SDPDVE::KernelType::QUINTIC ? density_row<SDPDVE::KernelType::QUINTIC>
-                                               : density_row<SDPDVE::KernelType::WENDLAND_C2>;
+  using SDPDVE::KernelType;
+  if (kernel == KernelType::QUINTIC)
+    return uniform ? density_row<KernelType::QUINTIC, true> : density_row<KernelType::QUINTIC, false>;
+  return uniform ? density_row<KernelType::WENDLAND_C2, true>
+                 : density_row<KernelType::WENDLAND_C2, false>;
 }
 
 ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise,
-                                     bool thermal, bool kappa, bool virial)
+                                     bool thermal, bool kappa, bool virial, bool uniform)
 {
   using SDPDVE::KernelType;
-  const bool flags[4] = {noise, thermal, kappa, virial};
+  const bool flags[5] = {noise, thermal, kappa, virial, uniform};
   if (kernel == KernelType::QUINTIC)
     return dimension == 3 ? select_force_row<KernelType::QUINTIC, 3>(flags)
                           : select_force_row<KernelType::QUINTIC, 2>(flags);

@@ -42,11 +42,12 @@ namespace SDPDVERows {
 
   // Stage 1 for one atom: W(r_ij) and r_ij^2 of the neighbours jlist[0..jnum) into w_out and
   // rsq_out (zero weight beyond the support); returns sum_j W(r_ij). Per type pair arrays
-  // (inv_h, w0) are indexed by the type of j.
+  // (inv_h, w0) are indexed by the type of j; uniform: they are the same for every type of j
+  // (TypeRows::uniform), read once instead of per neighbour.
   using DensityRowFn = double (*)(const double *xi, const double *x, const int *jlist, int jnum,
                                   const int *type, const double *inv_h, const double *w0,
                                   double *w_out, double *rsq_out);
-  DensityRowFn density_row_for(SDPDVE::KernelType kernel);
+  DensityRowFn density_row_for(SDPDVE::KernelType kernel, bool uniform);
 
   // Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per
   // atom, stress: 6) or, for the per type pair rows, by the type of j.
@@ -70,9 +71,10 @@ namespace SDPDVERows {
   using ForceRowFn = void (*)(const ForceRowInput &in, const int *jc, int n, double *columns,
                               ForceRowSums &sums);
   // kappa: the velocity gradient is wanted (without it the stress is isotropic, one number per
-  // neighbour); virial: the reversible part of each force is kept (COL_REV)
+  // neighbour); virial: the reversible part of each force is kept (COL_REV); uniform: as for the
+  // density row (the heat capacity of j too)
   ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
-                           bool kappa, bool virial);
+                           bool kappa, bool virial, bool uniform);
 
   // Adds a chunk's columns to the neighbours j < nlimit: force, velocity-gradient sums and
   // thermal rates
