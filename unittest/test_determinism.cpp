@@ -235,6 +235,39 @@ TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
   });
 }
 
+TEST_P(Determinism, PairConstantsReadOnceOrByTypeAgree)
+{
+  // The pair rows read their per type pair constants once where a type's row is the same for
+  // every type of j (the one-type fluid), and by the type of each neighbour otherwise. Three
+  // types with the same fluid, where only pairs 1-3 differ and there are no type-3 atoms: type 1
+  // takes the by-type path, type 2 the read-once path, the physics is the reference's, and the
+  // arithmetic is the same: the trajectories must agree bit for bit.
+  const std::string noise = GetParam();
+  auto reference = make_lammps(MPI_COMM_WORLD);
+  run_commands(reference, system_commands("on", noise));
+  run_commands(reference, {"run 40"});
+  const auto s_ref = gather_state(reference);
+  delete reference;
+
+  std::vector<std::string> typed = system_commands("on", noise);
+  const double dr = 1.0 / N;
+  for (auto it = typed.begin(); it != typed.end(); ++it)
+    if (it->rfind("read_data", 0) == 0) *it += " extra/atom/types 2";
+  for (auto it = typed.begin(); it != typed.end(); ++it)
+    if (it->rfind("pair_coeff", 0) == 0) {
+      typed.insert(it + 1, {fmt::format("pair_coeff 1 3 {} viscosity 0.3 bulk 0.05", 1.5 * dr),
+                            fmt::format("mass * {}", dr * dr),
+                            fmt::format("group odd id 1:{}:2", N * N), "set group odd type 2"});
+      break;
+    }
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_commands(lmp, typed);
+  run_commands(lmp, {"run 40"});
+  EXPECT_EQ(max_difference(s_ref, gather_state(lmp)), 0.0);
+  EXPECT_EQ(lmp->atom->ntypes, 3);
+  delete lmp;
+}
+
 TEST_P(Determinism, VirialPerAtomSumsToGlobal)
 {
   // compute stress/atom summed over the atoms is minus the global virial of compute pressure
