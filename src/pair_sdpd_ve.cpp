@@ -844,19 +844,11 @@ void PairSDPDVE::compute_density()
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
-      di += density_row(x + 3 * i, x, chunk, m, type, inv_h, w0, w, rsq);
-      // the force pass skips coincident atoms (no direction), those beyond the support and
-      // pairs of two solid particles (force_cutsq 0)
-      for (int first = 0; first < m; first += 64) {
-        const int mw = std::min(64, m - first);
-        uint64_t word = 0;
-        for (int k = first; k < first + mw; k++) {
-          const int j = chunk[k] & NEIGHMASK;
-          if (newton_pair || j < nlocal) density[j] += w[k];
-          const double cutsq = force_cutsq[uniform ? 1 : type[j]];
-          word |= (uint64_t) ((rsq[k] < cutsq) & (rsq[k] > 0.0)) << (k - first);
-        }
-        bits[(start + first) >> 6] = word;
+      di += density_row(x + 3 * i, x, chunk, m, type, inv_h, w0, force_cutsq, w, rsq,
+                        bits + (start >> 6));
+      for (int k = 0; k < m; k++) {
+        const int j = chunk[k] & NEIGHMASK;
+        if (newton_pair || j < nlocal) density[j] += w[k];
       }
     }
     next += SDPDVE::in_range_words(jnum);

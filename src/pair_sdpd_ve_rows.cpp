@@ -9,6 +9,7 @@
 
 #include "neigh_list.h"
 
+#include "sdpd_ve_in_range.h"
 #include "sdpd_ve_noise_simd.h"
 #include "sdpd_ve_pair.h"
 #include "sdpd_ve_scatter.h"
@@ -28,7 +29,8 @@ template <SDPDVE::KernelType K, bool UNIFORM>
 SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
                                   const int *__restrict jlist, int jnum, const int *__restrict type,
                                   const double *__restrict inv_h, const double *__restrict w0,
-                                  double *__restrict w_out, double *__restrict rsq_out)
+                                  const double *__restrict force_cutsq, double *__restrict w_out,
+                                  double *__restrict rsq_out, std::uint64_t *__restrict bits)
 {
   const double xt = xi[0], yt = xi[1], zt = xi[2];
   double sum = 0.0;
@@ -42,6 +44,20 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
     w_out[jj] = w;
     rsq_out[jj] = rsq;
     sum += w;
+  }
+  for (int first = 0; first < jnum; first += 64) {
+    const int n = jnum - first < 64 ? jnum - first : 64;
+    if constexpr (UNIFORM) {
+      bits[first >> 6] = SDPDVE::in_range_word(rsq_out + first, n, force_cutsq[1]);
+    } else {
+      std::uint64_t word = 0;
+      for (int k = 0; k < n; k++) {
+        const double cutsq = force_cutsq[type[jlist[first + k] & NEIGHMASK]];
+        const double rsq = rsq_out[first + k];
+        word |= static_cast<std::uint64_t>((rsq < cutsq) & (rsq > 0.0)) << k;
+      }
+      bits[first >> 6] = word;
+    }
   }
   return sum;
 }

@@ -41,12 +41,16 @@ namespace SDPDVERows {
   };
 
   // Stage 1 for one atom: W(r_ij) and r_ij^2 of the neighbours jlist[0..jnum) into w_out and
-  // rsq_out (zero weight beyond the support); returns sum_j W(r_ij). Per type pair arrays
-  // (inv_h, w0) are indexed by the type of j; uniform: they are the same for every type of j
+  // rsq_out (zero weight beyond the support), and the in-range bits of the force pass
+  // (sdpd_ve_in_range.h: set where 0 < r_ij^2 < force_cutsq, so that coincident atoms, those
+  // beyond the support and pairs of two solid particles, force_cutsq 0, are skipped) into
+  // bits[0 .. in_range_words(jnum)); returns sum_j W(r_ij). Per type pair arrays (inv_h, w0,
+  // force_cutsq) are indexed by the type of j; uniform: they are the same for every type of j
   // (TypeRows::uniform), read once instead of per neighbour.
   using DensityRowFn = double (*)(const double *xi, const double *x, const int *jlist, int jnum,
                                   const int *type, const double *inv_h, const double *w0,
-                                  double *w_out, double *rsq_out);
+                                  const double *force_cutsq, double *w_out, double *rsq_out,
+                                  std::uint64_t *bits);
   DensityRowFn density_row_for(SDPDVE::KernelType kernel, bool uniform);
 
   // Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per

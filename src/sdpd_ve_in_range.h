@@ -60,6 +60,42 @@ expand_in_range_avx512(const int *list, int n, const std::uint64_t *bits, int ma
 }
 #endif
 
+// The word of bits of up to 64 entries with one cutoff for all: bit k set where
+// 0 < rsq[k] < cutsq (with AVX2 four entries per comparison, their signs gathered by movemask)
+inline std::uint64_t in_range_word_scalar(const double *rsq, int n, double cutsq)
+{
+  std::uint64_t word = 0;
+  for (int k = 0; k < n; k++)
+    word |= static_cast<std::uint64_t>((rsq[k] < cutsq) & (rsq[k] > 0.0)) << k;
+  return word;
+}
+
+#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+__attribute__((target("avx2"))) inline std::uint64_t in_range_word_avx2(const double *rsq, int n,
+                                                                        double cutsq)
+{
+  const __m256d cut = _mm256_set1_pd(cutsq), zero = _mm256_setzero_pd();
+  std::uint64_t word = 0;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d r = _mm256_loadu_pd(rsq + k);
+    const __m256d in = _mm256_and_pd(_mm256_cmp_pd(r, cut, _CMP_LT_OQ),
+                                     _mm256_cmp_pd(r, zero, _CMP_GT_OQ));
+    word |= static_cast<std::uint64_t>(_mm256_movemask_pd(in)) << k;
+  }
+  return word | (k < n ? in_range_word_scalar(rsq + k, n - k, cutsq) << k : 0);
+}
+#endif
+
+inline std::uint64_t in_range_word(const double *rsq, int n, double cutsq, bool allow_simd = true)
+{
+#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2 && allow_simd) return in_range_word_avx2(rsq, n, cutsq);
+#endif
+  return in_range_word_scalar(rsq, n, cutsq);
+}
+
 // out[0 .. count) = list[k] & mask for the set bits k, in list order; out must hold
 // count + IN_RANGE_SLACK entries. Returns count.
 inline int expand_in_range(const int *list, int n, const std::uint64_t *bits, int mask, int *out,

@@ -205,6 +205,29 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
   }
 }
 
+// The in-range word of up to 64 entries with one cutoff: bit k set where 0 < r^2 < cutoff^2,
+// with and without AVX2, against the direct test, for lengths around the groups of four and
+// entries at exactly 0 and exactly the cutoff (both out)
+TEST(InRange, WordOfOneCutoff)
+{
+  std::uint64_t state = 99;
+  const auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 11;
+  };
+  const double cutsq = 9.0;
+  for (const int n : {0, 1, 3, 4, 5, 31, 63, 64}) {
+    std::vector<double> rsq(n);
+    for (int k = 0; k < n; k++) rsq[k] = (double) (next() % 1200) * 0.01;    // 0 .. 12
+    if (n > 2) rsq[1] = 0.0, rsq[2] = cutsq;
+    std::uint64_t expected = 0;
+    for (int k = 0; k < n; k++)
+      if (rsq[k] > 0.0 && rsq[k] < cutsq) expected |= std::uint64_t(1) << k;
+    for (const bool simd : {true, false})
+      EXPECT_EQ(in_range_word(rsq.data(), n, cutsq, simd), expected) << "n " << n << " " << simd;
+  }
+}
+
 // The 3D scatter of a chunk's force and velocity-gradient columns to the neighbours: f_j -= the
 // three force columns, kappa_j += the nine kappa columns, neighbours at or above nlimit skipped;
 // both paths (AVX2 four neighbours at a time, one at a time) against the direct sums, bit for
