@@ -7,7 +7,8 @@
 // of indices took 4 bytes per entry), and the force pass expands them into the indices it loops
 // over. The expansion uses AVX-512F's compress where the CPU has it (16 entries per instruction;
 // the compress into a register and a full store, since the compressing store is slow on some
-// CPUs), otherwise a loop over the set bits; both give the same indices (test_pair checks).
+// CPUs), AVX2's permute by a table of left-packing orders (8 entries per instruction), otherwise
+// a loop over the set bits; all give the same indices (test_pair checks).
 
 #ifndef SDPD_VE_IN_RANGE_H
 #define SDPD_VE_IN_RANGE_H
@@ -96,6 +97,48 @@ inline std::uint64_t in_range_word(const double *rsq, int n, double cutsq, bool 
   return in_range_word_scalar(rsq, n, cutsq);
 }
 
+#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+// AVX2 has no compress: eight entries at a time, their set bits' positions from a table of the
+// 256 left-packing permutations (8 KB), applied by one vpermd
+struct LeftPackTable {
+  alignas(32) std::uint32_t index[256][8];
+};
+constexpr LeftPackTable make_left_pack_table()
+{
+  LeftPackTable t{};
+  for (int bits = 0; bits < 256; bits++) {
+    int count = 0;
+    for (int k = 0; k < 8; k++)
+      if (bits & (1 << k)) t.index[bits][count++] = k;
+    for (; count < 8; count++) t.index[bits][count] = 0;
+  }
+  return t;
+}
+inline constexpr LeftPackTable LEFT_PACK = make_left_pack_table();
+
+__attribute__((target("avx2,popcnt"))) inline int
+expand_in_range_avx2(const int *list, int n, const std::uint64_t *bits, int mask, int *out)
+{
+  const __m256i entry_mask = _mm256_set1_epi32(mask);
+  const __m256i lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  int count = 0;
+  for (int k = 0; k < n; k += 8) {
+    const unsigned in = static_cast<unsigned>((bits[k >> 6] >> (k & 63)) & 0xFF);
+    // bits past the list's end are zero: the masked load reads list entries only
+    const __m256i selected = _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(in)), lane_bit);
+    const __m256i load_mask = _mm256_cmpeq_epi32(selected, lane_bit);
+    const __m256i entries =
+        _mm256_and_si256(_mm256_maskload_epi32(list + k, load_mask), entry_mask);
+    const __m256i order =
+        _mm256_load_si256(reinterpret_cast<const __m256i *>(LEFT_PACK.index[in]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i *>(out + count),
+                        _mm256_permutevar8x32_epi32(entries, order));
+    count += __builtin_popcount(in);
+  }
+  return count;
+}
+#endif
+
 // out[0 .. count) = list[k] & mask for the set bits k, in list order; out must hold
 // count + IN_RANGE_SLACK entries. Returns count.
 inline int expand_in_range(const int *list, int n, const std::uint64_t *bits, int mask, int *out,
@@ -103,7 +146,9 @@ inline int expand_in_range(const int *list, int n, const std::uint64_t *bits, in
 {
 #ifdef SDPD_VE_IN_RANGE_X86_SIMD
   static const bool avx512 = __builtin_cpu_supports("avx512f");
+  static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx512 && allow_simd) return expand_in_range_avx512(list, n, bits, mask, out);
+  if (avx2 && allow_simd) return expand_in_range_avx2(list, n, bits, mask, out);
 #endif
   return expand_in_range_scalar(list, n, bits, mask, out);
 }

@@ -174,8 +174,8 @@ TEST(PairVirial, FrictionTallyIsItsTwoParts)
 }
 
 // The in-range bits of a neighbour list expand to the listed entries whose bits are set, in list
-// order and with the special-bond bits masked off: both paths (AVX-512F compress where the CPU has
-// it, the loop over set bits) against a direct selection, for lengths around the word and
+// order and with the special-bond bits masked off: every path (AVX-512F compress, the AVX2
+// permutation, where the CPU has them; the loop over set bits) against a direct selection, for lengths around the word and
 // 16-entry boundaries and random bit patterns.
 TEST(InRange, ExpandsTheSetBitsInListOrder)
 {
@@ -202,6 +202,15 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
       out.resize(count);
       EXPECT_EQ(out, expected) << "n " << n << " simd " << simd;
     }
+#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+    if (__builtin_cpu_supports("avx2")) {    // the AVX2 path also where AVX-512F is preferred
+      std::vector<int> out(n + IN_RANGE_SLACK, -1);
+      const int count = expand_in_range_avx2(list.data(), n, bits.data(), mask, out.data());
+      ASSERT_EQ(count, (int) expected.size()) << "n " << n << " avx2";
+      out.resize(count);
+      EXPECT_EQ(out, expected) << "n " << n << " avx2";
+    }
+#endif
   }
 }
 
