@@ -101,10 +101,14 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
                si5 = in.s[5];
   const tagint tagi = in.tag;
 
+  // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
+  // with AVX2, two vectors for every double, and spills twice the registers (-20% force row)
+  std::int64_t jw[ROW_CHUNK];
+  for (int k = 0; k < n; k++) jw[k] = jc[k];
   double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
 #pragma omp simd reduction(+ : dei, dsi)
   for (int k = 0; k < n; k++) {
-    const int j = jc[k];
+    const std::int64_t j = jw[k];
     const int jt = UNIFORM ? 1 : type[j];
     SDPDVE::PairInput p;
     p.dx = xt - x[3 * j];
