@@ -154,9 +154,11 @@ class CounterRandom {
 // ---- the pair momentum noise: Philox4x32-10 over rows of pairs ---------------------------------
 //
 // A pair (tag_lo = min(tag_i, tag_j), tag_hi = max) at timestep n draws eight uniforms of zero mean
-// and unit variance on (-sqrt 3, sqrt 3) with 32-bit resolution: the words of blocks b = 0, 1 of
-// Random123's Philox4x32-10 with counter (tag_lo, tag_hi, n mod 2^32, 2 (n div 2^32) + b) and key
-// (seed, stream 1). IDs must be below 2^32 (the pair style checks).
+// and unit variance on (-sqrt 3, sqrt 3) with 16-bit resolution: number 2 w + h is half h (0 the
+// low, 1 the high 16 bits) of word w of Random123's Philox4x32-10 with counter
+// (tag_lo, tag_hi, n mod 2^32, 2 (n div 2^32)) and key (seed, stream 1). One block per pair: the
+// numbers' law is the uniform's to a variance of 1 - 2^-32, and sixteen bits are far finer than
+// anything a sum of pair kicks resolves. IDs must be below 2^32 (the pair style checks).
 
 // Philox4x32-10 of one counter, bit-identical to r123::Philox4x32 (test_noise checks)
 struct PhiloxWords {
@@ -183,12 +185,12 @@ inline PhiloxWords philox4x32_10(std::uint32_t c0, std::uint32_t c1, std::uint32
   return {{c0, c1, c2, c3}};
 }
 
-// a 32-bit word as a uniform of zero mean and unit variance: (s + 1/2) 2 sqrt(3) / 2^32 with
-// s = u - 2^31 as a signed integer; exactly symmetric about 0
-inline double unit_uniform_of_word(std::uint32_t u)
+// a 16-bit half word as a uniform of zero mean and unit variance: (s + 1/2) 2 sqrt(3) / 2^16
+// with s = h - 2^15; exactly symmetric about 0
+inline double unit_uniform_of_half(std::uint32_t h)
 {
-  constexpr double scale = 1.7320508075688772935 * 0x1.0p-31;
-  return (static_cast<double>(static_cast<std::int32_t>(u ^ 0x80000000u)) + 0.5) * scale;
+  constexpr double scale = 1.7320508075688772935 * 0x1.0p-15;
+  return (static_cast<double>(static_cast<std::int32_t>(h) - 32768) + 0.5) * scale;
 }
 
 // the eight numbers of one pair (scalar reference of pair_uniform_rows, sdpd_ve_noise_simd.h)
@@ -199,9 +201,10 @@ inline void pair_uniforms(std::uint32_t seed, std::uint64_t timestep, std::uint3
   const std::uint32_t step_lo = static_cast<std::uint32_t>(timestep);
   const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
   const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
-  for (std::uint32_t b = 0; b < 2; ++b) {
-    const PhiloxWords r = philox4x32_10(lo, hi, step_lo, step_hi | b, seed, stream);
-    for (int k = 0; k < 4; ++k) out[4 * b + k] = unit_uniform_of_word(r.w[k]);
+  const PhiloxWords r = philox4x32_10(lo, hi, step_lo, step_hi, seed, stream);
+  for (int w = 0; w < 4; ++w) {
+    out[2 * w] = unit_uniform_of_half(r.w[w] & 0xFFFFu);
+    out[2 * w + 1] = unit_uniform_of_half(r.w[w] >> 16);
   }
 }
 

@@ -2,9 +2,10 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight (AVX2) or
-// sixteen (AVX-512F) pairs per instruction, and pair_uniform_rows, which picks the widest the CPU
-// has at run time. Every path is bit-identical to the scalar reference pair_uniforms of
+// The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight pairs per
+// AVX2 instruction (two groups of eight interleaved), and pair_uniform_rows, which takes it where
+// the CPU has AVX2. (A single block per pair, with 16-bit numbers, costs on AVX2 what two blocks
+// on AVX-512F did: that path was dropped.) Every path is bit-identical to the scalar reference pair_uniforms of
 // sdpd_ve_noise.h (test_noise checks). The x86 intrinsics are kept here, out of the header that
 // every file includes; only the row noise (pair_sdpd_ve_rows.cpp) and its test include this one.
 
@@ -55,35 +56,48 @@ __attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i *c, std::
   }
 }
 
-__attribute__((target("avx2"))) inline void unit_uniforms_avx2(__m256i words, double *out)
+// the halves of eight words as uniforms (unit_uniform_of_half): low halves to low[0 .. 8), high
+// halves to high[0 .. 8)
+__attribute__((target("avx2"))) inline void unit_halves_avx2(__m256i words, double *low,
+                                                             double *high)
 {
-  const __m256i sign = _mm256_set1_epi32(static_cast<int>(0x80000000u));
-  const __m256d scale = _mm256_set1_pd(1.7320508075688772935 * 0x1.0p-31);
+  const __m256i mask = _mm256_set1_epi32(0xFFFF), offset = _mm256_set1_epi32(32768);
+  const __m256d scale = _mm256_set1_pd(1.7320508075688772935 * 0x1.0p-15);
   const __m256d half = _mm256_set1_pd(0.5);
-  const __m256i s = _mm256_xor_si256(words, sign);
-  const __m256d a = _mm256_cvtepi32_pd(_mm256_castsi256_si128(s));
-  const __m256d b = _mm256_cvtepi32_pd(_mm256_extracti128_si256(s, 1));
-  _mm256_storeu_pd(out, _mm256_mul_pd(_mm256_add_pd(a, half), scale));
-  _mm256_storeu_pd(out + 4, _mm256_mul_pd(_mm256_add_pd(b, half), scale));
+  const __m256i halves[2] = {_mm256_sub_epi32(_mm256_and_si256(words, mask), offset),
+                             _mm256_sub_epi32(_mm256_srli_epi32(words, 16), offset)};
+  double *out[2] = {low, high};
+  for (int h = 0; h < 2; ++h) {
+    const __m256d a = _mm256_cvtepi32_pd(_mm256_castsi256_si128(halves[h]));
+    const __m256d b = _mm256_cvtepi32_pd(_mm256_extracti128_si256(halves[h], 1));
+    _mm256_storeu_pd(out[h], _mm256_mul_pd(_mm256_add_pd(a, half), scale));
+    _mm256_storeu_pd(out[h] + 4, _mm256_mul_pd(_mm256_add_pd(b, half), scale));
+  }
 }
 
-// the eight numbers of the eight pairs (lo, hi): blocks b = 0, 1 of each pair's counter
-__attribute__((target("avx2"))) inline void pair_uniforms_avx2(std::uint32_t seed,
-                                                               std::uint64_t timestep, __m256i lo,
-                                                               __m256i hi, double *out, int stride)
+// the eight numbers of 8 N pairs (lo, hi; pairs 8 s .. 8 s + 7 in state s, whose rounds go
+// together), number c of pair k to out[c stride + k]
+template <int N>
+__attribute__((target("avx2"))) inline void
+pair_uniforms_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                   const std::uint32_t *hi, double *out, int stride)
 {
   const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
   const __m256i step_lo = _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
-  const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
-  __m256i c[8];
-  for (std::uint32_t b = 0; b < 2; ++b) {
-    c[4 * b] = lo;
-    c[4 * b + 1] = hi;
-    c[4 * b + 2] = step_lo;
-    c[4 * b + 3] = _mm256_set1_epi32(static_cast<int>(step_hi | b));
+  const __m256i step_hi =
+      _mm256_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep >> 32) << 1));
+  __m256i c[4 * N];
+  for (int s = 0; s < N; ++s) {
+    c[4 * s] = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(lo + 8 * s));
+    c[4 * s + 1] = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(hi + 8 * s));
+    c[4 * s + 2] = step_lo;
+    c[4 * s + 3] = step_hi;
   }
-  philox4x32_10_avx2<2>(c, seed, stream);
-  for (int w = 0; w < 8; ++w) unit_uniforms_avx2(c[w], out + w * stride);
+  philox4x32_10_avx2<N>(c, seed, stream);
+  for (int s = 0; s < N; ++s)
+    for (int w = 0; w < 4; ++w)
+      unit_halves_avx2(c[4 * s + w], out + 2 * w * stride + 8 * s,
+                       out + (2 * w + 1) * stride + 8 * s);
 }
 
 __attribute__((target("avx2"))) inline void
@@ -91,23 +105,23 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
                        const std::uint32_t *hi, int n, int stride, double *out)
 {
   int k = 0;
-  for (; k + 8 <= n; k += 8)
-    pair_uniforms_avx2(
-        seed, timestep, _mm256_loadu_si256(reinterpret_cast<const __m256i *>(lo + k)),
-        _mm256_loadu_si256(reinterpret_cast<const __m256i *>(hi + k)), out + k, stride);
+  for (; k + 16 <= n; k += 16)
+    pair_uniforms_avx2<2>(seed, timestep, lo + k, hi + k, out + k, stride);
   if (k == n) return;
-  // the tail of 1 to 7 pairs in padded lanes (a scalar Philox costs four times a lane)
-  alignas(32) std::uint32_t tail_lo[8] = {}, tail_hi[8] = {};
-  alignas(32) double tail[8 * 8];
+  // the tail of 1 to 15 pairs in padded lanes (a scalar Philox costs four times a lane)
+  alignas(32) std::uint32_t tail_lo[16] = {}, tail_hi[16] = {};
+  alignas(32) double tail[8 * 16];
   const int m = n - k;
   for (int l = 0; l < m; ++l) {
     tail_lo[l] = lo[k + l];
     tail_hi[l] = hi[k + l];
   }
-  pair_uniforms_avx2(seed, timestep, _mm256_load_si256(reinterpret_cast<const __m256i *>(tail_lo)),
-                     _mm256_load_si256(reinterpret_cast<const __m256i *>(tail_hi)), tail, 8);
-  for (int w = 0; w < 8; ++w)
-    for (int l = 0; l < m; ++l) out[w * stride + k + l] = tail[w * 8 + l];
+  if (m > 8)
+    pair_uniforms_avx2<2>(seed, timestep, tail_lo, tail_hi, tail, 16);
+  else
+    pair_uniforms_avx2<1>(seed, timestep, tail_lo, tail_hi, tail, 16);
+  for (int c = 0; c < 8; ++c)
+    for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 16 + l];
 }
 // The conformation noise's words (sdpd_ve_conformation_noise_lanes.h): blocks first .. first + 3
 // of four particles' counters (tag_lo, tag_hi, step_lo, step_hi | block), word w of block
@@ -139,70 +153,6 @@ conformation_words_avx2(std::uint32_t seed, std::uint32_t stream, std::uint32_t 
       }
     }
 }
-
-// The same with 16 lanes (AVX-512F): twice the pairs per instruction
-template <int N>
-__attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
-                                                                    std::uint32_t k1)
-{
-  const __m512i m0 = _mm512_set1_epi64(0xD2511F53u), m1 = _mm512_set1_epi64(0xCD9E8D57u);
-  constexpr __mmask16 odd = 0xAAAA;
-  for (int round = 0; round < 10; ++round) {
-    const __m512i key0 = _mm512_set1_epi32(static_cast<int>(k0));
-    const __m512i key1 = _mm512_set1_epi32(static_cast<int>(k1));
-    for (int s = 0; s < N; ++s) {
-      __m512i *w = c + 4 * s;
-      const __m512i even0 = _mm512_mul_epu32(w[0], m0);
-      const __m512i odd0 = _mm512_mul_epu32(_mm512_srli_epi64(w[0], 32), m0);
-      const __m512i even1 = _mm512_mul_epu32(w[2], m1);
-      const __m512i odd1 = _mm512_mul_epu32(_mm512_srli_epi64(w[2], 32), m1);
-      const __m512i hi0 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even0, 32), odd0);
-      const __m512i lo0 = _mm512_mask_blend_epi32(odd, even0, _mm512_slli_epi64(odd0, 32));
-      const __m512i hi1 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even1, 32), odd1);
-      const __m512i lo1 = _mm512_mask_blend_epi32(odd, even1, _mm512_slli_epi64(odd1, 32));
-      w[0] = _mm512_xor_si512(_mm512_xor_si512(hi1, w[1]), key0);
-      w[2] = _mm512_xor_si512(_mm512_xor_si512(hi0, w[3]), key1);
-      w[1] = lo1;
-      w[3] = lo0;
-    }
-    k0 += 0x9E3779B9u;
-    k1 += 0xBB67AE85u;
-  }
-}
-
-__attribute__((target("avx512f"))) inline void unit_uniforms_avx512(__m512i words, double *out)
-{
-  const __m512i sign = _mm512_set1_epi32(static_cast<int>(0x80000000u));
-  const __m512d scale = _mm512_set1_pd(1.7320508075688772935 * 0x1.0p-31);
-  const __m512d half = _mm512_set1_pd(0.5);
-  const __m512i s = _mm512_xor_si512(words, sign);
-  const __m512d a = _mm512_cvtepi32_pd(_mm512_castsi512_si256(s));
-  const __m512d b = _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(s, 1));
-  _mm512_storeu_pd(out, _mm512_mul_pd(_mm512_add_pd(a, half), scale));
-  _mm512_storeu_pd(out + 8, _mm512_mul_pd(_mm512_add_pd(b, half), scale));
-}
-
-__attribute__((target("avx512f"))) inline void
-pair_uniform_rows_avx512(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
-                         const std::uint32_t *hi, int n, int stride, double *out)
-{
-  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
-  const __m512i step_lo = _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
-  const std::uint32_t step_hi = static_cast<std::uint32_t>(timestep >> 32) << 1;
-  int k = 0;
-  for (; k + 16 <= n; k += 16) {
-    __m512i c[8];
-    for (std::uint32_t b = 0; b < 2; ++b) {
-      c[4 * b] = _mm512_loadu_si512(lo + k);
-      c[4 * b + 1] = _mm512_loadu_si512(hi + k);
-      c[4 * b + 2] = step_lo;
-      c[4 * b + 3] = _mm512_set1_epi32(static_cast<int>(step_hi | b));
-    }
-    philox4x32_10_avx512<2>(c, seed, stream);
-    for (int w = 0; w < 8; ++w) unit_uniforms_avx512(c[w], out + w * stride + k);
-  }
-  pair_uniform_rows_avx2(seed, timestep, lo + k, hi + k, n - k, stride, out + k);
-}
 #endif
 
 // The eight numbers of n pairs given by their (min, max) tags: number c of pair k goes to
@@ -212,12 +162,7 @@ inline void pair_uniform_rows(std::uint32_t seed, std::uint64_t timestep, const 
                               bool allow_simd = true)
 {
 #ifdef SDPD_VE_PHILOX_X86_SIMD
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx512 && allow_simd) {
-    pair_uniform_rows_avx512(seed, timestep, lo, hi, n, stride, out);
-    return;
-  }
   if (avx2 && allow_simd) {
     pair_uniform_rows_avx2(seed, timestep, lo, hi, n, stride, out);
     return;

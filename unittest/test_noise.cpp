@@ -84,12 +84,23 @@ TEST(PairUniforms, PhiloxIsRandom123s)
       const PhiloxWords mine = philox4x32_10(c[0], c[1], c[2], c[3], seed, 1u);
       for (int k = 0; k < 4; ++k) EXPECT_EQ(mine.w[k], ref[k]) << k;
     }
+  // a pair's number 2 w + h is half h of word w of the block (tag_lo, tag_hi, n mod 2^32,
+  // 2 (n div 2^32)) under (seed, stream 1)
+  const std::uint64_t step = (3ull << 32) + 11;
+  const r123::Philox4x32::ctr_type ctr = {{5u, 900u, 11u, 6u}};
+  const r123::Philox4x32::ctr_type ref = r123::Philox4x32()(ctr, {{77u, 1u}});
+  double u[8];
+  pair_uniforms(77, step, 900, 5, u);
+  for (int w = 0; w < 4; ++w) {
+    EXPECT_EQ(u[2 * w], unit_uniform_of_half(ref[w] & 0xFFFFu)) << w;
+    EXPECT_EQ(u[2 * w + 1], unit_uniform_of_half(ref[w] >> 16)) << w;
+  }
 }
 
 TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
 {
-  // rows of 1 to 40 pairs: blocks of 16 for AVX-512, 8 for AVX2, a padded tail of 1 to 7 (what
-  // the CPU has runs), which must not write past the row; steps across the 2^32 boundary
+  // rows of 1 to 40 pairs: groups of 16 with AVX2 (where the CPU has it), a padded tail of 1 to
+  // 15, which must not write past the row; steps across the 2^32 boundary
   constexpr int longest = 40, stride = 48;
   constexpr double untouched = 1234.5;
   std::uint32_t lo[longest], hi[longest];
@@ -146,7 +157,12 @@ TEST(PairUniforms, MeanVarianceAndRange)
   EXPECT_NEAR(sum / n, 0.0, 5.0 / std::sqrt(n));
   EXPECT_NEAR(sum2 / n, 1.0, 5.0 * std::sqrt(0.8 / n));
   EXPECT_LT(largest, std::sqrt(3.0));
-  EXPECT_EQ(unit_uniform_of_word(0u), -unit_uniform_of_word(~0u));    // symmetric about 0
+  EXPECT_EQ(unit_uniform_of_half(0u), -unit_uniform_of_half(0xFFFFu));    // symmetric about 0
+  // 16-bit resolution: the discrete uniform's variance is 1 - 2^-32 (the grid of 2^16 points)
+  double grid2 = 0.0;
+  for (std::uint32_t h = 0; h < 65536; ++h)
+    grid2 += unit_uniform_of_half(h) * unit_uniform_of_half(h);
+  EXPECT_NEAR(grid2 / 65536.0, 1.0 - 0x1.0p-32, 1e-13);
 }
 
 TEST(CounterRandom, GaussianAndUniformMoments)
@@ -631,8 +647,8 @@ std::vector<Mat3> at_rest(ConformationNoise model, const PolymerParams &p, int d
           EXPECT_EQ(status[l], StepStatus::OK);
         }
       } else {
-        conformation_steps(false, lanes, lane_lambda, lane_evec, lane_kappa, polymer, 0.5 * dt,
-                           dim, source, status);
+        conformation_steps(false, lanes, lane_lambda, lane_evec, lane_kappa, polymer, 0.5 * dt, dim,
+                           source, status);
         for (int l = 0; l < lanes; ++l) {
           CounterRandom r(21, NoiseStream::CONFORMATION, s, tag[l], 0);
           EXPECT_EQ(eigen_noise_step(lambda[l], dt, p, dim, r), StepStatus::OK);
