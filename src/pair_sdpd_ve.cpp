@@ -1032,7 +1032,8 @@ void PairSDPDVE::compute_rigid_gradient()
   const int nclear = newton_pair ? nall : nlocal;
   const int dimension = domain->dimension;
   for (int i = 0; i < nclear; i++)
-    for (int k = 0; k < RIGID_SUMS; k++) rigid_sums[i][k] = 0.0;
+    if (solid_[type[i]])    // the sums of solid atoms only (nothing else reads or sends them)
+      for (int k = 0; k < RIGID_SUMS; k++) rigid_sums[i][k] = 0.0;
   const int inum = list->inum;
   const int *ilist = list->ilist;
   for (int ii = 0; ii < inum; ii++) {
@@ -1117,7 +1118,8 @@ void PairSDPDVE::compute_wall_extrapolation()
   const bool hydrostatic = hydrostatic_term();
   const int nsums = wall_sum_count();
   for (int i = 0; i < nclear; i++)
-    for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
+    if (solid_[type[i]])    // the sums of solid atoms only (nothing else reads or sends them)
+      for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
   wall_pairs_.clear();
   const bool keep_pairs = noise_flag || (pressure_d2_ && kappa_flag);
 
@@ -1480,16 +1482,22 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
 
 int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
+  // the solid stages send the values of solid atoms only (a ghost has its owner's type; a
+  // fluid ghost has its S_i from the density stage and no slip or mirror noise): about a tenth
+  // of the volume in a suspension
+  const int *type = atom->type;
   if (comm_stage == STAGE_RIGID) {
     int m = 0;
     for (int k = 0; k < n; k++)
-      for (int c = 0; c < RIGID_FORWARD; c++) buf[m++] = rigid_gradient[list[k]][c];
+      if (solid_[type[list[k]]])
+        for (int c = 0; c < RIGID_FORWARD; c++) buf[m++] = rigid_gradient[list[k]][c];
     return m;
   }
   if (comm_stage == STAGE_WALL) {
     int m = 0;
     for (int k = 0; k < n; k++) {
       const int i = list[k];
+      if (!solid_[type[i]]) continue;
       for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
       for (int c = 0; c < 3; c++) buf[m++] = wall_slip[i][c];
       for (int c = 0; c < 3; c++) buf[m++] = wall_noise[i][c];
@@ -1512,15 +1520,18 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 
 void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
 {
+  const int *type = atom->type;    // the solid stages: solid atoms only (pack_forward_comm)
   if (comm_stage == STAGE_RIGID) {
     int m = 0;
     for (int i = first; i < first + n; i++)
-      for (int c = 0; c < RIGID_FORWARD; c++) rigid_gradient[i][c] = buf[m++];
+      if (solid_[type[i]])
+        for (int c = 0; c < RIGID_FORWARD; c++) rigid_gradient[i][c] = buf[m++];
     return;
   }
   if (comm_stage == STAGE_WALL) {
     int m = 0;
     for (int i = first; i < first + n; i++) {
+      if (!solid_[type[i]]) continue;
       for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
       for (int c = 0; c < 3; c++) wall_slip[i][c] = buf[m++];
       for (int c = 0; c < 3; c++) wall_noise[i][c] = buf[m++];
@@ -1557,10 +1568,11 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
   if (comm_stage == STAGE_DENSITY) {
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
   } else if (comm_stage == STAGE_WALL_SUMS || comm_stage == STAGE_RIGID_SUMS) {
-    int ncol;
+    int ncol;    // solid atoms only, as in pack_forward_comm
     double **sums = solid_sums(ncol);
     for (int i = first; i < first + n; i++)
-      for (int c = 0; c < ncol; c++) buf[m++] = sums[i][c];
+      if (solid_[atom->type[i]])
+        for (int c = 0; c < ncol; c++) buf[m++] = sums[i][c];
   } else {
     for (int i = first; i < first + n; i++) {
       if (kappa_flag)
@@ -1583,7 +1595,8 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
     int ncol;
     double **sums = solid_sums(ncol);
     for (int k = 0; k < n; k++)
-      for (int c = 0; c < ncol; c++) sums[list[k]][c] += buf[m++];
+      if (solid_[atom->type[list[k]]])
+        for (int c = 0; c < ncol; c++) sums[list[k]][c] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
       if (kappa_flag)
