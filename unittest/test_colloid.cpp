@@ -78,7 +78,14 @@ std::vector<std::array<double, 13>> body_rows(const std::string &file)
 
 }    // namespace
 
-class ColloidTest : public LammpsTest {};
+class ColloidTest : public LammpsTest {
+ protected:
+  // passive against active microrheology of the sphere in the fluid of in.brownian variables
+  // fluid (definition below)
+  void passive_motion_is_the_response(const std::map<std::string, std::string> &fluid,
+                                      const std::string &trun, const std::vector<double> &lags,
+                                      double max_error, const std::string &name);
+};
 
 TEST_F(ColloidTest, BrownianSphereEquipartition)
 {
@@ -277,34 +284,36 @@ TEST_F(ColloidTest, ActiveMicrorheologyCreepAndRecoil)
   RecordProperty("same_with_nominal_eta_p", fmt::format("{:.4f}", worst_nominal / largest));
 }
 
-TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
+// Passive against active microrheology by the fluctuation-dissipation theorem (Howto_sdpd_ve
+// §6.11), exact in linear response whatever the resolution, the fluid's inertia or the box: the
+// sphere of BrownianSphereEquipartition (8 across) at rest has per component
+//   <dx^2(t)> = (1 - M/M_total) 2 kB T x_F(t)/F,
+// x_F the displacement under the step force F on the body and -F on the fluid. The factor is the
+// box's momentum, held at zero: the fluid recoils (M V + M_fluid V_fluid = 0), the same factor
+// as in equipartition. x_F must be the response of the thermal fluid: a pull of the Newtonian
+// fluid at rest on its lattice moves the sphere 6-11% less than one of the same fluid after its
+// noise has disordered it (t = 0.2-1.6). So x_F is measured from thermally disordered states: 20
+// time units with noise, then at rest without noise, pulled by +F and by -F from the same state
+// (half the difference cancels the state's own relaxation: the velocities', and in Oldroyd-B the
+// conformation's), averaged over 4 states. The MSD is the time average over trun. Checked: within
+// three standard errors at each lag (10 block means of the MSD and the 4 states' spread), and the
+// errors below max_error.
+void ColloidTest::passive_motion_is_the_response(const std::map<std::string, std::string> &fluid,
+                                                 const std::string &trun,
+                                                 const std::vector<double> &lags, double max_error,
+                                                 const std::string &name)
 {
-  // Passive against active microrheology by the fluctuation-dissipation theorem (Howto_sdpd_ve
-  // §6.11), exact in linear response whatever the resolution, the fluid's inertia or the box: the
-  // sphere of BrownianSphereEquipartition (Newtonian, 8 across) at rest has per component
-  //   <dx^2(t)> = (1 - M/M_total) 2 kB T x_F(t)/F,
-  // x_F the displacement under the step force F on the body and -F on the fluid. The factor is the
-  // box's momentum, held at zero: the fluid recoils (M V + M_fluid V_fluid = 0), the same factor
-  // as in equipartition. x_F must be the response of the thermal fluid: a pull of the fluid at
-  // rest on its lattice moves the sphere 6-11% less than one of the same fluid after its noise has
-  // disordered it (t = 0.2-1.6). So x_F is measured from thermally disordered states: 20 time
-  // units with noise, then at rest without noise, pulled by +F and by -F from the same state (half
-  // the difference cancels the state's own relaxation), averaged over 4 states. The MSD is the
-  // time average over 600 time units. Measured, the ratio with the factor: 0.9957 +- 0.0077,
-  // 0.9911 +- 0.0129, 0.9909 +- 0.0191 at t = 0.2, 0.4, 0.8 (standard errors from 10 block means
-  // of the MSD and the 4 states' spread; 0.981 +- 0.026 at 1.6); without the factor 0.93 (8
-  // standard errors at t = 0.2), against the fluid pulled on its lattice 1.02-1.03. Checked:
-  // within three standard errors at each lag, and the errors below 2.5%.
   auto brownian = [&](std::map<std::string, std::string> vars) {
+    for (const auto &kv : fluid) vars.insert(kv);
     for (const auto &kv : std::map<std::string, std::string>{
-             {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"model", "newtonian"}, {"nout", "2"}})
+             {"N", "8"}, {"aL", "0.21"}, {"dtfac", "0.5"}, {"nout", "2"}})
       vars.insert(kv);
     for (const auto &kv : vars) cmd(fmt::format("variable {} index {}", kv.first, kv.second));
     lmp->input->file(SDPD_VE_EXAMPLES_DIR "/colloid/in.brownian");
     restart_instance();
     return vars["out"];
   };
-  const std::string passive_file = brownian({{"trun", "600"}, {"out", "fdt_passive.dat"}});
+  const std::string passive_file = brownian({{"trun", trun}, {"out", name + "_passive.dat"}});
   const double kT = header_value(passive_file, "kT"), M = header_value(passive_file, "M");
   const double recoil = 1.0 - M / header_value(passive_file, "Mtotal");
   const auto passive = body_rows(passive_file);
@@ -312,17 +321,17 @@ TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
   const double dt_out = passive[1][0] - passive[0][0];
 
   const double F = 0.002;
-  const std::vector<double> lags = {0.2, 0.4, 0.8};
   std::vector<std::vector<double>> response(lags.size());    // x_F(t) per state
   for (int state = 0; state < 4; ++state) {
     std::array<BodyTrack, 2> pulled;
     for (int sign = 0; sign < 2; ++sign)
-      pulled[sign] = read_track(brownian({{"quench", "yes"},
-                                          {"tequil", "20"},
-                                          {"seed", fmt::format("{}", 7001 + 2 * state)},
-                                          {"F", fmt::format("{}", sign ? -F : F)},
-                                          {"trun", "0.9"},
-                                          {"out", fmt::format("fdt_pull{}{}.dat", state, sign)}}));
+      pulled[sign] =
+          read_track(brownian({{"quench", "yes"},
+                               {"tequil", "20"},
+                               {"seed", fmt::format("{}", 7001 + 2 * state)},
+                               {"F", fmt::format("{}", sign ? -F : F)},
+                               {"trun", fmt::format("{}", 1.1 * lags.back())},
+                               {"out", fmt::format("{}_pull{}{}.dat", name, state, sign)}}));
     for (size_t l = 0; l < lags.size(); ++l) {
       const size_t k = static_cast<size_t>(std::lround(lags[l] / dt_out));
       ASSERT_LT(k, pulled[1].x.size());
@@ -345,11 +354,36 @@ TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
     const double expected = recoil * 2.0 * kT * x_F / F;
     const double ratio = msd / expected;
     const double err = ratio * std::hypot(msd_err / msd, x_F_err / x_F);
-    EXPECT_NEAR(ratio, 1.0, 3.0 * err) << "t = " << k * dt_out;
-    EXPECT_LT(err, 0.025) << "t = " << k * dt_out;
+    EXPECT_NEAR(ratio, 1.0, 3.0 * err) << name << " t = " << k * dt_out;
+    EXPECT_LT(err, max_error) << name << " t = " << k * dt_out;
     RecordProperty(fmt::format("msd_over_fdt_t{}", lags[l]),
                    fmt::format("{:.4f} +- {:.4f}", ratio, err));
   }
+}
+
+TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
+{
+  // Newtonian (eta = 0.1, Tait, thermal Mach number 0.15), 600 time units. Measured, the ratio
+  // with the box's factor: 1.0091 +- 0.0187, 0.9991 +- 0.0216, 0.9918 +- 0.0234 at t = 0.2, 0.4,
+  // 0.8 (with the earlier pair noise stream 0.9957 +- 0.0077, 0.9911 +- 0.0129, 0.9909 +- 0.0191,
+  // and 0.981 +- 0.026 at 1.6); without the factor 0.93 (8 standard errors at t = 0.2), against
+  // the fluid pulled on its lattice 1.02-1.03.
+  passive_motion_is_the_response({{"model", "newtonian"}}, "600", {0.2, 0.4, 0.8}, 0.025, "fdt");
+}
+
+TEST_F(ColloidTest, OldroydBPassiveMotionIsTheResponseOfTheThermalFluid)
+{
+  // Passive microrheology in the viscoelastic fluid (issue: the shorter test of the Oldroyd-B
+  // MSD): the same check in Oldroyd-B with tensor conformation noise, eta_s = 0.1, G = 0.3,
+  // tau = 1 (eta0 = 0.4), N_p = 100, over 1000 time units. The MSD here crosses from the
+  // solvent's ballistic-diffusive motion to the elastic plateau near t = tau; the relation holds
+  // for any linear fluid, so it checks the fluctuation-dissipation balance of the momentum noise,
+  // the conformation noise and the solid coupling together at the lags where the statistics
+  // resolve it. Measured: 1.0137 +- 0.0103, 1.0098 +- 0.0123, 1.0091 +- 0.0123, 1.0049 +- 0.0153
+  // at t = 0.1, 0.2, 0.4, 0.8 (earlier runs of 1000 time units against the creep of the fluid on
+  // its lattice, with other streams: 1.018, 1.017, 1.016, 1.012 +- 0.9-2%).
+  passive_motion_is_the_response({{"model", "oldroydb"}, {"tau", "1"}, {"G", "0.3"}, {"Np", "100"}},
+                                 "1000", {0.1, 0.2, 0.4, 0.8}, 0.025, "fdt_ob");
 }
 
 TEST_F(ColloidTest, SphereAcrossLeesEdwardsBoundary)
