@@ -149,6 +149,17 @@ class Determinism : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override { write_lattice_data(); }
 };
+
+// the reference trajectory: newton on, all ranks, 40 steps
+std::map<tagint, std::vector<double>> reference_state(const std::string &noise)
+{
+  auto reference = make_lammps(MPI_COMM_WORLD);
+  run_commands(reference, system_commands("on", noise));
+  run_commands(reference, {"run 40"});
+  auto state = gather_state(reference);
+  delete reference;
+  return state;
+}
 }    // namespace
 
 TEST_P(Determinism, MomentumConservedToRoundoff)
@@ -194,11 +205,7 @@ TEST_P(Determinism, MomentumConservedToRoundoff)
 TEST_P(Determinism, NewtonOnOffAndRankCountAgree)
 {
   const std::string noise = GetParam();
-  auto reference = make_lammps(MPI_COMM_WORLD);
-  run_commands(reference, system_commands("on", noise));
-  run_commands(reference, {"run 40"});
-  const auto s_ref = gather_state(reference);
-  delete reference;
+  const auto s_ref = reference_state(noise);
 
   auto off = make_lammps(MPI_COMM_WORLD);
   run_commands(off, system_commands("off", noise));
@@ -243,11 +250,7 @@ TEST_P(Determinism, PairConstantsReadOnceOrByTypeAgree)
   // takes the by-type path, type 2 the read-once path, the physics is the reference's, and the
   // arithmetic is the same: the trajectories must agree bit for bit.
   const std::string noise = GetParam();
-  auto reference = make_lammps(MPI_COMM_WORLD);
-  run_commands(reference, system_commands("on", noise));
-  run_commands(reference, {"run 40"});
-  const auto s_ref = gather_state(reference);
-  delete reference;
+  const auto s_ref = reference_state(noise);
 
   std::vector<std::string> typed = system_commands("on", noise);
   const double dr = 1.0 / N;
