@@ -80,8 +80,8 @@ std::vector<std::array<double, 13>> body_rows(const std::string &file)
 
 class ColloidTest : public LammpsTest {
  protected:
-  // passive against active microrheology of the sphere in the fluid of in.brownian variables
-  // fluid (definition below)
+  // passive against active microrheology of in.brownian's sphere in the fluid that the
+  // in.brownian variables `fluid` set up (definition below)
   void passive_motion_is_the_response(const std::map<std::string, std::string> &fluid,
                                       const std::string &trun, const std::vector<double> &lags,
                                       double max_error, const std::string &name);
@@ -373,8 +373,8 @@ TEST_F(ColloidTest, PassiveMotionIsTheResponseOfTheThermalFluid)
 
 TEST_F(ColloidTest, OldroydBPassiveMotionIsTheResponseOfTheThermalFluid)
 {
-  // Passive microrheology in the viscoelastic fluid (issue: the shorter test of the Oldroyd-B
-  // MSD): the same check in Oldroyd-B with tensor conformation noise, eta_s = 0.1, G = 0.3,
+  // Passive microrheology in the viscoelastic fluid, short enough for every build: the same
+  // check in Oldroyd-B with tensor conformation noise, eta_s = 0.1, G = 0.3,
   // tau = 1 (eta0 = 0.4), N_p = 100, over 1000 time units. The MSD here crosses from the
   // solvent's ballistic-diffusive motion to the elastic plateau near t = tau; the relation holds
   // for any linear fluid, so it checks the fluctuation-dissipation balance of the momentum noise,
