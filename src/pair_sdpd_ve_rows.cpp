@@ -245,30 +245,26 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
   const double *fx = columns + COL_FX * stride, *fy = columns + COL_FY * stride;
   const double *fz = columns + COL_FZ * stride, *vw = columns + COL_VW * stride;
   const double *dej = columns + COL_DEJ * stride, *dsj = columns + COL_DSJ * stride;
-  if constexpr (KAPPA && D == 3) {
-    // force and velocity gradient four neighbours at a time (sdpd_ve_scatter.h)
+  // 3D with kappa: force and velocity gradient four neighbours at a time (sdpd_ve_scatter.h)
+  constexpr bool four_at_a_time = KAPPA && D == 3;
+  if constexpr (four_at_a_time) {
     static_assert(COL_FY == COL_FX + 1 && COL_FZ == COL_FX + 2 && COL_VW == COL_FX + 3,
                   "the force columns, then the nine kappa columns");
     SDPDVE::scatter_force_kappa(jc, n, nlimit, columns + COL_FX * stride, stride, f, kappa);
-    if constexpr (THERMAL)
-      for (int k = 0; k < n; k++) {
-        const int j = jc[k];
-        if (j >= nlimit) continue;
-        energy_rate[j] += dej[k];
-        entropy_rate[j] += dsj[k];
-      }
-    return;
+    if constexpr (!THERMAL) return;
   }
   for (int k = 0; k < n; k++) {
     const int j = jc[k];
     if (j >= nlimit) continue;
-    double *fj = f + 3 * j;
-    fj[0] -= fx[k];
-    fj[1] -= fy[k];
-    fj[2] -= fz[k];
-    if constexpr (KAPPA) {    // 2D (3D above): the in-plane components xx, xy, yx, yy
-      double *kj = kappa + 9 * j;
-      for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
+    if constexpr (!four_at_a_time) {
+      double *fj = f + 3 * j;
+      fj[0] -= fx[k];
+      fj[1] -= fy[k];
+      fj[2] -= fz[k];
+      if constexpr (KAPPA) {    // 2D: the in-plane components xx, xy, yx, yy
+        double *kj = kappa + 9 * j;
+        for (int c : {0, 1, 3, 4}) kj[c] += vw[c * stride + k];
+      }
     }
     if constexpr (THERMAL) {
       energy_rate[j] += dej[k];
@@ -285,7 +281,8 @@ DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel, bool uniform
 {
   using SDPDVE::KernelType;
   if (kernel == KernelType::QUINTIC)
-    return uniform ? density_row<KernelType::QUINTIC, true> : density_row<KernelType::QUINTIC, false>;
+    return uniform ? density_row<KernelType::QUINTIC, true>
+                   : density_row<KernelType::QUINTIC, false>;
   return uniform ? density_row<KernelType::WENDLAND_C2, true>
                  : density_row<KernelType::WENDLAND_C2, false>;
 }
