@@ -17,9 +17,10 @@
 //    compiler vectorises (log_of_fraction below, within 2 ulp of std::log);
 //  - the chi-squared variates chi^2(n - a) = 2 Gamma((n - a)/2) by Marsaglia and Tsang's
 //    rejection with the words of block 0 as its uniforms. A rejected draw (4.8% of them at
-//    shape 1, 1.4% at 2.5, 0.3% at 10), a shape below 1 or the singular Wishart of an integer n <= D - 1 (the
-//    smallest Np) is drawn instead by CounterRandom (seed, stream 3, step, tag, 1 + a): still a
-//    pure function of the particle, and an independent draw, so the sample stays exact.
+//    shape 1, 1.4% at 2.5, 0.3% at 10), a shape below 1 or the singular Wishart of an integer
+//    n <= D - 1 (the smallest Np) is drawn instead by CounterRandom (seed, stream 3, step, tag,
+//    1 + a): still a pure function of the particle, and an independent draw, so the sample stays
+//    exact.
 
 #ifndef SDPD_VE_CONFORMATION_NOISE_LANES_H
 #define SDPD_VE_CONFORMATION_NOISE_LANES_H
@@ -47,7 +48,7 @@ inline void conformation_words(std::uint32_t seed, std::uint64_t step, const std
   const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::CONFORMATION);
   const std::uint32_t step_lo = static_cast<std::uint32_t>(step);
   const std::uint32_t step_hi = static_cast<std::uint32_t>(step >> 32) << 8;
-#ifdef SDPD_VE_PHILOX_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) {
     conformation_words_avx2(seed, stream, step_lo, step_hi, tag_lo, tag_hi, 4 * call, out);
@@ -260,10 +261,9 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
 // the noisy M' gives the new eigen-pairs. A lane whose M is not positive definite (a discrete
 // step left the cone) is rediagonalised and repaired first (half_step_status[l]), then takes the
 // noise from its eigenvalues. status[l]: the final rediagonalisation, then FENE-P overextension.
-inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step,
-                                                 int lanes, const std::uint64_t *tag,
-                                                 double *const *lambda, double *const *evec,
-                                                 const double *const *kappa,
+inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,
+                                                 const std::uint64_t *tag, double *const *lambda,
+                                                 double *const *evec, const double *const *kappa,
                                                  const PolymerParams *const *polymer, double dt,
                                                  int dimension, double source,
                                                  StepStatus *half_step_status, StepStatus *status)

@@ -15,10 +15,7 @@
 
 #include <cstdint>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#define SDPD_VE_IN_RANGE_X86_SIMD 1
-#endif
+#include "sdpd_ve_simd.h"
 
 namespace SDPDVE {
 
@@ -43,7 +40,7 @@ inline int expand_in_range_scalar(const int *list, int n, const std::uint64_t *b
   return count;
 }
 
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
 __attribute__((target("avx512f,popcnt"))) inline int
 expand_in_range_avx512(const int *list, int n, const std::uint64_t *bits, int mask, int *out)
 {
@@ -71,7 +68,7 @@ inline std::uint64_t in_range_word_scalar(const double *rsq, int n, double cutsq
   return word;
 }
 
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
 __attribute__((target("avx2"))) inline std::uint64_t in_range_word_avx2(const double *rsq, int n,
                                                                         double cutsq)
 {
@@ -80,8 +77,8 @@ __attribute__((target("avx2"))) inline std::uint64_t in_range_word_avx2(const do
   int k = 0;
   for (; k + 4 <= n; k += 4) {
     const __m256d r = _mm256_loadu_pd(rsq + k);
-    const __m256d in = _mm256_and_pd(_mm256_cmp_pd(r, cut, _CMP_LT_OQ),
-                                     _mm256_cmp_pd(r, zero, _CMP_GT_OQ));
+    const __m256d in =
+        _mm256_and_pd(_mm256_cmp_pd(r, cut, _CMP_LT_OQ), _mm256_cmp_pd(r, zero, _CMP_GT_OQ));
     word |= static_cast<std::uint64_t>(_mm256_movemask_pd(in)) << k;
   }
   return word | (k < n ? in_range_word_scalar(rsq + k, n - k, cutsq) << k : 0);
@@ -90,14 +87,14 @@ __attribute__((target("avx2"))) inline std::uint64_t in_range_word_avx2(const do
 
 inline std::uint64_t in_range_word(const double *rsq, int n, double cutsq, bool allow_simd = true)
 {
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) return in_range_word_avx2(rsq, n, cutsq);
 #endif
   return in_range_word_scalar(rsq, n, cutsq);
 }
 
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
 // AVX2 has no compress: eight entries at a time, their set bits' positions from a table of the
 // 256 left-packing permutations (8 KB), applied by one vpermd
 struct LeftPackTable {
@@ -129,8 +126,7 @@ expand_in_range_avx2(const int *list, int n, const std::uint64_t *bits, int mask
     const __m256i load_mask = _mm256_cmpeq_epi32(selected, lane_bit);
     const __m256i entries =
         _mm256_and_si256(_mm256_maskload_epi32(list + k, load_mask), entry_mask);
-    const __m256i order =
-        _mm256_load_si256(reinterpret_cast<const __m256i *>(LEFT_PACK.index[in]));
+    const __m256i order = _mm256_load_si256(reinterpret_cast<const __m256i *>(LEFT_PACK.index[in]));
     _mm256_storeu_si256(reinterpret_cast<__m256i *>(out + count),
                         _mm256_permutevar8x32_epi32(entries, order));
     count += __builtin_popcount(in);
@@ -144,7 +140,7 @@ expand_in_range_avx2(const int *list, int n, const std::uint64_t *bits, int mask
 inline int expand_in_range(const int *list, int n, const std::uint64_t *bits, int mask, int *out,
                            bool allow_simd = true)
 {
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx512 && allow_simd) return expand_in_range_avx512(list, n, bits, mask, out);

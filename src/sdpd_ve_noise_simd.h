@@ -5,9 +5,10 @@
 // The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight pairs per
 // AVX2 instruction (two groups of eight interleaved), and pair_uniform_rows, which takes it where
 // the CPU has AVX2. (A single block per pair, with 16-bit numbers, costs on AVX2 what two blocks
-// on AVX-512F did: that path was dropped.) Every path is bit-identical to the scalar reference pair_uniforms of
-// sdpd_ve_noise.h (test_noise checks). The x86 intrinsics are kept here, out of the header that
-// every file includes; only the row noise (pair_sdpd_ve_rows.cpp) and its test include this one.
+// on AVX-512F did: that path was dropped.) Every path is bit-identical to the scalar reference
+// pair_uniforms of sdpd_ve_noise.h (test_noise checks). The x86 intrinsics are kept here, out of
+// the header that every file includes; only the row noise (pair_sdpd_ve_rows.cpp), the
+// conformation noise lanes and their tests include this one.
 
 #ifndef SDPD_VE_NOISE_SIMD_H
 #define SDPD_VE_NOISE_SIMD_H
@@ -16,14 +17,11 @@
 
 #include <cstdint>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#define SDPD_VE_PHILOX_X86_SIMD 1
-#endif
+#include "sdpd_ve_simd.h"
 
 namespace SDPDVE {
 
-#ifdef SDPD_VE_PHILOX_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
 // Eight pairs at once: 32-bit lanes, _mm256_mul_epu32 multiplies the even lanes, and the odd
 // lanes after a shift; the high and low words are blended back into lane order. N independent
 // states (words c[4s] .. c[4s + 3]) go round by round together: one state's ten rounds are a chain
@@ -161,7 +159,7 @@ inline void pair_uniform_rows(std::uint32_t seed, std::uint64_t timestep, const 
                               const std::uint32_t *hi, int n, int stride, double *out,
                               bool allow_simd = true)
 {
-#ifdef SDPD_VE_PHILOX_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) {
     pair_uniform_rows_avx2(seed, timestep, lo, hi, n, stride, out);

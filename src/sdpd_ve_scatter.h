@@ -15,10 +15,7 @@
 #ifndef SDPD_VE_SCATTER_H
 #define SDPD_VE_SCATTER_H
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
-#define SDPD_VE_SCATTER_X86_SIMD 1
-#endif
+#include "sdpd_ve_simd.h"
 
 namespace SDPDVE {
 
@@ -36,7 +33,7 @@ inline void scatter_force_kappa_scalar(const int *jc, int n, int nlimit, const d
   }
 }
 
-#ifdef SDPD_VE_SCATTER_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
 // rows of the 4x4 block a[0..3] (a[c]: column c of four neighbours) as each neighbour's four
 // values: out[l] = (a[0][l], a[1][l], a[2][l], a[3][l])
 __attribute__((target("avx2"))) inline void transpose4(const __m256d *a, __m256d *out)
@@ -80,10 +77,10 @@ scatter_force_kappa_avx2(const int *jc, int n, int nlimit, const double *columns
 }
 #endif
 
-inline void scatter_force_kappa(const int *jc, int n, int nlimit, const double *columns,
-                                int stride, double *f, double *kappa, bool allow_simd = true)
+inline void scatter_force_kappa(const int *jc, int n, int nlimit, const double *columns, int stride,
+                                double *f, double *kappa, bool allow_simd = true)
 {
-#ifdef SDPD_VE_SCATTER_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) {
     scatter_force_kappa_avx2(jc, n, nlimit, columns, stride, f, kappa);

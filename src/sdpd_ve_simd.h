@@ -18,4 +18,12 @@
 #define SDPD_VE_CLONES
 #endif
 
+// SDPD_VE_X86_INTRINSICS where GCC-style x86 intrinsics are available: the hand-vectorised paths
+// (sdpd_ve_in_range.h, sdpd_ve_noise_simd.h, sdpd_ve_scatter.h) are compiled for AVX2 or
+// AVX-512F by target attributes and chosen at run time by the CPU, with scalar paths beside them
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define SDPD_VE_X86_INTRINSICS 1
+#endif
+
 #endif

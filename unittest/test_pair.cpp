@@ -202,7 +202,7 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
       out.resize(count);
       EXPECT_EQ(out, expected) << "n " << n << " simd " << simd;
     }
-#ifdef SDPD_VE_IN_RANGE_X86_SIMD
+#ifdef SDPD_VE_X86_INTRINSICS
     if (__builtin_cpu_supports("avx2")) {    // the AVX2 path also where AVX-512F is preferred
       std::vector<int> out(n + IN_RANGE_SLACK, -1);
       const int count = expand_in_range_avx2(list.data(), n, bits.data(), mask, out.data());
