@@ -18,6 +18,17 @@ using namespace SDPDVE;
 
 namespace {
 
+// a reproducible sequence for test inputs (Knuth's MMIX linear congruential generator, top 53 bits)
+struct TestSequence {
+  std::uint64_t state;
+  std::uint64_t next()
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 11;
+  }
+  double uniform() { return (double) next() * 0x1.0p-53 - 0.5; }    // on [-1/2, 1/2)
+};
+
 // a pair at r = (0.3, -0.2, 0.1), with a kernel slope, densities and a full stress
 PairInput sample_pair()
 {
@@ -175,15 +186,14 @@ TEST(PairVirial, FrictionTallyIsItsTwoParts)
 
 // The in-range bits of a neighbour list expand to the listed entries whose bits are set, in list
 // order and with the special-bond bits masked off: every path (AVX-512F compress, the AVX2
-// permutation, where the CPU has them; the loop over set bits) against a direct selection, for lengths around the word and
-// 16-entry boundaries and random bit patterns.
+// permutation, where the CPU has them; the loop over set bits) against a direct selection, for
+// lengths around the word and 16-entry boundaries and random bit patterns.
 TEST(InRange, ExpandsTheSetBitsInListOrder)
 {
   const int mask = 0x1FFFFFFF;    // LAMMPS' NEIGHMASK
-  std::uint64_t state = 12345;
-  const auto next = [&state]() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return state >> 11;
+  TestSequence sequence{12345};
+  const auto next = [&sequence]() {
+    return sequence.next();
   };
   for (const int n : {0, 1, 15, 16, 17, 63, 64, 65, 73, 128, 200}) {
     std::vector<int> list(n);
@@ -219,10 +229,9 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
 // entries at exactly 0 and exactly the cutoff (both out)
 TEST(InRange, WordOfOneCutoff)
 {
-  std::uint64_t state = 99;
-  const auto next = [&state]() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return state >> 11;
+  TestSequence sequence{99};
+  const auto next = [&sequence]() {
+    return sequence.next();
   };
   const double cutsq = 9.0;
   for (const int n : {0, 1, 3, 4, 5, 31, 63, 64}) {
@@ -245,10 +254,9 @@ TEST(InRange, WordOfOneCutoff)
 TEST(Scatter, ForceAndVelocityGradientReachEachNeighbourOnce)
 {
   const int stride = 128, atoms = 40, nlimit = 30;
-  std::uint64_t state = 777;
-  const auto uniform = [&state]() {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return (double) (state >> 11) * 0x1.0p-53 - 0.5;
+  TestSequence sequence{777};
+  const auto uniform = [&sequence]() {
+    return sequence.uniform();
   };
   std::vector<double> columns(12 * stride);
   for (double &c : columns) c = uniform();
