@@ -192,16 +192,14 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
 {
   const int mask = 0x1FFFFFFF;    // LAMMPS' NEIGHMASK
   TestSequence sequence{12345};
-  const auto next = [&sequence]() {
-    return sequence.next();
-  };
   for (const int n : {0, 1, 15, 16, 17, 63, 64, 65, 73, 128, 200}) {
     std::vector<int> list(n);
-    for (int k = 0; k < n; k++) list[k] = (int) (next() % 100000) | ((int) (next() & 3) << 30);
+    for (int k = 0; k < n; k++)
+      list[k] = (int) (sequence.next() % 100000) | ((int) (sequence.next() & 3) << 30);
     std::vector<std::uint64_t> bits(in_range_words(n), 0);
     std::vector<int> expected;
     for (int k = 0; k < n; k++)
-      if (next() % 4 != 0) {
+      if (sequence.next() % 4 != 0) {
         bits[k / 64] |= std::uint64_t(1) << (k % 64);
         expected.push_back(list[k] & mask);
       }
@@ -230,13 +228,10 @@ TEST(InRange, ExpandsTheSetBitsInListOrder)
 TEST(InRange, WordOfOneCutoff)
 {
   TestSequence sequence{99};
-  const auto next = [&sequence]() {
-    return sequence.next();
-  };
   const double cutsq = 9.0;
   for (const int n : {0, 1, 3, 4, 5, 31, 63, 64}) {
     std::vector<double> rsq(n);
-    for (int k = 0; k < n; k++) rsq[k] = (double) (next() % 1200) * 0.01;    // 0 .. 12
+    for (int k = 0; k < n; k++) rsq[k] = (double) (sequence.next() % 1200) * 0.01;    // 0 .. 12
     if (n > 2) rsq[1] = 0.0, rsq[2] = cutsq;
     std::uint64_t expected = 0;
     for (int k = 0; k < n; k++)
@@ -255,17 +250,14 @@ TEST(Scatter, ForceAndVelocityGradientReachEachNeighbourOnce)
 {
   const int stride = 128, atoms = 40, nlimit = 30;
   TestSequence sequence{777};
-  const auto uniform = [&sequence]() {
-    return sequence.uniform();
-  };
   std::vector<double> columns(12 * stride);
-  for (double &c : columns) c = uniform();
+  for (double &c : columns) c = sequence.uniform();
   for (const int n : {0, 1, 3, 4, 5, 8, 13, 36}) {
     std::vector<int> jc(n);
     for (int k = 0; k < n; k++) jc[k] = (k < 20) ? k + 2 : atoms - 1 - (k - 20);    // 2, 3, ...
     std::vector<double> f0(3 * atoms), kappa0(9 * atoms);
-    for (double &v : f0) v = uniform();
-    for (double &v : kappa0) v = uniform();
+    for (double &v : f0) v = sequence.uniform();
+    for (double &v : kappa0) v = sequence.uniform();
     std::vector<double> f_expected = f0, kappa_expected = kappa0;
     for (int k = 0; k < n; k++) {
       if (jc[k] >= nlimit) continue;
