@@ -11,6 +11,9 @@ velocity (vx vy vz), angular velocity (wx wy wz) and angular momentum (Lx Ly Lz)
     tools/rheology/brownian.py creep.dat --mobility 1.05 --eta-mobility 0.1   creep and recoil
     tools/rheology/brownian.py brownian_ob.dat --mobility 2.1 --eta-mobility 0.1 --gser moduli.txt
     tools/rheology/brownian.py brownian_ob.dat --fdt creep.dat   passive against active (section 6.11)
+    tools/rheology/brownian.py --ensemble msd_seed*.txt --mobility 1.1 --eta-mobility 0.1 --gser g.txt
+                                      independent realisations (their --msd-out tables): GSER from
+                                      the mean MSD, errors by the jackknife over realisations
 
 Equipartition (section 6.7, with the box's momentum fixed at zero): <M V_mu^2> = kT (1 - M/M_total)
 per component; <L_mu w_mu> = kT per component for a body with equal principal moments (the
@@ -226,7 +229,10 @@ def mason_gser(lags, msd3, kT, a, omegas):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("file")
+    p.add_argument("file", nargs="?")
+    p.add_argument("--ensemble", nargs="+", default=None, metavar="TABLE",
+                   help="MSD tables (--msd-out) of independent realisations: GSER from their mean, "
+                        "errors from the jackknife over them")
     p.add_argument("--skip", type=float, default=0.0, help="discard rows before this time")
     p.add_argument("--blocks", type=int, default=20)
     p.add_argument("--fit", type=float, nargs=2, default=None, help="lag window of the MSD slope")
@@ -241,6 +247,10 @@ def main():
                    help="passive against active: the MSD over (1 - M/M_total) 2 kT x_F/F from this pulled run")
     p.add_argument("--fdt-lags", type=float, nargs="+", default=[0.5, 1, 1.5, 3, 6, 12])
     args = p.parse_args()
+    if args.ensemble:
+        return ensemble(args)
+    if args.file is None:
+        p.error("a run's output file, or --ensemble TABLE...")
 
     header, data = read(args.file)
     data = data[data[:, 0] >= args.skip]
@@ -286,54 +296,138 @@ def main():
     print("D from the VACF:         " + "  ".join(f"{d:.5g}" for d in d_vacf) + f"   mean {np.mean(d_vacf):.5g}")
     closed = None
     if args.mobility is not None:
-        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
         einstein = momentum_factor * kT * args.mobility
         print(f"Einstein (1 - M/Mtot) kT mu: {einstein:.5g}  D_msd / that = {np.mean(d_msd) / einstein:.4f}"
               f"  D_vacf / that = {np.mean(d_vacf) / einstein:.4f}")
-        scale = 1.0 / (eta_m * args.mobility)     # zeta per unit viscosity in this box
-        if oldroyd:
-            closed = momentum_factor * oldroyd_b_msd(lags, kT, M, scale * header["eta"], scale * header["eta0"], header["tau"])
-        else:
-            closed = momentum_factor * newtonian_msd(lags, kT, M, scale * header["eta"])
+        closed = closed_form_msd(header, lags, args)
         mean_msd = m.mean(axis=0)
-        sel = lags > 0
-        ratio = mean_msd[sel] / closed[sel]
         for frac in (0.05, 0.1, 0.2, 0.5, 1.0):
             k = int(frac * (len(lags) - 1))
             print(f"  lag {lags[k]:8.4g}  MSD {mean_msd[k]:.5g}  closed form {closed[k]:.5g}  ratio {mean_msd[k] / closed[k]:.4f}")
     if args.msd_out:
         cols = [lags, m[0], m[1], m[2]] + ([closed] if closed is not None else [])
-        np.savetxt(args.msd_out, np.column_stack(cols), header="lag msd_x msd_y msd_z" + (" closed_form" if closed is not None else ""))
+        # the run's own header first, so that --ensemble can read the table alone
+        with open(args.file) as f:
+            run_header = [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
+        np.savetxt(args.msd_out, np.column_stack(cols),
+                   header="\n".join(run_header + [f"rows {len(data)} span {data[-1, 0] - data[0, 0]:.8g}",
+                                                   "lag msd_x msd_y msd_z" + (" closed_form" if closed is not None else "")]))
     if args.gser and args.mobility is not None:
-        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-        a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
-        omegas = np.logspace(-1, 1, 9) / header.get("tau", 1.0)
-        msd3, closed3 = 3.0 * m.mean(axis=0), 3.0 * closed
-        tail = lags >= 0.5 * lags[-1]
-        slope = np.polyfit(lags[tail], msd3[tail], 1)[0]
-        slope_closed = np.polyfit(lags[tail], closed3[tail], 1)[0]
-        # GSER holds for the body's MSD with the box's momentum free: kT (1 - M/M_total) in its place
-        direct = direct_gser(lags, msd3, momentum_factor * kT, a, omegas, slope)
-        direct_closed = direct_gser(lags, closed3, momentum_factor * kT, a, omegas, slope_closed)
-        mason = mason_gser(lags, msd3, momentum_factor * kT, a, omegas)
-        tau = header.get("tau", 1.0)
-        g_eff = (header["eta0"] - header["eta"]) / tau    # effective with --mobility0
-        with open(args.gser, "w") as f:
-            f.write(f"# GSER from {args.file}: a {a:.6g} (hydrodynamic, from the mobility); "
-                    f"Oldroyd-B of eta_s {header['eta']:.6g}, G {g_eff:.6g}, tau {tau:.6g}\n")
-            f.write("# omega G'_direct G''_direct (the measured MSD, Fourier transform) G'_mason G''_mason "
-                    "G'_direct_closed_form_msd G''_direct_closed_form_msd G'_oldroyd_b G''_oldroyd_b\n")
-            worst = 0.0
-            for (w, g1, g2), (_, m1, m2, _), (_, c1, c2) in zip(direct, mason, direct_closed):
-                wt = w * tau
-                o1 = g_eff * wt * wt / (1 + wt * wt)
-                o2 = header["eta"] * w + g_eff * wt / (1 + wt * wt)
-                f.write(f"{w:.6g} {g1:.6g} {g2:.6g} {m1:.6g} {m2:.6g} {c1:.6g} {c2:.6g} {o1:.6g} {o2:.6g}\n")
-                if wt <= 1.0 + 1e-9:
-                    worst = max(worst, abs(g1 / o1 - 1), abs(g2 / o2 - 1))
-        print(f"GSER against Oldroyd-B (G = {g_eff:.4g}) for omega tau <= 1: largest deviation {worst:.3f}")
-        print(f"wrote {args.gser}")
+        table = gser_table(lags, m.mean(axis=0), closed, header, args)
+        write_gser(args.gser, f"GSER from {args.file}", table, None, header, args)
 
+
+def closed_form_msd(header, lags, args):
+    """The per-component closed-form MSD (Oldroyd-B or Newtonian, section 6.12) with the drag
+    coefficients of this box, zeta = eta / (eta_mobility mu), and the box's momentum factor."""
+    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+    scale = 1.0 / (eta_m * args.mobility)     # zeta per unit viscosity in this box
+    factor = 1.0 - header["M"] / header["Mtotal"]
+    if header.get("eta0", header["eta"]) != header["eta"]:
+        return factor * oldroyd_b_msd(lags, header["kT"], header["M"], scale * header["eta"],
+                                      scale * header["eta0"], header["tau"])
+    return factor * newtonian_msd(lags, header["kT"], header["M"], scale * header["eta"])
+
+
+def gser_table(lags, msd1, closed1, header, args):
+    """Rows (omega, G'_direct, G''_direct, G'_mason, G''_mason, G'_direct of the closed-form MSD,
+    G''_direct of it, G'_oldroyd_b, G''_oldroyd_b) at omega tau = 0.1 ... 10 from the mean
+    per-component MSD msd1 and its closed form closed1 on the lag grid."""
+    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+    a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
+    tau = header.get("tau", 1.0)
+    omegas = np.logspace(-1, 1, 9) / tau
+    msd3, closed3 = 3.0 * msd1, 3.0 * closed1
+    tail = lags >= 0.5 * lags[-1]
+    slope = np.polyfit(lags[tail], msd3[tail], 1)[0]
+    slope_closed = np.polyfit(lags[tail], closed3[tail], 1)[0]
+    # GSER holds for the body's MSD with the box's momentum free: kT (1 - M/M_total) in its place
+    kT = (1.0 - header["M"] / header["Mtotal"]) * header["kT"]
+    direct = direct_gser(lags, msd3, kT, a, omegas, slope)
+    direct_closed = direct_gser(lags, closed3, kT, a, omegas, slope_closed)
+    mason = mason_gser(lags, msd3, kT, a, omegas)
+    g_eff = (header["eta0"] - header["eta"]) / tau    # effective with --mobility0
+    rows = []
+    for (w, g1, g2), (_, m1, m2, _), (_, c1, c2) in zip(direct, mason, direct_closed):
+        wt = w * tau
+        rows.append((w, g1, g2, m1, m2, c1, c2, g_eff * wt * wt / (1 + wt * wt),
+                     header["eta"] * w + g_eff * wt / (1 + wt * wt)))
+    return np.array(rows)
+
+
+def write_gser(path, source, table, errors, header, args):
+    """Writes the GSER table (with one standard error after each measured column when errors is
+    given) and prints the largest deviation of the direct form from Oldroyd-B for omega tau <= 1."""
+    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+    a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
+    tau = header.get("tau", 1.0)
+    g_eff = (header["eta0"] - header["eta"]) / tau
+    names = ["G'_direct", "G''_direct", "G'_mason", "G''_mason"]
+    measured = " ".join(f"{n} {n}_err" for n in names) if errors is not None else " ".join(names)
+    with open(path, "w") as f:
+        f.write(f"# {source}: a {a:.6g} (hydrodynamic, from the mobility); "
+                f"Oldroyd-B of eta_s {header['eta']:.6g}, G {g_eff:.6g}, tau {tau:.6g}\n")
+        f.write(f"# omega {measured} G'_direct_closed_form_msd G''_direct_closed_form_msd G'_oldroyd_b "
+                "G''_oldroyd_b (direct: the Fourier transform of the MSD; mason: the local power law)\n")
+        for k, row in enumerate(table):
+            cols = [row[0]]
+            for c in range(1, 5):
+                cols += [row[c]] + ([errors[k, c]] if errors is not None else [])
+            cols += list(row[5:])
+            f.write(" ".join(f"{v:.6g}" for v in cols) + "\n")
+    inside = table[:, 0] * tau <= 1.0 + 1e-9
+    dev1 = table[inside, 1] / table[inside, 7] - 1
+    dev2 = table[inside, 2] / table[inside, 8] - 1
+    print(f"GSER against Oldroyd-B (G = {g_eff:.4g}) for omega tau <= 1: largest deviation "
+          f"{max(np.abs(dev1).max(), np.abs(dev2).max()):.3f}")
+    if errors is not None:
+        print("# omega tau   G'/G'_OB            G''/G''_OB          (direct form, one standard error)")
+        for k in np.flatnonzero(inside):
+            o1, o2 = table[k, 7], table[k, 8]
+            print(f"  {table[k, 0] * tau:8.4g}   {table[k, 1] / o1:.4f} +- {errors[k, 1] / o1:.4f}"
+                  f"   {table[k, 2] / o2:.4f} +- {errors[k, 2] / o2:.4f}")
+    print(f"wrote {path}")
+
+
+def ensemble(args):
+    """Several independent realisations, each an MSD table of --msd-out: their MSDs averaged
+    (weighted by the length of each run), the closed form and GSER from the mean, and one
+    standard error for each from the jackknife over realisations (leave one out)."""
+    headers, tables = zip(*(read(path) for path in args.ensemble))
+    header = dict(headers[0])
+    for path, h in zip(args.ensemble, headers):
+        for key in ("kT", "M", "Mtotal", "eta", "eta0", "tau", "N", "dt"):
+            if key in header and not math.isclose(h.get(key, float("nan")), header[key], rel_tol=1e-9):
+                raise SystemExit(f"brownian.py --ensemble: {path} has {key} {h.get(key)}, not {header[key]}")
+    nlag = min(len(t) for t in tables)
+    lags = tables[0][:nlag, 0]
+    msds = np.array([t[:nlag, 1:4].mean(axis=1) for t in tables])
+    weights = np.array([h["span"] for h in headers])
+    n = len(tables)
+    if n < 2:
+        raise SystemExit("brownian.py --ensemble: needs at least two realisations (the errors come from their spread)")
+    if args.mobility0 is not None:
+        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
+        header["eta0"] = eta_m * args.mobility / args.mobility0
+    print(f"# {n} realisations, {weights.sum():.6g} time units in all; the MSD, its closed form and GSER "
+          f"from their mean, errors from the jackknife over realisations")
+    closed = closed_form_msd(header, lags, args)
+
+    def estimate(w):
+        mean = (w[:, None] * msds).sum(axis=0) / w.sum()
+        return mean, gser_table(lags, mean, closed, header, args)
+
+    mean, table = estimate(weights)
+    loo = [estimate(np.where(np.arange(n) == k, 0.0, weights)) for k in range(n)]
+    jack = lambda values: np.sqrt((n - 1) / n * ((values - values.mean(axis=0)) ** 2).sum(axis=0))
+    msd_err = jack(np.array([m for m, _ in loo]))
+    errors = jack(np.array([t for _, t in loo]))
+    for t in (1.5, 3, 6, 15, 30):
+        k = min(int(round(t / (lags[1] - lags[0]))), nlag - 1)
+        print(f"  lag {lags[k]:8.4g}  MSD / closed form {mean[k] / closed[k]:.4f} +- {msd_err[k] / closed[k]:.4f}")
+    if args.gser and args.mobility is not None:
+        write_gser(args.gser, f"GSER from the mean MSD of {n} realisations ({weights.sum():.6g} time units)",
+                   table, errors, header, args)
 
 if __name__ == "__main__":
     sys.exit(main())
