@@ -3,7 +3,7 @@
 (tools/rheology/saos.py output) and Green-Kubo (tools/rheology/greenkubo.py --moduli output),
 over the closed forms of Oldroyd-B, G' = (wt)^2/(1+(wt)^2), G'' = beta/(1-beta) wt + wt/(1+(wt)^2)
 in units of G (Howto_sdpd_ve §6.5); with --gser also passive microrheology (tools/rheology/
-brownian.py --gser output), in units of its own G and tau, over its own Oldroyd-B curves (its
+brownian.py --gser output, with error bars from --ensemble), in units of its own G and tau, over its own Oldroyd-B curves (its
 fluid has another beta: dashed). Writes OUT.png and OUT.pdf.
 
     plot.py saos3d.txt greenkubo.txt --beta 0.0909 --tau-gk 0.25 --tau-saos 1 [--gser gser.txt] --out fig_moduli
@@ -58,15 +58,20 @@ def main():
     ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 1] / a.modulus, "C0^", label="Green-Kubo")
     ax.loglog(gk[:, 0] * a.tau_gk, gk[:, 2] / a.modulus, "C1^")
     if a.gser:
-        words = open(a.gser).readline().replace(",", " ").split()
+        with open(a.gser) as f:
+            words = f.readline().replace(",", " ").split()
+            columns = f.readline()[1:].split()    # brownian.py --ensemble adds *_err columns
         eta_s, g, tau = (float(words[words.index(k) + 1]) for k in ("eta_s", "G", "tau"))
         p = np.loadtxt(a.gser)
+        col = {name: k for k, name in enumerate(columns) if k < p.shape[1]}
         ratio_p = eta_s / (g * tau)
         ax.loglog(wt, wt**2 / (1 + wt**2), "C0--", lw=0.8)
         ax.loglog(wt, ratio_p * wt + wt / (1 + wt**2), "C1--", lw=0.8,
                   label=rf"Oldroyd-B, $\beta$ = {ratio_p / (1 + ratio_p):.2f} (passive)")
-        ax.loglog(p[:, 0] * tau, p[:, 1] / g, "C0s", ms=4, label="passive microrheology (GSER)")
-        ax.loglog(p[:, 0] * tau, p[:, 2] / g, "C1s", ms=4)
+        for name, colour, label in (("G'_direct", "C0", "passive microrheology (GSER)"), ("G''_direct", "C1", None)):
+            values = p[:, col[name]] / g
+            err = p[:, col[name + "_err"]] / g if name + "_err" in col else None
+            ax.errorbar(p[:, 0] * tau, values, yerr=err, fmt=colour + "s", ms=4, capsize=2, label=label)
     ax.set_xlabel(r"$\omega\tau$")
     ax.set_ylabel(r"$G'/G$, $G''/G$")
     ax.set_title(rf"Oldroyd-B, 3D, $\beta = \eta_s/\eta_0$ = {a.beta:.3g}", fontsize=10)
