@@ -27,11 +27,14 @@ for seed in $seeds; do
   table=msd_seed$seed.txt
   [[ -s $table ]] && continue
   raw=brownian_ob_seed$seed.dat
-  nice "$lmp" -in "$here/in.brownian" -var N 8 -var aL 0.21 -var dtfac 0.5 -log none -screen none \
-    -var out "$raw.part" -var trun "$tseg" -var nout 10 -var tequil 12 -var model oldroydb \
-    -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau -var Np 10000 -var seed "$seed"
-  mv "$raw.part" "$raw"
-  /usr/bin/python3 "$tools/brownian.py" "$raw" --fit 15 30 --msd-out "$table.part" > /dev/null
+  if [[ ! -s $raw ]]; then
+    nice "$lmp" -in "$here/in.brownian" -var N 8 -var aL 0.21 -var dtfac 0.5 -log none -screen none \
+      -var out "$raw.part" -var trun "$tseg" -var nout 10 -var tequil 12 -var model oldroydb \
+      -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau -var Np 10000 -var seed "$seed"
+    mv "$raw.part" "$raw"
+  fi
+  # the first 4 tau after the 2 tau of equilibration are left out: the conformation starts at 1
+  /usr/bin/python3 "$tools/brownian.py" "$raw" --skip 24 --fit 15 30 --msd-out "$table.part" > /dev/null
   mv "$table.part" "$table"
   [[ ${KEEP:-no} == yes ]] || rm -f "$raw"
 done

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# G'(omega) and G''(omega) of an Oldroyd-B fluid (beta = eta_s / eta0 = 1/11) two ways:
-# oscillatory shear (in.saos, 3D, a sweep of omega tau from 0.1 to 10) and Green-Kubo at rest
-# (in.greenkubo, 3D, tensor conformation noise), and passive microrheology of a Brownian sphere
-# (examples/colloid/run_brownian.sh: GSER from its MSD), over the closed forms; then
-# fig_moduli.png/.pdf.
+# G'(omega) and G''(omega) of an Oldroyd-B fluid (beta = eta_s / eta0 = 1/11) three ways:
+# oscillatory shear (in.saos, 3D, a sweep of omega tau from 0.1 to 10), Green-Kubo at rest
+# (in.greenkubo, 3D, tensor conformation noise) and passive microrheology of a Brownian sphere
+# (examples/colloid/run_gser_ensemble.sh: GSER from the mean MSD of independent realisations), over
+# the closed forms; then fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
-# About 100 minutes on one core at the defaults (three quarters of it the Brownian sphere).
+# About 25 minutes on one core at the defaults with the committed passive realisations (FRESH=yes:
+# about 4 hours more).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -26,8 +27,12 @@ if [[ ! -s gk_tensor.dat ]]; then
     -var eta 0.025 -var trun "$tgk" -var tcorr 1.5 -log log.greenkubo -screen none
 fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
-# passive microrheology: the Brownian sphere in Oldroyd-B (and its Newtonian runs), same directory
-# at 12 across (a = 2.5 dr), in passive_n12/
-N=12 TOB=2000 OUT="$out/passive_n12" LMP="$lmp" "$here/../colloid/run_brownian.sh"
+# passive microrheology: GSER of a Brownian sphere in Oldroyd-B (8 across, a = 2 dr) from the mean
+# MSD of the independent realisations of ../colloid/run_gser_ensemble.sh, in passive/. Their
+# tables are those committed in ../colloid/gser_ensemble unless FRESH=yes (then about 10 minutes
+# per realisation on one core, 4 hours for the 24 of the figure)
+mkdir -p passive
+[[ ${FRESH:-no} == yes ]] || cp -n "$here/../colloid/gser_ensemble/"msd_seed*.txt passive/
+OUT="$out/passive" LMP="$lmp" "$here/../colloid/run_gser_ensemble.sh"
 /usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 \
-  --gser passive_n12/gser.txt --out fig_moduli
+  --gser passive/gser_ensemble.txt --out fig_moduli

@@ -309,7 +309,7 @@ def main():
         # the run's own header first, so that --ensemble can read the table alone
         with open(args.file) as f:
             run_header = [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
-        np.savetxt(args.msd_out, np.column_stack(cols),
+        np.savetxt(args.msd_out, np.column_stack(cols), fmt="%.10g",
                    header="\n".join(run_header + [f"rows {len(data)} span {data[-1, 0] - data[0, 0]:.8g}",
                                                    "lag msd_x msd_y msd_z" + (" closed_form" if closed is not None else "")]))
     if args.gser and args.mobility is not None:
