@@ -241,6 +241,8 @@ def main():
     p.add_argument("--mobility0", type=float, default=None,
                    help="steady mobility in the viscoelastic fluid (a pull with a short tau): sets the "
                         "polymer's effective viscosity eta_p' = eta_mobility mu / mu0 - eta_s")
+    p.add_argument("--max-lag", type=float, default=None,
+                   help="--ensemble: use the tables' lags up to this one (the long-time slope from its second half)")
     p.add_argument("--gser", default=None, help="write G', G'' by GSER to this file")
     p.add_argument("--msd-out", default=None, help="write lag, MSD per component (and closed form)")
     p.add_argument("--fdt", default=None, metavar="PULLED",
@@ -400,6 +402,8 @@ def ensemble(args):
             if key in header and not math.isclose(h.get(key, float("nan")), header[key], rel_tol=1e-9):
                 raise SystemExit(f"brownian.py --ensemble: {path} has {key} {h.get(key)}, not {header[key]}")
     nlag = min(len(t) for t in tables)
+    if args.max_lag is not None:
+        nlag = min(nlag, int(np.searchsorted(tables[0][:, 0], args.max_lag * (1 + 1e-9), side="right")))
     lags = tables[0][:nlag, 0]
     msds = np.array([t[:nlag, 1:4].mean(axis=1) for t in tables])
     weights = np.array([h["span"] for h in headers])
