@@ -283,6 +283,13 @@ def main():
             print(f"{t[k]:9.4g} {x[k]:.6g} {exact[k]:.6g} {x[k] / exact[k] if exact[k] else float('nan'):.4f}")
         scale = np.abs(exact).max()
         print(f"max |x - x_closed_form| / max x_closed_form = {np.abs(x - exact).max() / scale:.4f}")
+        release = header.get("trelease", 1e300)
+        if release < t[-1]:
+            # the recoverable part: how far the body comes back after the release, by the end
+            k = int(np.argmin(np.abs(t - release)))
+            back, back_exact = x[k] - x[-1], exact[k] - exact[-1]
+            print(f"recoil from t = {t[k]:.4g} to {t[-1]:.4g}: {back:.6g}, closed form {back_exact:.6g}, "
+                  f"ratio {back / back_exact:.4f}")
         return
     if args.fdt:
         print(f"# MSD / ((1 - M/M_total) 2 kT x_F/F) against {args.fdt} (standard errors from 10 blocks)")
