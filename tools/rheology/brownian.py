@@ -433,8 +433,7 @@ def ensemble(args):
     jack = lambda values: np.sqrt((n - 1) / n * ((values - values.mean(axis=0)) ** 2).sum(axis=0))
     msd_err = jack(np.array([m for m, _ in loo]))
     errors = jack(np.array([t for _, t in loo]))
-    for t in (1.5, 3, 6, 15, 30):
-        k = min(int(round(t / (lags[1] - lags[0]))), nlag - 1)
+    for k in sorted({min(int(round(t / (lags[1] - lags[0]))), nlag - 1) for t in (1.5, 3, 6, 15, 30)}):
         print(f"  lag {lags[k]:8.4g}  MSD / closed form {mean[k] / closed[k]:.4f} +- {msd_err[k] / closed[k]:.4f}")
     if args.gser and args.mobility is not None:
         write_gser(args.gser, f"GSER from the mean MSD of {n} realisations ({weights.sum():.6g} time units)",
