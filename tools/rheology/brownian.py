@@ -239,7 +239,7 @@ def main():
     p.add_argument("--mobility", type=float, default=None, help="mobility V/F of the body in this box")
     p.add_argument("--eta-mobility", type=float, default=None, help="viscosity at which it was measured")
     p.add_argument("--mobility0", type=float, default=None,
-                   help="steady mobility in the viscoelastic fluid (a pull with a short tau): sets the "
+                   help="steady mobility in the viscoelastic fluid (a pull with a short tau, or a creep's steady velocity): sets the "
                         "polymer's effective viscosity eta_p' = eta_mobility mu / mu0 - eta_s")
     p.add_argument("--max-lag", type=float, default=None,
                    help="--ensemble: use the tables' lags up to this one (the long-time slope from its second half)")
