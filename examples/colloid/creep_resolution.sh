@@ -15,7 +15,7 @@ lmp=${LMP:-$here/../../build/lmp}
 out=${OUT:-$PWD}
 mkdir -p "$out" && cd "$out"
 etap=0.3 tau=6
-mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip 4 | awk '/^pulled/ {for (k = 1; k < NF; k++) if ($k == "mobility") print $(k + 1)}'; }
+mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip 4 --mobility-only; }
 {
   echo "# N  a/dr  c_p/c_s  creep/closed-form at t = 1, 3, 6, 12  recoil/closed-form"
   for n in ${NS:-8 12 16}; do

@@ -29,7 +29,7 @@ eta=0.1 etap=0.3 tau=6
 run pull_solvent.dat -var noise no -var F 0.002 -var trun 6
 run pull_polymer.dat -var noise no -var F 0.002 -var trun 6 -var tequil 0 -var model oldroydb \
   -var G "$(awk "BEGIN {print $etap / 0.1}")" -var tau 0.1
-mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip 4 | awk '/^pulled/ {for (k = 1; k < NF; k++) if ($k == "mobility") print $(k + 1)}'; }
+mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip 4 --mobility-only; }
 mu=$(mobility pull_solvent.dat)
 mu0=$(mobility pull_polymer.dat)
 echo "mobility: solvent $mu, Oldroyd-B (steady) $mu0" | tee mobility.txt

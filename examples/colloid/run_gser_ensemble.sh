@@ -26,9 +26,10 @@ lmp=${LMP:-$here/../../build/lmp}
 out=${OUT:-$PWD}
 tseg=${TSEG:-5000}
 seeds=${SEEDS:-$(seq 60000 2 60012) $(seq 70000 2 70012)}
-eta=0.05 etap=0.3 tau=6
+n=8 eta=0.05 etap=0.3 tau=6 np=10000
+g=$(awk "BEGIN {print $etap / $tau}")
 tdisorder=${TDISORDER:-20}
-common=(-var N 8 -var aL 0.21 -var dtfac 0.5 -var eta $eta -var tdisorder "$tdisorder" -log none -screen none)
+common=(-var N $n -var aL 0.21 -var dtfac 0.5 -var eta $eta -var tdisorder "$tdisorder" -log none -screen none)
 mkdir -p "$out" && cd "$out"
 # the drags, from steady pulls (F = +-0.002, linear, noise off): the solvent alone, and the
 # polymer. With TDISORDER=0 one pull each on the lattice, the polymer's with tau = 0.1. Otherwise
@@ -37,7 +38,7 @@ mkdir -p "$out" && cd "$out"
 # solvent at the same kB T (thermal Mach number sqrt(G/(rho Np))/cs), the polymer by the creep's
 # steady velocity at tau = 6 itself (from t = 24): in a disordered fluid a pull at tau = 0.1,
 # G = 3 (G above cs^2) gives another, 13% higher mobility
-mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip "$2" | awk '/^pulled/ {for (k = 1; k < NF; k++) if ($k == "mobility") print $(k + 1)}'; }
+mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip "$2" --mobility-only; }
 mean_mobility() {    # mean_mobility NAME SKIP ARGS...
   local name=$1 skip=$2 state f
   shift 2
@@ -60,9 +61,9 @@ if [[ $tdisorder == 0 ]]; then
   mu0=$(mobility pull_polymer.dat 4)
 else
   mu=$(mean_mobility pull_solvent 4 -var trun 6 \
-    -var mach "$(awk "BEGIN {print sqrt($etap / $tau / 10000) / (2 * $eta / 0.125)}")")
+    -var mach "$(awk "BEGIN {print sqrt($g / $np) / (2 * $eta * $n)}")")    # cs = 2 eta/(rho h), h = 1/n
   mu0=$(mean_mobility creep_polymer 24 -var trun 36 -var model oldroydb \
-    -var G "$(awk "BEGIN {print $etap / $tau}")" -var tau $tau -var Np 10000)
+    -var G "$g" -var tau $tau -var Np $np)
 fi
 for seed in $seeds; do
   table=msd_seed$seed.txt
@@ -70,8 +71,8 @@ for seed in $seeds; do
   raw=brownian_ob_seed$seed.dat
   if [[ ! -s $raw ]]; then
     nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out "$raw.part" -var trun "$tseg" \
-      -var nout 10 -var tequil 12 -var model oldroydb -var G "$(awk "BEGIN {print $etap / $tau}")" \
-      -var tau $tau -var Np 10000 -var seed "$seed"
+      -var nout 10 -var tequil 12 -var model oldroydb -var G "$g" -var tau $tau -var Np $np \
+      -var seed "$seed"
     mv "$raw.part" "$raw"
   fi
   # the first 4 tau after the 2 tau of equilibration are left out (the conformation starts at 1);

@@ -6,7 +6,7 @@
 # the closed forms; then fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
 # About 25 minutes on one core at the defaults with the committed passive realisations (FRESH=yes:
-# about 4 hours more).
+# about 75 minutes more).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -29,8 +29,8 @@ fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
 # passive microrheology: GSER of a Brownian sphere in Oldroyd-B (8 across, a = 2 dr) from the mean
 # MSD of the independent realisations of ../colloid/run_gser_ensemble.sh, in passive/. Their
-# tables are those committed in ../colloid/gser_ensemble unless FRESH=yes (then about 10 minutes
-# per realisation on one core, 4 hours for the 24 of the figure)
+# tables are those committed in ../colloid/gser_ensemble unless FRESH=yes (then about 5 minutes
+# per realisation on one core, 75 minutes for the 14 of the figure)
 mkdir -p passive
 [[ ${FRESH:-no} == yes ]] || cp -n "$here/../colloid/gser_ensemble/"msd_seed*.txt passive/
 OUT="$out/passive" LMP="$lmp" "$here/../colloid/run_gser_ensemble.sh"

@@ -241,6 +241,8 @@ def main():
     p.add_argument("--mobility0", type=float, default=None,
                    help="steady mobility in the viscoelastic fluid (a pull with a short tau, or a creep's steady velocity): sets the "
                         "polymer's effective viscosity eta_p' = eta_mobility mu / mu0 - eta_s")
+    p.add_argument("--mobility-only", action="store_true",
+                   help="a pulled run: print its mobility V/F alone (for scripts)")
     p.add_argument("--max-lag", type=float, default=None,
                    help="--ensemble: use the tables' lags up to this one (the long-time slope from its second half)")
     p.add_argument("--gser", default=None, help="write G', G'' by GSER to this file")
@@ -258,25 +260,27 @@ def main():
     data = data[data[:, 0] >= args.skip]
     kT, M = header["kT"], header["M"]
     momentum_factor = 1.0 - M / header["Mtotal"]    # the fluid's recoil with the box's momentum at zero
-    print(f"# {args.file}: {len(data)} rows, t = {data[0, 0]:g} ... {data[-1, 0]:g}, kT {kT:g}, "
-          f"M {M:g}, M/Mtotal {M / header['Mtotal']:.4f}")
+    if not args.mobility_only:
+        print(f"# {args.file}: {len(data)} rows, t = {data[0, 0]:g} ... {data[-1, 0]:g}, kT {kT:g}, "
+              f"M {M:g}, M/Mtotal {M / header['Mtotal']:.4f}")
     oldroyd = header.get("eta0", header["eta"]) != header["eta"]
     if oldroyd and args.mobility is not None and args.mobility0 is not None:
-        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-        eta0_eff = eta_m * args.mobility / args.mobility0
+        nominal = use_mobility0(header, args)
         print(f"# polymer drag / solvent drag per unit viscosity c_p/c_s = "
-              f"{(eta0_eff - header['eta']) / (header['eta0'] - header['eta']):.4f}: eta0' = {eta0_eff:.6g}")
-        header["eta0"] = eta0_eff
+              f"{(header['eta0'] - header['eta']) / (nominal - header['eta']):.4f}: eta0' = {header['eta0']:.6g}")
     if header.get("F", 0.0) != 0.0:
         F = header["F"]
         if not oldroyd or args.mobility is None:
             mean, err = block_mean(data[:, 4], args.blocks)
+            if args.mobility_only:
+                print(f"{mean / F:.6g}")
+                return
             print(f"pulled: F {F:g}  <vx> {mean:.6g} +- {err:.2g}  mobility {mean / F:.6g} +- {err / F:.2g}"
                   f"  hydrodynamic radius 1/(6 pi eta mu) {1.0 / (6 * math.pi * header['eta'] * mean / F):.5g}")
             return
         t = data[:, 0]
         x = data[:, 1] - data[0, 1]
-        exact = creep_recoil(t, F * args.mobility * (args.eta_mobility or header["eta"]), header["eta"],
+        exact = creep_recoil(t, F * args.mobility * viscosity_of_mobility(header, args), header["eta"],
                              header["eta0"], header["tau"], header.get("trelease", 1e300))
         print("# t x x_closed_form ratio")
         for k in np.linspace(0, len(t) - 1, 25).astype(int):
@@ -326,11 +330,35 @@ def main():
         write_gser(args.gser, f"GSER from {args.file}", table, None, header, args)
 
 
+def viscosity_of_mobility(header, args):
+    """The viscosity at which --mobility was measured (--eta-mobility, else the run's solvent)."""
+    return args.eta_mobility if args.eta_mobility is not None else header["eta"]
+
+
+def hydrodynamic_radius(header, args):
+    """a = 1/(6 pi eta mu): the box's hydrodynamic radius from the measured mobility."""
+    return 1.0 / (6.0 * math.pi * viscosity_of_mobility(header, args) * args.mobility)
+
+
+def effective_modulus(header):
+    """G = (eta0 - eta_s)/tau of Oldroyd-B, with eta0 the effective one after use_mobility0."""
+    return (header["eta0"] - header["eta"]) / header.get("tau", 1.0)
+
+
+def use_mobility0(header, args):
+    """With --mobility0, eta0 becomes the effective eta0' = eta_mobility mu / mu0 (the polymer's
+    drag per unit viscosity differs from the solvent's at finite resolution); returns the nominal
+    eta0."""
+    nominal = header["eta0"]
+    if args.mobility is not None and args.mobility0 is not None:
+        header["eta0"] = viscosity_of_mobility(header, args) * args.mobility / args.mobility0
+    return nominal
+
+
 def closed_form_msd(header, lags, args):
     """The per-component closed-form MSD (Oldroyd-B or Newtonian, section 6.12) with the drag
     coefficients of this box, zeta = eta / (eta_mobility mu), and the box's momentum factor."""
-    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-    scale = 1.0 / (eta_m * args.mobility)     # zeta per unit viscosity in this box
+    scale = 1.0 / (viscosity_of_mobility(header, args) * args.mobility)    # zeta per unit viscosity
     factor = 1.0 - header["M"] / header["Mtotal"]
     if header.get("eta0", header["eta"]) != header["eta"]:
         return factor * oldroyd_b_msd(lags, header["kT"], header["M"], scale * header["eta"],
@@ -342,8 +370,7 @@ def gser_table(lags, msd1, closed1, header, args):
     """Rows (omega, G'_direct, G''_direct, G'_mason, G''_mason, G'_direct of the closed-form MSD,
     G''_direct of it, G'_oldroyd_b, G''_oldroyd_b) at omega tau = 0.1 ... 10 from the mean
     per-component MSD msd1 and its closed form closed1 on the lag grid."""
-    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-    a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
+    a = hydrodynamic_radius(header, args)
     tau = header.get("tau", 1.0)
     omegas = np.logspace(-1, 1, 9) / tau
     msd3, closed3 = 3.0 * msd1, 3.0 * closed1
@@ -355,7 +382,7 @@ def gser_table(lags, msd1, closed1, header, args):
     direct = direct_gser(lags, msd3, kT, a, omegas, slope)
     direct_closed = direct_gser(lags, closed3, kT, a, omegas, slope_closed)
     mason = mason_gser(lags, msd3, kT, a, omegas)
-    g_eff = (header["eta0"] - header["eta"]) / tau    # effective with --mobility0
+    g_eff = effective_modulus(header)
     rows = []
     for (w, g1, g2), (_, m1, m2, _), (_, c1, c2) in zip(direct, mason, direct_closed):
         wt = w * tau
@@ -367,10 +394,9 @@ def gser_table(lags, msd1, closed1, header, args):
 def write_gser(path, source, table, errors, header, args):
     """Writes the GSER table (with one standard error after each measured column when errors is
     given) and prints the largest deviation of the direct form from Oldroyd-B for omega tau <= 1."""
-    eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-    a = 1.0 / (6.0 * math.pi * eta_m * args.mobility)
+    a = hydrodynamic_radius(header, args)
     tau = header.get("tau", 1.0)
-    g_eff = (header["eta0"] - header["eta"]) / tau
+    g_eff = effective_modulus(header)
     names = ["G'_direct", "G''_direct", "G'_mason", "G''_mason"]
     measured = " ".join(f"{n} {n}_err" for n in names) if errors is not None else " ".join(names)
     with open(path, "w") as f:
@@ -417,9 +443,7 @@ def ensemble(args):
     n = len(tables)
     if n < 2:
         raise SystemExit("brownian.py --ensemble: needs at least two realisations (the errors come from their spread)")
-    if args.mobility0 is not None:
-        eta_m = args.eta_mobility if args.eta_mobility is not None else header["eta"]
-        header["eta0"] = eta_m * args.mobility / args.mobility0
+    use_mobility0(header, args)
     print(f"# {n} realisations, {weights.sum():.6g} time units in all; the MSD, its closed form and GSER "
           f"from their mean, errors from the jackknife over realisations")
     closed = closed_form_msd(header, lags, args)
