@@ -1003,8 +1003,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   compute_rigid_gradient();               //    solid atoms: the rigid motion of their body
   compute_wall_extrapolation();           //    solid atoms: Pi and velocity seen by the fluid
   compute_forces();                       // 3: forces, kappa and thermal sums, virial
-  apply_wall_noise();                     //    fluid-solid pairs: the noise of the mirror velocity
-  apply_wall_polymer_mirror();            //    fluid-solid pairs: the polymer (wall_polymer mirror)
+  apply_wall_pair_forces();               //    fluid-solid pairs: the mirror's noise and polymer
   finish_pair_sums();                     //    reverse comm, kappa_i /= d_i, reversible work
 }
 
@@ -1091,13 +1090,13 @@ void PairSDPDVE::compute_rigid_gradient()
    stage 2, solid atoms (Howto_sdpd_ve §14): the generalized wall boundary condition of Adami,
    Hu & Adams (2012). For each solid atom w, over its fluid neighbours f: the Shepard average
    (weights W(r_wf)) of the fluid's reversible stress, Pi_w = sum Pi_f W / sum W (of its pressure
-   alone with wall_polymer mirror, apply_wall_polymer_mirror() adds the polymer); and the fluid's
+   alone with wall_polymer mirror, apply_wall_pair_forces() adds the polymer); and the fluid's
    velocity relative to the body's rigid motion averaged with the pairs' friction tensors as
    weights, s_w = Gamma_w^-1 sum A_fw (v_f - v_w - L_w r_fw), Gamma_w = sum A_fw: the viscous
    terms see the solid at v_w - s_w, which makes the velocity vanish on the surface. With noise,
    the random velocity y_w that the mirror needs for fluctuation-dissipation (sdpd_ve_wall.h),
-   applied to the friction alone by apply_wall_noise(). The relative velocity is what is summed
-   and communicated, so that Lees-Edwards' velocity shifts of ghost atoms cancel. A solid atom
+   applied to the friction alone by apply_wall_pair_forces(). The relative velocity is what is
+   summed and communicated, so that Lees-Edwards' velocity shifts of ghost atoms cancel. A solid atom
    without fluid neighbours keeps Pi = 0 and its own velocity (it interacts with no fluid).
 ------------------------------------------------------------------------- */
 
@@ -1112,7 +1111,6 @@ void PairSDPDVE::compute_wall_extrapolation()
   const int nall = nlocal + atom->nghost;
   const int nclear = force->newton_pair ? nall : nlocal;
   const int dimension = domain->dimension;
-  const int stride = rows_.stride;
   const double *density = avec->density;
   const double *mass = atom->mass;
   const bool hydrostatic = hydrostatic_term();
@@ -1120,67 +1118,48 @@ void PairSDPDVE::compute_wall_extrapolation()
   for (int i = 0; i < nclear; i++)
     if (solid_[type[i]])    // the sums of solid atoms only (nothing else reads or sends them)
       for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
-  wall_pairs_.clear();
-  const bool keep_pairs = noise_flag || (pressure_d2_ && kappa_flag);
 
   // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
-  // (neighbor->ago == 0; in list order, so that the sums below are formed in the order of the
-  // in-range lists). neighbor->ncalls would not do: it restarts at every run's init.
-  if (neighbor->ago == 0 || !wall_candidates_valid_) {
-    wall_candidates_.clear();
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        if (solid_[type[i]] != solid_[type[j]]) wall_candidates_.emplace_back(i, j);
+  // (neighbor->ago == 0; neighbor->ncalls would not do: it restarts at every run's init), grouped
+  // by solid atom in list order within each (a stable sort)
+  if (neighbor->ago == 0 || !wall_candidates_valid_) collect_wall_candidates();
+
+  // per solid atom, its pairs in chunks (SDPDVERows::wall_row)
+  const SDPDVERows::WallRowFn wall_row =
+      SDPDVERows::wall_row_for(kernel_type, !pressure_d2_, hydrostatic);
+  SDPDVERows::WallRowInput in;
+  set_wall_row_common(in);
+  in.p_all = pressure_d2_ ? pressure_d2_ : stress_d2[0];
+  in.type = type;
+  in.mass = mass;
+  for (const WallSegment &seg : wall_segments_) {
+    const int wall = seg.wall;
+    if (wall >= nclear) continue;    // a ghost's sums, with newton off: its owner forms them
+    set_wall_row_atom(in, wall);
+    for (int k = 0; k < 9; k++)    // (see compute_rigid_gradient)
+      in.L[k] = central_friction ? 0.0 : rigid_gradient[wall][k];
+    SDPDVERows::WallRowSums total = {};
+    for (int start = seg.begin; start < seg.end; start += ROW_CHUNK) {
+      const int n = std::min(ROW_CHUNK, seg.end - start);
+      SDPDVERows::WallRowSums sums;
+      wall_row(in, wall_cand_fluid_.data() + start, wall_cand_tp_.data() + start, n, sums);
+      total.w += sums.w;
+      for (int c = 0; c < 6; c++) total.p[c] += sums.p[c];
+      for (int c = 0; c < 3; c++) {
+        total.moment[c] += sums.moment[c];
+        total.flux[c] += sums.flux[c];
       }
+      for (int c = 0; c < 6; c++) total.gamma[c] += sums.gamma[c];
     }
-    wall_candidates_valid_ = true;
-  }
-  for (const auto &[i, j] : wall_candidates_) {
-    const int itype = type[i], jtype = type[j];
-    const int wall = solid_[itype] ? i : j, fluid = solid_[itype] ? j : i;
-    // x_f - x_w = sign (x_i - x_j)
-    const double sign = wall == j ? 1.0 : -1.0;
-    const double r[3] = {sign * (x[i][0] - x[j][0]), sign * (x[i][1] - x[j][1]),
-                         sign * (x[i][2] - x[j][2])};
-    const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    if (!(rsq < cutsq[itype][jtype]) || rsq == 0.0) continue;    // as the in-range lists
-    const double dist = std::sqrt(rsq);
-    const SDPDVE::Kernel &kern = kernel[itype][jtype];
-    const double e[3] = {r[0] / dist, r[1] / dist, r[2] / dist};
-    const size_t pair = (size_t) itype * stride + jtype;
-    const double fr = kern.gradient_factor(dist);
-    const SDPDVE::SymmetricMatrix a = SDPDVE::friction_tensor(
-        dimension, fr / (density[fluid] * density[wall]), rows_.a[pair], rows_.b[pair], e);
-    if (keep_pairs) wall_pairs_.push_back({i, j, fr, a});
-    if (wall >= nclear) continue;
-    const double w = kern.value(dist);
-    const double d2 = density[fluid] * density[fluid];
     double *sum = wall_sums[wall];
-    sum[0] += w;
-    if (pressure_d2_)    // wall_polymer mirror: the solid atom carries the pressure only
-      for (int c = 0; c < 3; c++) sum[1 + c] += w * d2 * pressure_d2_[fluid];
-    else
-      for (int c = 0; c < 6; c++) sum[1 + c] += w * d2 * stress_d2[fluid][c];
-    if (hydrostatic) {    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
-      const double rho_w = w * mass[type[fluid]] * density[fluid];
-      for (int c = 0; c < 3; c++) sum[WALL_MOMENT + c] += rho_w * r[c];
-    }
-    // A_fw (v_f - v_w - L_w (x_f - x_w)): the fluid's velocity relative to the body's rigid
-    // motion at x_f
-    double rel[3], flux[3];
-    for (int c = 0; c < 3; c++) rel[c] = v[fluid][c] - v[wall][c];
-    if (!central_friction) {    // (see compute_rigid_gradient)
-      const double *L = rigid_gradient[wall];
-      for (int c = 0; c < 3; c++)
-        rel[c] -= L[3 * c] * r[0] + L[3 * c + 1] * r[1] + L[3 * c + 2] * r[2];
-    }
-    SDPDVE::symmetric_times(a, rel, flux);
-    for (int c = 0; c < 3; c++) sum[7 + c] += flux[c];
-    const double gamma[6] = {a.xx, a.yy, a.zz, a.xy, a.xz, a.yz};
-    for (int c = 0; c < 6; c++) sum[10 + c] += gamma[c];
+    sum[0] += total.w;
+    // wall_polymer mirror: the solid atom carries the pressure only
+    for (int c = 0; c < 6; c++)
+      sum[1 + c] += pressure_d2_ ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
+    for (int c = 0; c < 3; c++) sum[7 + c] += total.flux[c];
+    for (int c = 0; c < 6; c++) sum[10 + c] += total.gamma[c];
+    if (hydrostatic)    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
+      for (int c = 0; c < 3; c++) sum[WALL_MOMENT + c] += total.moment[c];
   }
   comm_stage = STAGE_WALL_SUMS;
   if (force->newton_pair) comm->reverse_comm(this, nsums);
@@ -1221,39 +1200,11 @@ void PairSDPDVE::compute_wall_extrapolation()
     for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (solid_[type[i]] ? wall_slip[i][c] : 0.0);
 }
 
-/* ----------------------------------------------------------------------
-   stage 3, fluid-solid pairs with noise (Howto_sdpd_ve §14, sdpd_ve_wall.h): the mirror's noise
-   velocity y_w acts through the pair's friction alone, A_fw y_w on the fluid atom and -A_fw y_w on
-   the solid one (not through the velocity gradient, which must not see a white noise); tallied in
-   the virial as the pair noise is
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::apply_wall_noise()
-{
-  if (!any_solid || !noise_flag) return;
-  const int *type = atom->type;
-  for (const WallPair &p : wall_pairs_) {
-    const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
-    double on_fluid[3];
-    SDPDVE::symmetric_times(p.a, wall_noise[wall], on_fluid);
-    const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
-    const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
-    add_wall_pair_force(p.i, p.j, fi);
-  }
-}
-
-// the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi on j (owned,
-// or a ghost with newton on), and its virial (sdpd_ve_virial.h)
-void PairSDPDVE::add_wall_pair_force(int i, int j, const double *fi)
+// the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
+// on j (sdpd_ve_virial.h)
+void PairSDPDVE::tally_wall_pair_virial(int i, int j, const double *fi)
 {
   double **x = atom->x;
-  double **f = atom->f;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  for (int c = 0; c < 3; c++) f[i][c] += fi[c];
-  if (j < nlocal || newton_pair)
-    for (int c = 0; c < 3; c++) f[j][c] -= fi[c];
-  if (!vflag_either) return;
   const double zero[3] = {0.0, 0.0, 0.0};
   const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
   const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
@@ -1261,10 +1212,82 @@ void PairSDPDVE::add_wall_pair_force(int i, int j, const double *fi)
       : SDPDVE::pair_virial(
             domain->dimension, r, zero, fi,
             rows_.virial_weight[(size_t) atom->type[i] * rows_.stride + atom->type[j]]);
-  v_tally_tensor(i, j, nlocal, newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz, vir.yz);
+  v_tally_tensor(i, j, atom->nlocal, force->newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz,
+                 vir.yz);
+}
+
+// what both wall rows read (SDPDVERows::WallRowCommon): the per-atom arrays and type pair rows,
+// then per solid atom its own values
+void PairSDPDVE::set_wall_row_common(SDPDVERows::WallRowCommon &in) const
+{
+  in.z_factor = domain->dimension == 3 ? 1.0 : 0.0;
+  in.x_all = atom->x[0];
+  in.v_all = atom->v[0];
+  in.d_all = avec->density;
+  in.inv_h = rows_.inv_h.data();
+  in.w0 = rows_.w0.data();
+  in.a = rows_.a.data();
+  in.b = rows_.b.data();
+  in.force_cutsq = rows_.force_cutsq.data();
+}
+
+void PairSDPDVE::set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const
+{
+  for (int c = 0; c < 3; c++) {
+    in.x[c] = atom->x[wall][c];
+    in.v[c] = atom->v[wall][c];
+  }
+  in.d = avec->density[wall];
+}
+
+// the fluid-solid pairs of the neighbour list, grouped by solid atom (wall_segments_)
+void PairSDPDVE::collect_wall_candidates()
+{
+  const int *type = atom->type;
+  const int stride = rows_.stride;
+  struct Candidate {
+    int i, j, wall, fluid;
+  };
+  std::vector<Candidate> found;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (solid_[type[i]] == solid_[type[j]]) continue;
+      const int wall = solid_[type[i]] ? i : j;
+      found.push_back({i, j, wall, wall == i ? j : i});
+    }
+  }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Candidate &a, const Candidate &b) { return a.wall < b.wall; });
+  wall_segments_.clear();
+  wall_cand_i_.resize(found.size());
+  wall_cand_j_.resize(found.size());
+  wall_cand_fluid_.resize(found.size());
+  wall_cand_tp_.resize(found.size());
+  for (size_t k = 0; k < found.size(); k++) {
+    const Candidate &c = found[k];
+    wall_cand_i_[k] = c.i;
+    wall_cand_j_[k] = c.j;
+    wall_cand_fluid_[k] = c.fluid;
+    wall_cand_tp_[k] = type[c.wall] * stride + type[c.fluid];
+    if (wall_segments_.empty() || wall_segments_.back().wall != c.wall)
+      wall_segments_.push_back({c.wall, static_cast<int>(k), static_cast<int>(k)});
+    wall_segments_.back().end = static_cast<int>(k) + 1;
+  }
+  wall_candidates_valid_ = true;
 }
 
 /* ----------------------------------------------------------------------
+   stage 3, the fluid-solid pairs in range (wall_pairs_, from compute_wall_extrapolation), in one
+   pass for what each needs beyond compute_forces' friction and pressure:
+
+   With noise (Howto_sdpd_ve §14, sdpd_ve_wall.h): the mirror's noise velocity y_w acts through
+   the pair's friction alone, A_fw y_w on the fluid atom and -A_fw y_w on the solid one (not
+   through the velocity gradient, which must not see a white noise); tallied in the virial as the
+   pair noise is.
+
    wall_polymer mirror (Howto_sdpd_ve §14, "The polymer at walls"): in each fluid-solid pair f-w
    the solid atom carries the fluid atom's own polymer stress, so the pair's reversible force is
    (Pi_f/d_f^2 + P_w/d_w^2 + Pi^p_f/d_w^2) . omega_fw (compute_forces applied the first two: the
@@ -1273,42 +1296,56 @@ void PairSDPDVE::add_wall_pair_force(int i, int j, const double *fi)
    summed (v_f - v_w - slip_w) (x) omega_fw). The polymer's power in the pair,
    (1/d_f^2 + 1/d_w^2) Pi^p_f : (v_f - v_w) (x) omega_fw, is then V_f Pi^p_f contracted with the
    pair's part of kappa_f, the rate of the polymer free energy through the conformation (§4): the
-   reversible coupling conserves energy at walls as in the bulk. Formed here, over the
-   fluid-solid pairs in range (wall_pairs_), before kappa's reverse comm.
+   reversible coupling conserves energy at walls as in the bulk. Before kappa's reverse comm.
 ------------------------------------------------------------------------- */
 
-void PairSDPDVE::apply_wall_polymer_mirror()
+void PairSDPDVE::apply_wall_pair_forces()
 {
-  if (!pressure_d2_ || !kappa_flag) return;
+  const bool noise = any_solid && noise_flag;
+  const bool mirror = pressure_d2_ && kappa_flag;
+  if (!noise && !mirror) return;
   double **x = atom->x;
   double **v = atom->v;
-  double **kappa = avec->kappa;
-  const int *type = atom->type;
+  double **f = atom->f;
   const double *density = avec->density;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  for (const WallPair &p : wall_pairs_) {    // in range (compute_wall_extrapolation)
-    const int wall = solid_[type[p.i]] ? p.i : p.j, fluid = wall == p.i ? p.j : p.i;
-    double omega[3];    // omega_fw = F_fw (x_f - x_w)
-    for (int c = 0; c < 3; c++) omega[c] = p.fr * (x[fluid][c] - x[wall][c]);
-    const double ratio = density[fluid] * density[fluid] / (density[wall] * density[wall]);
-    // Pi^p_f / d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1) d_f^2/d_w^2
-    const double *s = stress_d2[fluid];
-    const double pf = pressure_d2_[fluid];
-    const double sp[6] = {ratio * (s[0] - pf), ratio * (s[1] - pf), ratio * (s[2] - pf),
-                          ratio * s[3],        ratio * s[4],        ratio * s[5]};
-    const double on_fluid[3] = {sp[0] * omega[0] + sp[3] * omega[1] + sp[4] * omega[2],
-                                sp[3] * omega[0] + sp[1] * omega[1] + sp[5] * omega[2],
-                                sp[4] * omega[0] + sp[5] * omega[1] + sp[2] * omega[2]};
-    const double sign = fluid == p.i ? 1.0 : -1.0;    // the force on i
-    const double fi[3] = {sign * on_fluid[0], sign * on_fluid[1], sign * on_fluid[2]};
-    add_wall_pair_force(p.i, p.j, fi);
-    if (fluid < nlocal || newton_pair) {
-      double dv[3];    // (d_f^2/d_w^2)(v_f - v_w) + slip_w: what kappa_f adds for this pair
-      for (int c = 0; c < 3; c++) dv[c] = ratio * (v[fluid][c] - v[wall][c]) + wall_slip[wall][c];
-      double *k = kappa[fluid];
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) k[3 * a + b] += dv[a] * omega[b];
+  const int nlimit = newton_pair ? nlocal + atom->nghost : nlocal;    // whose sums this rank adds
+  double *columns = columns_.data();
+  const double *in_range = columns + SDPDVERows::COL_IN * ROW_CHUNK;
+  const SDPDVERows::WallForceRowFn wall_force_row =
+      SDPDVERows::wall_force_row_for(kernel_type, noise, mirror);
+  const ScatterRowFn scatter = scatter_row_for(mirror, false, domain->dimension);
+  SDPDVERows::WallForceInput in;
+  set_wall_row_common(in);
+  in.s_all = stress_d2[0];
+  in.p_all = pressure_d2_;
+  for (const WallSegment &seg : wall_segments_) {
+    const int wall = seg.wall;
+    set_wall_row_atom(in, wall);
+    for (int c = 0; c < 3; c++) {
+      in.slip[c] = wall_slip[wall][c];
+      in.noise[c] = wall_noise[wall][c];
+    }
+    for (int start = seg.begin; start < seg.end; start += ROW_CHUNK) {
+      const int n = std::min(ROW_CHUNK, seg.end - start);
+      const int *fluid = wall_cand_fluid_.data() + start;
+      double on_wall[3];
+      wall_force_row(in, fluid, wall_cand_tp_.data() + start, n, columns, on_wall);
+      scatter(fluid, n, nlimit, columns, f[0], mirror ? avec->kappa[0] : nullptr, nullptr,
+              nullptr);
+      if (wall < nlimit)
+        for (int c = 0; c < 3; c++) f[wall][c] += on_wall[c];
+      if (!vflag_either) continue;
+      for (int k = 0; k < n; k++) {    // the virial of each pair in range
+        if (in_range[k] == 0.0) continue;
+        const int i = wall_cand_i_[start + k], j = wall_cand_j_[start + k];
+        const double sign = fluid[k] == i ? -1.0 : 1.0;    // the force on i
+        const double fi[3] = {sign * columns[SDPDVERows::COL_FX * ROW_CHUNK + k],
+                              sign * columns[SDPDVERows::COL_FY * ROW_CHUNK + k],
+                              sign * columns[SDPDVERows::COL_FZ * ROW_CHUNK + k]};
+        tally_wall_pair_virial(i, j, fi);
+      }
     }
   }
 }

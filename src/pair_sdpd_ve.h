@@ -24,6 +24,9 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #include <vector>
 
 namespace LAMMPS_NS {
+namespace SDPDVERows {
+  struct WallRowCommon;    // pair_sdpd_ve_rows.h
+}
 
 // Viscoelastic SDPD forces (Howto_sdpd_ve §1-§4): summation density, reversible stress
 // Pi = P 1 - n kB T (f c - 1), dimension-general viscous friction, velocity gradient per particle.
@@ -35,6 +38,9 @@ namespace LAMMPS_NS {
 //   3. pair forces (with the momentum noise, Howto_sdpd_ve §5.1, when on), the sum for kappa_i
 //      and, for the thermal model, dE_i/dt and dS_i/dt -> reverse comm (newton on);
 //      kappa_i /= d_i, then the reversible work -d_i (Pi_i/d_i^2) : kappa_i
+// With solid types, stage 2 adds the wall extrapolation (sums over the fluid-solid pairs per
+// solid atom -> reverse comm; slip and noise velocity -> forward comm) and stage 3 a pass over
+// the same pairs for the mirror's noise and polymer (before kappa's reverse comm).
 class PairSDPDVE : public Pair {
  public:
   using EOS = SDPDVE::EOS;
@@ -107,7 +113,7 @@ class PairSDPDVE : public Pair {
   class FixStoreAtom *wall_acceleration_store = nullptr;
   // pair_style ... wall_polymer mirror (default): the polymer stress of each fluid atom mirrored
   // onto its solid neighbours pair by pair, and kappa counting those pairs accordingly, so that
-  // the reversible polymer coupling conserves energy (apply_wall_polymer_mirror); extrapolate:
+  // the reversible polymer coupling conserves energy (apply_wall_pair_forces); extrapolate:
   // Adami's Shepard average of the polymer stress on the solid atom, the mirror velocity in kappa
   bool wall_polymer_mirror = true;
   double *pressure_d2_ = nullptr;    // P_i / d_i^2 (wall_polymer mirror with solid types)
@@ -127,16 +133,15 @@ class PairSDPDVE : public Pair {
   // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
   // plus v - v_mirror for solid atoms)
   double **wall_sums, **wall_slip, **wall_noise, **v_eff;
-  // the fluid-solid pairs in range this step, for the mirror's noise and wall_polymer mirror
-  struct WallPair {
-    int i, j;                     // as in the neighbour list
-    double fr;                    // F_fw = -W'(r)/r
-    SDPDVE::SymmetricMatrix a;    // A_fw
+  // the fluid-solid pairs of the neighbour list (skin included), collected when it is built and
+  // grouped by solid atom (a segment of each; compute_wall_extrapolation): the wall stage visits
+  // these instead of every pair. Per pair: i and j as in the neighbour list, the fluid atom and
+  // the type pair row (type of the solid atom, type of the fluid one)
+  struct WallSegment {
+    int wall, begin, end;
   };
-  std::vector<WallPair> wall_pairs_;
-  // the fluid-solid pairs of the neighbour list (skin included), collected when it is built:
-  // the wall stage visits these instead of every pair
-  std::vector<std::pair<int, int>> wall_candidates_;
+  std::vector<WallSegment> wall_segments_;
+  std::vector<int> wall_cand_i_, wall_cand_j_, wall_cand_fluid_, wall_cand_tp_;
   bool wall_candidates_valid_ = false;
   // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid
   // neighbours, and the rigid velocity gradient L = A B^-1 of the body at each solid atom
@@ -179,9 +184,11 @@ class PairSDPDVE : public Pair {
   void compute_rigid_gradient();
   double **solid_sums(int &ncol) const;
   void compute_wall_extrapolation();
-  void apply_wall_noise();
-  void apply_wall_polymer_mirror();
-  void add_wall_pair_force(int i, int j, const double *fi);
+  void collect_wall_candidates();
+  void set_wall_row_common(SDPDVERows::WallRowCommon &in) const;
+  void set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const;
+  void apply_wall_pair_forces();
+  void tally_wall_pair_virial(int i, int j, const double *fi);
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

@@ -273,6 +273,201 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
   }
 }
 
+// A fluid-solid candidate pair of the wall rows: r = x_f - x_w, its inverse length, s = r/h,
+// 1 in range (as the in-range lists) or 0, and F_fw = -W'(r)/r (0 out of range). In range is a
+// factor, not a branch (GCC's AVX2 clone does not vectorise a loop with conditional loads);
+// the distance of coincident atoms is taken as 1, so that nothing divides by zero.
+struct WallPairGeometry {
+  double rx, ry, rz, inv_dist, s, inside, fr;
+};
+template <SDPDVE::KernelType K>
+inline WallPairGeometry wall_pair_geometry(const double *__restrict x, std::int64_t f,
+                                           const double *xw, double cutsq, double inv_h,
+                                           double w0)
+{
+  WallPairGeometry g;
+  g.rx = x[3 * f] - xw[0];
+  g.ry = x[3 * f + 1] - xw[1];
+  g.rz = x[3 * f + 2] - xw[2];
+  const double rsq = g.rx * g.rx + g.ry * g.ry + g.rz * g.rz;
+  g.inside = (rsq < cutsq) & (rsq > 0.0) ? 1.0 : 0.0;
+  const double dist = std::sqrt(rsq > 0.0 ? rsq : 1.0);
+  g.inv_dist = 1.0 / dist;
+  g.s = dist * inv_h;
+  g.fr = g.inside * w0 * inv_h * SDPDVE::kernel_minus_slope<K>(g.s) * g.inv_dist;
+  return g;
+}
+
+// the candidates' indices as 64-bit integers (as in force_row: eight 32-bit lanes would split
+// every double over two vectors)
+inline void widen_indices(const int *__restrict fluid, const int *__restrict tp, int n,
+                          std::int64_t *__restrict fw, std::int64_t *__restrict tw)
+{
+  for (int k = 0; k < n; k++) {
+    fw[k] = fluid[k];
+    tw[k] = tp[k];
+  }
+}
+
+// The wall row (WallRowFn): out-of-range candidates add nothing (W = F = 0).
+template <SDPDVE::KernelType K, bool STRESS6, bool HYDROSTATIC>
+SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid,
+                             const int *__restrict tp, int n, WallRowSums &sums)
+{
+  const double *__restrict x = in.x_all;
+  const double *__restrict v = in.v_all;
+  const double *__restrict d = in.d_all;
+  const double *__restrict p = in.p_all;
+  const double *__restrict inv_h = in.inv_h;
+  const double *__restrict w0 = in.w0;
+  const double *__restrict ca = in.a;
+  const double *__restrict cb = in.b;
+  const double *__restrict cutsq = in.force_cutsq;
+  const int *__restrict type = in.type;
+  const double *__restrict mass = in.mass;
+  const double xw[3] = {in.x[0], in.x[1], in.x[2]};
+  const double vxw = in.v[0], vyw = in.v[1], vzw = in.v[2];
+  const double inv_dw = 1.0 / in.d, zf = in.z_factor;
+  const double L0 = in.L[0], L1 = in.L[1], L2 = in.L[2], L3 = in.L[3], L4 = in.L[4],
+               L5 = in.L[5], L6 = in.L[6], L7 = in.L[7], L8 = in.L[8];
+  std::int64_t fw[ROW_CHUNK], tw[ROW_CHUNK];
+  widen_indices(fluid, tp, n, fw, tw);
+  double sw = 0.0, p0 = 0.0, p1 = 0.0, p2 = 0.0, p3 = 0.0, p4 = 0.0, p5 = 0.0;
+  double m0 = 0.0, m1 = 0.0, m2 = 0.0, fl0 = 0.0, fl1 = 0.0, fl2 = 0.0;
+  double g0 = 0.0, g1 = 0.0, g2 = 0.0, g3 = 0.0, g4 = 0.0, g5 = 0.0;
+#pragma omp simd reduction(+ : sw, p0, p1, p2, p3, p4, p5, m0, m1, m2, fl0, fl1, fl2, g0, g1, g2, \
+                               g3, g4, g5)
+  for (int k = 0; k < n; k++) {
+    const std::int64_t f = fw[k], t = tw[k];
+    const WallPairGeometry g = wall_pair_geometry<K>(x, f, xw, cutsq[t], inv_h[t], w0[t]);
+    const double rx = g.rx, ry = g.ry, rz = g.rz;
+    const double w = g.inside * w0[t] * SDPDVE::kernel_shape<K>(g.s);
+    const double df = d[f];
+    const double fric = g.fr * inv_dw / df;
+    const double fa = fric * ca[t], fb = fric * cb[t] * g.inv_dist * g.inv_dist;
+    // Shepard sums of the fluid's stress (P or Pi) at the solid atom
+    const double wd2 = w * df * df;
+    if constexpr (STRESS6) {
+      p0 += wd2 * p[6 * f];
+      p1 += wd2 * p[6 * f + 1];
+      p2 += wd2 * p[6 * f + 2];
+      p3 += wd2 * p[6 * f + 3];
+      p4 += wd2 * p[6 * f + 4];
+      p5 += wd2 * p[6 * f + 5];
+    } else {
+      p0 += wd2 * p[f];
+    }
+    if constexpr (HYDROSTATIC) {
+      const double rho_w = w * mass[type[f]] * df;
+      m0 += rho_w * rx;
+      m1 += rho_w * ry;
+      m2 += rho_w * rz;
+    }
+    sw += w;
+    // A_fw (v_f - v_w - L_w r_fw), A_fw = fa 1 + fb r r^T (no z row in 2D)
+    const double ux = v[3 * f] - vxw - (L0 * rx + L1 * ry + L2 * rz);
+    const double uy = v[3 * f + 1] - vyw - (L3 * rx + L4 * ry + L5 * rz);
+    const double uz = v[3 * f + 2] - vzw - (L6 * rx + L7 * ry + L8 * rz);
+    const double ru = fb * (rx * ux + ry * uy + rz * uz);
+    fl0 += fa * ux + ru * rx;
+    fl1 += fa * uy + ru * ry;
+    fl2 += zf * fa * uz + ru * rz;
+    g0 += fa + fb * rx * rx;
+    g1 += fa + fb * ry * ry;
+    g2 += zf * fa + fb * rz * rz;
+    g3 += fb * rx * ry;
+    g4 += fb * rx * rz;
+    g5 += fb * ry * rz;
+  }
+  sums.w = sw;
+  sums.p[0] = p0, sums.p[1] = p1, sums.p[2] = p2, sums.p[3] = p3, sums.p[4] = p4, sums.p[5] = p5;
+  sums.moment[0] = m0, sums.moment[1] = m1, sums.moment[2] = m2;
+  sums.flux[0] = fl0, sums.flux[1] = fl1, sums.flux[2] = fl2;
+  sums.gamma[0] = g0, sums.gamma[1] = g1, sums.gamma[2] = g2;
+  sums.gamma[3] = g3, sums.gamma[4] = g4, sums.gamma[5] = g5;
+}
+
+// The wall force row (WallForceRowFn)
+template <SDPDVE::KernelType K, bool NOISE, bool MIRROR>
+SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restrict fluid,
+                                   const int *__restrict tp, int n, double *__restrict columns,
+                                   double *on_wall)
+{
+  constexpr int stride = ROW_CHUNK;
+  const double *__restrict x = in.x_all;
+  const double *__restrict v = in.v_all;
+  const double *__restrict d = in.d_all;
+  const double *__restrict sd = in.s_all;
+  const double *__restrict pd = in.p_all;
+  const double *__restrict inv_h = in.inv_h;
+  const double *__restrict w0 = in.w0;
+  const double *__restrict ca = in.a;
+  const double *__restrict cb = in.b;
+  const double *__restrict cutsq = in.force_cutsq;
+  double *__restrict fx = columns + COL_FX * stride;
+  double *__restrict fy = columns + COL_FY * stride;
+  double *__restrict fz = columns + COL_FZ * stride;
+  double *__restrict vw = columns + COL_VW * stride;
+  double *__restrict in_range = columns + COL_IN * stride;
+  const double xw[3] = {in.x[0], in.x[1], in.x[2]};
+  const double vxw = in.v[0], vyw = in.v[1], vzw = in.v[2];
+  const double sx = in.slip[0], sy = in.slip[1], sz = in.slip[2];
+  const double yx = in.noise[0], yy = in.noise[1], yz = in.noise[2];
+  const double inv_dw = 1.0 / in.d, zf = in.z_factor;
+  std::int64_t fw[ROW_CHUNK], tw[ROW_CHUNK];
+  widen_indices(fluid, tp, n, fw, tw);
+  double wx = 0.0, wy = 0.0, wz = 0.0;
+#pragma omp simd reduction(+ : wx, wy, wz)
+  for (int k = 0; k < n; k++) {
+    const std::int64_t f = fw[k], t = tw[k];
+    const WallPairGeometry g = wall_pair_geometry<K>(x, f, xw, cutsq[t], inv_h[t], w0[t]);
+    const double df = d[f];
+    double ox = 0.0, oy = 0.0, oz = 0.0;    // the force on the fluid atom
+    if constexpr (NOISE) {    // A_fw y_w
+      const double fric = g.fr * inv_dw / df;
+      const double fa = fric * ca[t], fb = fric * cb[t] * g.inv_dist * g.inv_dist;
+      const double ry = fb * (g.rx * yx + g.ry * yy + g.rz * yz);
+      ox = fa * yx + ry * g.rx;
+      oy = fa * yy + ry * g.ry;
+      oz = zf * (fa * yz + ry * g.rz);
+    }
+    if constexpr (MIRROR) {
+      // Pi^p_f / d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1) d_f^2/d_w^2, on omega_fw = F_fw r
+      const double omx = g.fr * g.rx, omy = g.fr * g.ry, omz = g.fr * g.rz;
+      const double ratio = df * df * inv_dw * inv_dw;
+      const double pf = pd[f];
+      const double s0 = ratio * (sd[6 * f] - pf), s1 = ratio * (sd[6 * f + 1] - pf),
+                   s2 = ratio * (sd[6 * f + 2] - pf), s3 = ratio * sd[6 * f + 3],
+                   s4 = ratio * sd[6 * f + 4], s5 = ratio * sd[6 * f + 5];
+      ox += s0 * omx + s3 * omy + s4 * omz;
+      oy += s3 * omx + s1 * omy + s5 * omz;
+      oz += s4 * omx + s5 * omy + s2 * omz;
+      // kappa_f: (d_f^2/d_w^2)(v_f - v_w) + slip_w on omega_fw
+      const double dvx = ratio * (v[3 * f] - vxw) + sx, dvy = ratio * (v[3 * f + 1] - vyw) + sy,
+                   dvz = ratio * (v[3 * f + 2] - vzw) + sz;
+      vw[0 * stride + k] = dvx * omx;
+      vw[1 * stride + k] = dvx * omy;
+      vw[2 * stride + k] = dvx * omz;
+      vw[3 * stride + k] = dvy * omx;
+      vw[4 * stride + k] = dvy * omy;
+      vw[5 * stride + k] = dvy * omz;
+      vw[6 * stride + k] = dvz * omx;
+      vw[7 * stride + k] = dvz * omy;
+      vw[8 * stride + k] = dvz * omz;
+    }
+    fx[k] = -ox;
+    fy[k] = -oy;
+    fz[k] = -oz;
+    in_range[k] = g.inside;
+    wx += ox;
+    wy += oy;
+    wz += oz;
+  }
+  on_wall[0] = -wx;
+  on_wall[1] = -wy;
+  on_wall[2] = -wz;
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -297,6 +492,32 @@ ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, b
                           : select_force_row<KernelType::QUINTIC, 2>(flags);
   return dimension == 3 ? select_force_row<KernelType::WENDLAND_C2, 3>(flags)
                         : select_force_row<KernelType::WENDLAND_C2, 2>(flags);
+}
+
+WallRowFn SDPDVERows::wall_row_for(SDPDVE::KernelType kernel, bool stress6, bool hydrostatic)
+{
+  auto pick = [&](auto k) -> WallRowFn {
+    constexpr SDPDVE::KernelType K = decltype(k)::value;
+    if (stress6) return hydrostatic ? wall_row<K, true, true> : wall_row<K, true, false>;
+    return hydrostatic ? wall_row<K, false, true> : wall_row<K, false, false>;
+  };
+  using SDPDVE::KernelType;
+  return kernel == KernelType::QUINTIC
+      ? pick(std::integral_constant<KernelType, KernelType::QUINTIC>())
+      : pick(std::integral_constant<KernelType, KernelType::WENDLAND_C2>());
+}
+
+WallForceRowFn SDPDVERows::wall_force_row_for(SDPDVE::KernelType kernel, bool noise, bool mirror)
+{
+  auto pick = [&](auto k) -> WallForceRowFn {
+    constexpr SDPDVE::KernelType K = decltype(k)::value;
+    if (noise) return mirror ? wall_force_row<K, true, true> : wall_force_row<K, true, false>;
+    return mirror ? wall_force_row<K, false, true> : wall_force_row<K, false, false>;
+  };
+  using SDPDVE::KernelType;
+  return kernel == KernelType::QUINTIC
+      ? pick(std::integral_constant<KernelType, KernelType::QUINTIC>())
+      : pick(std::integral_constant<KernelType, KernelType::WENDLAND_C2>());
 }
 
 ScatterRowFn SDPDVERows::scatter_row_for(bool kappa, bool thermal, int dimension)

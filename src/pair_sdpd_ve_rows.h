@@ -86,6 +86,47 @@ namespace SDPDVERows {
                                 double *kappa, double *energy_rate, double *entropy_rate);
   ScatterRowFn scatter_row_for(bool kappa, bool thermal, int dimension);
 
+  // Stage 2 for one solid atom w (compute_wall_extrapolation, sdpd_ve_wall.h): over its
+  // fluid-solid candidate pairs (neighbour list, skin included) with the fluid atoms
+  // fluid[0..n) and their type pair rows tp[0..n), the sums of the generalized wall boundary
+  // condition (Howto_sdpd_ve §14) over the pairs in range. The friction tensor of a pair is
+  // A_fw = fric (a 1 + b e e^T) (sdpd_ve_wall.h friction_tensor), fric = F_fw/(d_f d_w).
+  struct WallRowCommon {
+    double x[3], v[3], d;    // the solid atom
+    double z_factor;         // 1 in 3D, 0 in 2D (A_fw has no z row)
+    const double *x_all, *v_all, *d_all;
+    const double *inv_h, *w0, *a, *b, *force_cutsq;    // per type pair
+  };
+  struct WallRowInput : WallRowCommon {
+    double L[9];            // the body's rigid velocity gradient (zero: translation only)
+    const double *p_all;    // P_f/d_f^2 (wall_polymer mirror) or Pi_f/d_f^2 (6 per atom)
+    const int *type;
+    const double *mass;    // per type, for the hydrostatic moment
+  };
+  struct WallRowSums {
+    double w, p[6], moment[3], flux[3], gamma[6];    // (wall_sums' columns, in that order)
+  };
+  using WallRowFn = void (*)(const WallRowInput &in, const int *fluid, const int *tp, int n,
+                             WallRowSums &sums);
+  // stress6: Pi_f (wall_polymer extrapolate) instead of P_f alone; hydrostatic: the moment
+  // sum W rho_f r_fw
+  WallRowFn wall_row_for(SDPDVE::KernelType kernel, bool stress6, bool hydrostatic);
+
+  // Stage 3 for one solid atom w (PairSDPDVE::apply_wall_pair_forces), over the same pairs: the
+  // fluid-solid forces beyond compute_forces' friction and pressure, into the columns as the
+  // force row leaves them for scatter_row (COL_FX..COL_FZ: minus the force on the fluid atom;
+  // COL_VW: what kappa of the fluid atom adds) and COL_IN (1 in range, else 0); returns in
+  // on_wall the sum of the forces on w. noise: the mirror's noise force A_fw y_w; mirror:
+  // wall_polymer mirror's polymer force and kappa (Howto_sdpd_ve §14).
+  constexpr int COL_IN = COL_DRAW;
+  struct WallForceInput : WallRowCommon {
+    double slip[3], noise[3];       // of the solid atom: v - v_seen, y_w
+    const double *s_all, *p_all;    // Pi_f/d_f^2 (6 per atom), P_f/d_f^2
+  };
+  using WallForceRowFn = void (*)(const WallForceInput &in, const int *fluid, const int *tp,
+                                  int n, double *columns, double *on_wall);
+  WallForceRowFn wall_force_row_for(SDPDVE::KernelType kernel, bool noise, bool mirror);
+
   // The momentum-noise numbers of a chunk into the COL_DRAW columns: for each pair its
   // counter-based numbers keyed on both tags, so that i-j and j-i draw the same (uniform:
   // variance-matched 32-bit uniforms in SIMD lanes; gaussian: normals, with `extra` numbers

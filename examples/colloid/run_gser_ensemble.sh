@@ -6,7 +6,8 @@
 # between realisations (the jackknife over seeds):
 #   ./run_gser_ensemble.sh                 (LMP=path/to/lmp, OUT=dir, TSEG = time units per
 #                                           realisation, SEEDS = "s1 s2 ...", KEEP=yes keeps the
-#                                           raw runs, TDISORDER = time units of disordering
+#                                           raw runs, NP = dumbbells per particle (10^4),
+#                                           TDISORDER = time units of disordering
 #                                           first, 0: start on the lattice)
 # The solvent is thinner than run_brownian.sh's (eta_s = 0.05 against 0.1): G' at low frequency is
 # the intercept of the MSD's long-time line, whose share of the MSD where the line is reached grows
@@ -26,7 +27,7 @@ lmp=${LMP:-$here/../../build/lmp}
 out=${OUT:-$PWD}
 tseg=${TSEG:-5000}
 seeds=${SEEDS:-$(seq 60000 2 60012) $(seq 70000 2 70012)}
-n=8 eta=0.05 etap=0.3 tau=6 np=10000
+n=8 eta=0.05 etap=0.3 tau=6 np=${NP:-10000}
 g=$(awk "BEGIN {print $etap / $tau}")
 tdisorder=${TDISORDER:-20}
 common=(-var N $n -var aL 0.21 -var dtfac 0.5 -var eta $eta -var tdisorder "$tdisorder" -log none -screen none)
