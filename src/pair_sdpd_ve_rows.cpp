@@ -494,30 +494,31 @@ ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, b
                         : select_force_row<KernelType::WENDLAND_C2, 2>(flags);
 }
 
-WallRowFn SDPDVERows::wall_row_for(SDPDVE::KernelType kernel, bool stress6, bool hydrostatic)
+// pick(std::integral_constant<KernelType, K>()) for the run-time kernel K
+template <typename Pick> static auto for_kernel(SDPDVE::KernelType kernel, Pick pick)
 {
-  auto pick = [&](auto k) -> WallRowFn {
-    constexpr SDPDVE::KernelType K = decltype(k)::value;
-    if (stress6) return hydrostatic ? wall_row<K, true, true> : wall_row<K, true, false>;
-    return hydrostatic ? wall_row<K, false, true> : wall_row<K, false, false>;
-  };
   using SDPDVE::KernelType;
   return kernel == KernelType::QUINTIC
       ? pick(std::integral_constant<KernelType, KernelType::QUINTIC>())
       : pick(std::integral_constant<KernelType, KernelType::WENDLAND_C2>());
 }
 
+WallRowFn SDPDVERows::wall_row_for(SDPDVE::KernelType kernel, bool stress6, bool hydrostatic)
+{
+  return for_kernel(kernel, [&](auto k) -> WallRowFn {
+    constexpr SDPDVE::KernelType K = decltype(k)::value;
+    if (stress6) return hydrostatic ? wall_row<K, true, true> : wall_row<K, true, false>;
+    return hydrostatic ? wall_row<K, false, true> : wall_row<K, false, false>;
+  });
+}
+
 WallForceRowFn SDPDVERows::wall_force_row_for(SDPDVE::KernelType kernel, bool noise, bool mirror)
 {
-  auto pick = [&](auto k) -> WallForceRowFn {
+  return for_kernel(kernel, [&](auto k) -> WallForceRowFn {
     constexpr SDPDVE::KernelType K = decltype(k)::value;
     if (noise) return mirror ? wall_force_row<K, true, true> : wall_force_row<K, true, false>;
     return mirror ? wall_force_row<K, false, true> : wall_force_row<K, false, false>;
-  };
-  using SDPDVE::KernelType;
-  return kernel == KernelType::QUINTIC
-      ? pick(std::integral_constant<KernelType, KernelType::QUINTIC>())
-      : pick(std::integral_constant<KernelType, KernelType::WENDLAND_C2>());
+  });
 }
 
 ScatterRowFn SDPDVERows::scatter_row_for(bool kappa, bool thermal, int dimension)
