@@ -71,15 +71,16 @@ for seed in $seeds; do
   [[ -s $table ]] && continue
   raw=brownian_ob_seed$seed.dat
   if [[ ! -s $raw ]]; then
-    nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out "$raw.part" -var trun "$tseg" \
+    # (a part file of this process's own: two invocations in one OUT may run the same seed)
+    nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out "$raw.part$$" -var trun "$tseg" \
       -var nout 10 -var tequil 12 -var model oldroydb -var G "$g" -var tau $tau -var Np $np \
       -var seed "$seed"
-    mv "$raw.part" "$raw"
+    mv "$raw.part$$" "$raw"
   fi
   # the first 4 tau after the 2 tau of equilibration are left out (the conformation starts at 1);
   # lags to 20 = 16 tau eta_s/eta0', the slowest relaxation time of the closed form
-  /usr/bin/python3 "$tools/brownian.py" "$raw" --skip 24 --fit 10 20 --msd-out "$table.part" > /dev/null
-  mv "$table.part" "$table"
+  /usr/bin/python3 "$tools/brownian.py" "$raw" --skip 24 --fit 10 20 --msd-out "$table.part$$" > /dev/null
+  mv "$table.part$$" "$table"
   [[ ${KEEP:-no} == yes ]] || rm -f "$raw"
 done
 # GSER from the lags up to 15 = 12 tau eta_s/eta0': the shortest window whose transform of the
