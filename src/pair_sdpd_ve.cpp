@@ -1280,8 +1280,9 @@ void PairSDPDVE::collect_wall_candidates()
 }
 
 /* ----------------------------------------------------------------------
-   stage 3, the fluid-solid pairs in range (wall_pairs_, from compute_wall_extrapolation), in one
-   pass for what each needs beyond compute_forces' friction and pressure:
+   stage 3, the fluid-solid pairs in range, per solid atom (wall_segments_, a row of
+   SDPDVERows::wall_force_row each, r and A_fw formed again), in one pass for what each needs
+   beyond compute_forces' friction and pressure:
 
    With noise (Howto_sdpd_ve §14, sdpd_ve_wall.h): the mirror's noise velocity y_w acts through
    the pair's friction alone, A_fw y_w on the fluid atom and -A_fw y_w on the solid one (not
