@@ -101,9 +101,7 @@ class Kernel {
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
-  double gradient_factor(double r) const { return gradient_factor(r, 1.0 / r); }
-  // the same given inv_r = 1/r (a caller that has it saves a division)
-  double gradient_factor(double r, double inv_r) const
+  double gradient_factor(double r) const
   {
     const double s = r * inv_h_;
     if (type_ == KernelType::QUINTIC) {
@@ -111,7 +109,7 @@ class Kernel {
       // F(0) = 120 w0 / h^2; below s = 1e-8 that limit replaces 0/0.
       if (s >= 3.0) return 0.0;
       if (s < 1.0e-8) return 120.0 * w0_ * inv_h_ * inv_h_;
-      return minus_derivative(r) * inv_r;
+      return minus_derivative(r) / r;
     }
     // Wendland C2: -W'(r) = w0 (5/h) s (1 - s/2)^3, so F = 5 w0 (1 - s/2)^3 / h^2
     if (s >= 2.0) return 0.0;
