@@ -1103,7 +1103,6 @@ void PairSDPDVE::compute_rigid_gradient()
 void PairSDPDVE::compute_wall_extrapolation()
 {
   if (!any_solid) return;
-  double **x = atom->x;
   double **v = atom->v;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
@@ -1305,10 +1304,7 @@ void PairSDPDVE::apply_wall_pair_forces()
   const bool noise = any_solid && noise_flag;
   const bool mirror = pressure_d2_ && kappa_flag;
   if (!noise && !mirror) return;
-  double **x = atom->x;
-  double **v = atom->v;
   double **f = atom->f;
-  const double *density = avec->density;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int nlimit = newton_pair ? nlocal + atom->nghost : nlocal;    // whose sums this rank adds

@@ -279,6 +279,14 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
 // the distance of coincident atoms is taken as 1, so that nothing divides by zero.
 struct WallPairGeometry {
   double rx, ry, rz, inv_dist, s, inside, fr;
+  // the pair's friction tensor A_fw = fa 1 + fb r r^T, from F_fw/(d_f d_w) and the type pair's
+  // a, b (sdpd_ve_wall.h friction_tensor: fric (a 1 + b e e^T))
+  void friction(double df, double inv_dw, double a, double b, double &fa, double &fb) const
+  {
+    const double fric = fr * inv_dw / df;
+    fa = fric * a;
+    fb = fric * b * inv_dist * inv_dist;
+  }
 };
 template <SDPDVE::KernelType K>
 inline WallPairGeometry wall_pair_geometry(const double *__restrict x, std::int64_t f,
@@ -343,8 +351,8 @@ SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid
     const double rx = g.rx, ry = g.ry, rz = g.rz;
     const double w = g.inside * w0[t] * SDPDVE::kernel_shape<K>(g.s);
     const double df = d[f];
-    const double fric = g.fr * inv_dw / df;
-    const double fa = fric * ca[t], fb = fric * cb[t] * g.inv_dist * g.inv_dist;
+    double fa, fb;
+    g.friction(df, inv_dw, ca[t], cb[t], fa, fb);
     // Shepard sums of the fluid's stress (P or Pi) at the solid atom
     const double wd2 = w * df * df;
     if constexpr (STRESS6) {
@@ -424,8 +432,8 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
     const double df = d[f];
     double ox = 0.0, oy = 0.0, oz = 0.0;    // the force on the fluid atom
     if constexpr (NOISE) {    // A_fw y_w
-      const double fric = g.fr * inv_dw / df;
-      const double fa = fric * ca[t], fb = fric * cb[t] * g.inv_dist * g.inv_dist;
+      double fa, fb;
+      g.friction(df, inv_dw, ca[t], cb[t], fa, fb);
       const double ry = fb * (g.rx * yx + g.ry * yy + g.rz * yz);
       ox = fa * yx + ry * g.rx;
       oy = fa * yy + ry * g.ry;
