@@ -9,50 +9,46 @@
 #                                           raw runs, NP = dumbbells per particle (10^4),
 #                                           TDISORDER = time units of disordering
 #                                           first, 0: start on the lattice)
+#                                           TAGE = time units of ageing before sampling, TDUMP =
+#                                           interval of the sampled states)
 # The solvent is thinner than run_brownian.sh's (eta_s = 0.05 against 0.1): G' at low frequency is
 # the intercept of the MSD's long-time line, whose share of the MSD where the line is reached grows
 # with eta_p/eta_s, and the time step doubles. Each run first leaves the lattice (TDISORDER = 20
-# time units Newtonian at thermal Mach number 0.15): at the polymer fluid's small kB T the fluid
-# disorders only over thousands of time units, and the drags depend on its structure (Howto
-# section 15, where the measured G' and G'' are: at 8 across G' is not within 10% of Oldroyd-B
-# below omega tau = 0.5 with the drags of either structure). First the steady pulls that give the
-# drags (noise off, a minute); then each realisation of TSEG = 5000 time units, about 5 minutes
-# on one core. A realisation whose table is already there is skipped, so the ensemble grows over
-# several invocations (and machines: the tables are small and independent). gser_ensemble.txt and
-# gser_ensemble_summary.txt are rewritten from all tables present at the end.
+# time units Newtonian at thermal Mach number 0.15: at the polymer fluid's small kB T the fluid
+# disorders only over thousands of time units), then ages for TAGE = 1000 time units: the
+# disordered structure anneals at the polymer fluid's kB T, and the sphere's response falls by
+# 3.5% over the first ~700 (Howto_sdpd_ve section 15). Each realisation of TSEG = 5000 time units
+# (about 6 minutes on one core with its ageing) writes its state every TDUMP = 1000; from each
+# state a +-F pair of creep pulls (tau = 6, 36 time units) and of solvent pulls (the same kB T)
+# give the response of the fluid that the passive sphere samples (response_seed<S>_<step>.txt,
+# kept) and the drags (drags_seed<S>.txt: step, solvent mobility, polymer steady mobility). A
+# realisation whose table is already there is skipped, so the ensemble grows over several
+# invocations (and machines: the tables are small and independent). gser_ensemble.txt,
+# gser_active.txt and gser_ensemble_summary.txt are rewritten from all tables present at the end:
+# GSER from the mean MSD (passive), passive against active by fluctuation-dissipation (the mean
+# MSD over the mean response), and GSER from the mean response (active: what the passive
+# ensemble converges to). With TDISORDER=0 (on the lattice, ageing 12, no states) the drags come
+# from one pull each on the lattice.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
 lmp=${LMP:-$here/../../build/lmp}
 out=${OUT:-$PWD}
 tseg=${TSEG:-5000}
-seeds=${SEEDS:-$(seq 60000 2 60012) $(seq 70000 2 70012)}
+seeds=${SEEDS:-$(seq 62000 2 62014) $(seq 62020 2 62036)}
 n=8 eta=0.05 etap=0.3 tau=6 np=${NP:-10000}
 g=$(awk "BEGIN {print $etap / $tau}")
 tdisorder=${TDISORDER:-20}
+# the disordered fluid ages (its structure anneals at the polymer fluid's kB T): sample after TAGE
+[[ $tdisorder == 0 ]] && age0=12 dump0=0 || age0=1000 dump0=1000
+tage=${TAGE:-$age0}
+tdump=${TDUMP:-$dump0}
 common=(-var N $n -var aL 0.21 -var dtfac 0.5 -var eta $eta -var tdisorder "$tdisorder" -log none -screen none)
 mkdir -p "$out" && cd "$out"
-# the drags, from steady pulls (F = +-0.002, linear, noise off): the solvent alone, and the
-# polymer. With TDISORDER=0 one pull each on the lattice, the polymer's with tau = 0.1. Otherwise
-# from 4 states of the fluid as the realisations sample it (tdisorder, then 36 time units at the
-# fluid's own kB T) with +-F (the fluid at rest still flows a little), the mean of the 8: the
-# solvent at the same kB T (thermal Mach number sqrt(G/(rho Np))/cs), the polymer by the creep's
-# steady velocity at tau = 6 itself (from t = 24): in a disordered fluid a pull at tau = 0.1,
-# G = 3 (G above cs^2) gives another, 13% higher mobility
-mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip "$2" --mobility-only; }
-mean_mobility() {    # mean_mobility NAME SKIP ARGS...
-  local name=$1 skip=$2 state f
-  shift 2
-  for state in 1 2 3 4; do
-    for f in 0.002 -0.002; do
-      [[ -s ${name}_${state}_$f.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" \
-        -var out "${name}_${state}_$f.dat" -var quench yes -var tequil 36 -var F $f \
-        -var seed $((100 + state)) "$@"
-      mobility "${name}_${state}_$f.dat" "$skip"
-    done
-  done | awk '{s += $1; n++} END {printf "%.6g\n", s / n}'
-}
+# the drags (F = +-0.002, linear, noise off). With TDISORDER=0 one pull each on the lattice, the
+# polymer's with tau = 0.1. Otherwise from the states that the realisations sample (below).
 if [[ $tdisorder == 0 ]]; then
+  mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip "$2" --mobility-only; }
   [[ -s pull_solvent.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out pull_solvent.dat \
     -var noise no -var F 0.002 -var trun 6
   [[ -s pull_polymer.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out pull_polymer.dat \
@@ -60,12 +56,20 @@ if [[ $tdisorder == 0 ]]; then
     -var G "$(awk "BEGIN {print $etap / 0.1}")" -var tau 0.1
   mu=$(mobility pull_solvent.dat 4)
   mu0=$(mobility pull_polymer.dat 4)
-else
-  mu=$(mean_mobility pull_solvent 4 -var trun 6 \
-    -var mach "$(awk "BEGIN {print sqrt($g / $np) / (2 * $eta * $n)}")")    # cs = 2 eta/(rho h), h = 1/n
-  mu0=$(mean_mobility creep_polymer 24 -var trun 36 -var model oldroydb \
-    -var G "$g" -var tau $tau -var Np $np)
 fi
+polymer=(-var model oldroydb -var G "$g" -var tau $tau -var Np $np)
+# the solvent alone at the same kB T (thermal Mach number sqrt(G/(rho Np))/cs, cs = 2 eta/(rho h))
+solvent=(-var mach "$(awk "BEGIN {print sqrt($g / $np) / (2 * $eta * $n)}")")
+# pulls PAIRNAME STATES STEP TRUN ARGS...: the +-F pair from one state (noise off, at rest)
+pulls() {
+  local name=$1 states=$2 step=$3 trun=$4 f
+  shift 4
+  for f in 0.002 -0.002; do
+    [[ -s ${name}_$f.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var tdisorder 0 \
+      -var out "${name}_$f.dat" -var quench yes -var tequil 0.02 -var F $f -var trun "$trun" \
+      -var nout 10 -var state "$states" -var statestep "$step" "$@"
+  done
+}
 for seed in $seeds; do
   table=msd_seed$seed.txt
   [[ -s $table ]] && continue
@@ -73,19 +77,49 @@ for seed in $seeds; do
   if [[ ! -s $raw ]]; then
     # (a part file of this process's own: two invocations in one OUT may run the same seed)
     nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out "$raw.part$$" -var trun "$tseg" \
-      -var nout 10 -var tequil 12 -var model oldroydb -var G "$g" -var tau $tau -var Np $np \
-      -var seed "$seed"
+      -var nout 10 -var tequil "$tage" -var tdump "$tdump" "${polymer[@]}" -var seed "$seed"
+    [[ $tdump == 0 ]] || mv "$raw.part$$.states" "$raw.states"
     mv "$raw.part$$" "$raw"
   fi
-  # the first 4 tau after the 2 tau of equilibration are left out (the conformation starts at 1);
+  if [[ $tdisorder != 0 && $tdump != 0 ]]; then
+    # the response of the states that this realisation sampled, and from it the drags: the
+    # polymer's by the creep at tau itself (its steady velocity from t = 24; in a disordered
+    # fluid the pull at tau = 0.1 used on the lattice, with G = 3 above cs^2, gives another,
+    # 13% higher mobility), the solvent's by a Newtonian pull at the same kB T
+    : > "drags_seed$seed.txt.part$$"
+    for step in $(awk '/ITEM: TIMESTEP/ {getline; print}' "$raw.states"); do
+      pulls "creep_seed${seed}_$step" "$raw.states" "$step" 36 "${polymer[@]}"
+      pulls "solvent_seed${seed}_$step" "$raw.states" "$step" 6 "${solvent[@]}"
+      mu0_state=$(/usr/bin/python3 "$tools/brownian.py" --response "creep_seed${seed}_${step}_0.002.dat" \
+        "creep_seed${seed}_${step}_-0.002.dat" --skip 24 --msd-out "response_seed${seed}_$step.txt")
+      mu_state=$(/usr/bin/python3 "$tools/brownian.py" --response "solvent_seed${seed}_${step}_0.002.dat" \
+        "solvent_seed${seed}_${step}_-0.002.dat" --skip 4)
+      echo "$step $mu_state $mu0_state" >> "drags_seed$seed.txt.part$$"
+      [[ ${KEEP:-no} == yes ]] || rm -f {creep,solvent}_seed${seed}_${step}_{0.002,-0.002}.dat
+    done
+    mv "drags_seed$seed.txt.part$$" "drags_seed$seed.txt"
+  fi
+  # (the table last: a realisation with its table is complete)
   # lags to 20 = 16 tau eta_s/eta0', the slowest relaxation time of the closed form
   /usr/bin/python3 "$tools/brownian.py" "$raw" --skip 24 --fit 10 20 --msd-out "$table.part$$" > /dev/null
   mv "$table.part$$" "$table"
-  [[ ${KEEP:-no} == yes ]] || rm -f "$raw"
+  [[ ${KEEP:-no} == yes ]] || rm -f "$raw" "$raw.states"
 done
+fdt=()
+if [[ $tdisorder != 0 ]]; then
+  read -r mu mu0 < <(cat drags_seed*.txt | awk '{s += $2; s0 += $3; n++} END {printf "%.6g %.6g\n", s / n, s0 / n}')
+  fdt=(--response-tables response_seed*.txt --fdt-lags 0.56 1.5 3 6 12 15)
+fi
 # GSER from the lags up to 15 = 12 tau eta_s/eta0': the shortest window whose transform of the
 # closed-form MSD is within 1% of Oldroyd-B for omega tau < 1 (shorter windows have less noise and
 # more truncation error: at 12, 2%; at 10, 4.6%)
 echo "mobility: solvent $mu, Oldroyd-B (steady) $mu0" | tee gser_ensemble_summary.txt
 /usr/bin/python3 "$tools/brownian.py" --ensemble msd_seed*.txt --mobility "$mu" --eta-mobility $eta \
-  --mobility0 "$mu0" --max-lag 15 --gser gser_ensemble.txt | tee -a gser_ensemble_summary.txt
+  --mobility0 "$mu0" --max-lag 15 --gser gser_ensemble.txt "${fdt[@]}" | tee -a gser_ensemble_summary.txt
+if [[ $tdisorder != 0 ]]; then
+  # active GSER: the same analysis of the response of the sampled states (by fluctuation-
+  # dissipation the passive ensemble's expectation, without its statistical error)
+  echo "active: the response of $(ls response_seed*.txt | wc -l) sampled states" | tee -a gser_ensemble_summary.txt
+  /usr/bin/python3 "$tools/brownian.py" --ensemble response_seed*.txt --mobility "$mu" --eta-mobility $eta \
+    --mobility0 "$mu0" --max-lag 15 --gser gser_active.txt | tee -a gser_ensemble_summary.txt
+fi

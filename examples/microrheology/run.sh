@@ -6,7 +6,7 @@
 # the closed forms; then fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
 # About 25 minutes on one core at the defaults with the committed passive realisations (FRESH=yes:
-# about 75 minutes more).
+# about 2.5 hours more).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -29,10 +29,11 @@ fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
 # passive microrheology: GSER of a Brownian sphere in Oldroyd-B (8 across, a = 2 dr) from the mean
 # MSD of the independent realisations of ../colloid/run_gser_ensemble.sh, in passive/. Their
-# tables are those committed in ../colloid/gser_ensemble unless FRESH=yes (then about 5 minutes
-# per realisation on one core, 75 minutes for the 14 of the figure)
+# tables (MSD, the sampled states' responses and drags) are those committed in
+# ../colloid/gser_ensemble unless FRESH=yes (then about 7 minutes per realisation on one core,
+# 2.5 hours for the script's 20)
 mkdir -p passive
-[[ ${FRESH:-no} == yes ]] || cp -n "$here/../colloid/gser_ensemble/"msd_seed*.txt passive/
+[[ ${FRESH:-no} == yes ]] || cp -n "$here/../colloid/gser_ensemble/"{msd,response,drags}_seed*.txt passive/
 OUT="$out/passive" LMP="$lmp" "$here/../colloid/run_gser_ensemble.sh"
 /usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 \
   --gser passive/gser_ensemble.txt --out fig_moduli

@@ -14,6 +14,13 @@ velocity (vx vy vz), angular velocity (wx wy wz) and angular momentum (Lx Ly Lz)
     tools/rheology/brownian.py --ensemble msd_seed*.txt --mobility 1.1 --eta-mobility 0.1 --gser g.txt
                                       independent realisations (their --msd-out tables): GSER from
                                       the mean MSD, errors by the jackknife over realisations
+    tools/rheology/brownian.py --response plus.dat minus.dat --skip 24 --msd-out response.txt
+                                      a +-F pair of pulls from one state of a passive run: the
+                                      response as the MSD that fluctuation-dissipation gives it
+                                      (a table for --ensemble: active GSER) and its steady mobility
+    tools/rheology/brownian.py --ensemble msd_seed*.txt --response-tables response*.txt
+                                      passive (the realisations' mean MSD) against active (the
+                                      mean response of states that they sampled)
 
 Equipartition (section 6.7, with the box's momentum fixed at zero): <M V_mu^2> = kT (1 - M/M_total)
 per component; <L_mu w_mu> = kT per component for a body with equal principal moments (the
@@ -101,6 +108,22 @@ def fluctuation_dissipation(header, data, pulled_path, lags, blocks=10):
         expected = factor * 2.0 * header["kT"] * np.interp(k * dt, pulled[:, 0], x_f) / force
         out.append((k * dt, mean / expected, err / expected))
     return out
+
+
+def response(plus_path, minus_path, skip):
+    """A +-F pair of pulled runs from the same state (in.brownian -var state): the response
+    x_F(t)/F = ((x_+(t) - x_+(0)) - (x_-(t) - x_-(0)))/(2F) along the pull (the pair cancels what
+    the fluid does from that state at rest), and the steady mobility, the mean of
+    (v_+ - v_-)/(2F) from t = skip. Returns the header, t, x_F/F and the mobility."""
+    header, plus = read(plus_path)
+    minus_header, minus = read(minus_path)
+    force = header["F"]
+    if not (force > 0.0 and math.isclose(minus_header["F"], -force) and len(plus) == len(minus)):
+        raise SystemExit(f"brownian.py --response: {plus_path} and {minus_path} are not runs pulled by +F and -F")
+    x = 0.5 * ((plus[:, 1] - plus[0, 1]) - (minus[:, 1] - minus[0, 1])) / force
+    late = plus[:, 0] >= skip
+    mobility = 0.5 * (plus[late, 4] - minus[late, 4]).mean() / force
+    return header, plus[:, 0] - plus[0, 0], x, mobility
 
 
 def equipartition(header, data, blocks):
@@ -250,9 +273,16 @@ def main():
     p.add_argument("--fdt", default=None, metavar="PULLED",
                    help="passive against active: the MSD over (1 - M/M_total) 2 kT x_F/F from this pulled run")
     p.add_argument("--fdt-lags", type=float, nargs="+", default=[0.5, 1, 1.5, 3, 6, 12])
+    p.add_argument("--response", nargs=2, default=None, metavar=("PLUS", "MINUS"),
+                   help="a +-F pair of pulls from one state: its steady mobility (from --skip), and "
+                        "with --msd-out its response as a table for --ensemble")
+    p.add_argument("--response-tables", nargs="+", default=None, metavar="TABLE",
+                   help="with --ensemble: the MSD against the mean response of these --response tables")
     args = p.parse_args()
     if args.ensemble:
         return ensemble(args)
+    if args.response:
+        return response_out(args)
     if args.file is None:
         p.error("a run's output file, or --ensemble TABLE...")
 
@@ -328,6 +358,23 @@ def main():
     if args.gser and args.mobility is not None:
         table = gser_table(lags, m.mean(axis=0), closed, header, args)
         write_gser(args.gser, f"GSER from {args.file}", table, None, header, args)
+
+
+def response_out(args):
+    """--response: prints the pair's steady mobility; with --msd-out writes its response as the
+    per-component MSD that fluctuation-dissipation gives it, (1 - M/M_total) 2 kT x_F(t)/F (one
+    column: the pull's direction), for --ensemble (active GSER) and --response-tables."""
+    header, t, x, mobility = response(args.response[0], args.response[1], args.skip)
+    print(f"{mobility:.6g}")
+    if args.msd_out:
+        with open(args.response[0]) as f:
+            run_header = [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
+        msd1 = (1.0 - header["M"] / header["Mtotal"]) * 2.0 * header["kT"] * x
+        rows = slice(None, None, -(-len(t) // 200))    # at most 200 rows: a table to keep
+        t, msd1 = t[rows], msd1[rows]
+        np.savetxt(args.msd_out, np.column_stack([t, msd1]), fmt="%.10g",
+                   header="\n".join(run_header + [f"rows {len(t)} span {t[-1]:.8g} mobility {mobility:.8g}",
+                                                   "lag msd (along the pull: (1 - M/M_total) 2 kT x_F/F)"]))
 
 
 def viscosity_of_mobility(header, args):
@@ -459,6 +506,21 @@ def ensemble(args):
     errors = jack(np.array([t for _, t in loo]))
     for k in sorted({min(int(round(t / (lags[1] - lags[0]))), nlag - 1) for t in (1.5, 3, 6, 15, 30)}):
         print(f"  lag {lags[k]:8.4g}  MSD / closed form {mean[k] / closed[k]:.4f} +- {msd_err[k] / closed[k]:.4f}")
+    if args.response_tables:
+        # fluctuation-dissipation: the realisations' mean MSD against the mean response of states
+        # that they sampled; the response's error from its spread over the states
+        responses = [read(path)[1] for path in args.response_tables]
+        grid = responses[0][:, 0]
+        values = np.array([np.interp(grid, r[:, 0], r[:, 1:4].mean(axis=1)) for r in responses])
+        r_mean = values.mean(axis=0)
+        r_err = values.std(axis=0, ddof=1) / math.sqrt(len(values)) if len(values) > 1 else np.zeros_like(r_mean)
+        print(f"# passive / active: the mean MSD over the mean response of {len(values)} states")
+        for t in args.fdt_lags:
+            if not lags[0] < t <= min(lags[-1], grid[-1]):
+                continue
+            m, e = np.interp(t, lags, mean), np.interp(t, lags, msd_err)
+            r, re = np.interp(t, grid, r_mean), np.interp(t, grid, r_err)
+            print(f"  t {t:8.4g}  MSD / response {m / r:.4f} +- {m / r * math.hypot(e / m, re / r):.4f}")
     if args.gser and args.mobility is not None:
         write_gser(args.gser, f"GSER from the mean MSD of {n} realisations ({weights.sum():.6g} time units)",
                    table, errors, header, args)
