@@ -107,6 +107,8 @@ for seed in $seeds; do
 done
 fdt=()
 if [[ $tdisorder != 0 ]]; then
+  compgen -G "drags_seed*.txt" > /dev/null ||
+    { echo "run_gser_ensemble.sh: no drags_seed*.txt in $out (TDUMP=0 writes no states to pull from)" >&2; exit 1; }
   read -r mu mu0 < <(cat drags_seed*.txt | awk '{s += $2; s0 += $3; n++} END {printf "%.6g %.6g\n", s / n, s0 / n}')
   fdt=(--response-tables response_seed*.txt --fdt-lags 0.56 1.5 3 6 12 15)
 fi
