@@ -8,27 +8,27 @@
 #                                           realisation, SEEDS = "s1 s2 ...", KEEP=yes keeps the
 #                                           raw runs, NP = dumbbells per particle (10^4),
 #                                           TDISORDER = time units of disordering
-#                                           first, 0: start on the lattice)
-#                                           TAGE = time units of ageing before sampling, TDUMP =
-#                                           interval of the sampled states)
+#                                           first, 0: start on the lattice; TAGE = time units
+#                                           of ageing before sampling, TDUMP = interval of the
+#                                           sampled states)
 # The solvent is thinner than run_brownian.sh's (eta_s = 0.05 against 0.1): G' at low frequency is
 # the intercept of the MSD's long-time line, whose share of the MSD where the line is reached grows
 # with eta_p/eta_s, and the time step doubles. Each run first leaves the lattice (TDISORDER = 20
 # time units Newtonian at thermal Mach number 0.15: at the polymer fluid's small kB T the fluid
-# disorders only over thousands of time units), then ages for TAGE = 1000 time units: the
-# disordered structure anneals at the polymer fluid's kB T, and the sphere's response falls by
-# 3.5% over the first ~700 (Howto_sdpd_ve section 15). Each realisation of TSEG = 5000 time units
-# (about 6 minutes on one core with its ageing) writes its state every TDUMP = 1000; from each
-# state a +-F pair of creep pulls (tau = 6, 36 time units) and of solvent pulls (the same kB T)
-# give the response of the fluid that the passive sphere samples (response_seed<S>_<step>.txt,
-# kept) and the drags (drags_seed<S>.txt: step, solvent mobility, polymer steady mobility). A
-# realisation whose table is already there is skipped, so the ensemble grows over several
-# invocations (and machines: the tables are small and independent). gser_ensemble.txt,
-# gser_active.txt and gser_ensemble_summary.txt are rewritten from all tables present at the end:
-# GSER from the mean MSD (passive), passive against active by fluctuation-dissipation (the mean
-# MSD over the mean response), and GSER from the mean response (active: what the passive
-# ensemble converges to). With TDISORDER=0 (on the lattice, ageing 12, no states) the drags come
-# from one pull each on the lattice.
+# disorders only over thousands of time units), then ages for TAGE = 1000 time units: the disordered
+# structure anneals at the polymer fluid's kB T, and the sphere's response falls by 3.5% over the
+# first ~700 (Howto_sdpd_ve section 15). Each realisation of TSEG = 5000 time units (about 8 minutes
+# on one core, ageing and pulls included) writes its state every TDUMP = 1000; from each state a +-F
+# pair of creep pulls (tau = 6, 36 time units) and of solvent pulls (the same kB T) give the
+# response of the fluid that the passive sphere samples (response_seed<S>_<step>.txt, kept) and the
+# drags (drags_seed<S>.txt: step, solvent mobility, polymer steady mobility). A realisation whose
+# table is already there is skipped, so the ensemble grows over several invocations (and machines:
+# the tables are small and independent). gser_ensemble.txt, gser_active.txt and
+# gser_ensemble_summary.txt are rewritten from all tables present at the end: GSER from the mean MSD
+# (passive), passive against active by fluctuation-dissipation (the mean MSD over the mean
+# response), and GSER from the mean response (active: what the passive ensemble converges to). With
+# TDISORDER=0 (on the lattice, ageing 12, no states) the drags come from one pull each on the
+# lattice.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tools=$here/../../tools/rheology
@@ -43,16 +43,17 @@ tdisorder=${TDISORDER:-20}
 [[ $tdisorder == 0 ]] && age0=12 dump0=0 || age0=1000 dump0=1000
 tage=${TAGE:-$age0}
 tdump=${TDUMP:-$dump0}
-common=(-var N $n -var aL 0.21 -var dtfac 0.5 -var eta $eta -var tdisorder "$tdisorder" -log none -screen none)
+# (LAMMPS keeps the first -var of a name: tdisorder is given per run)
+common=(-var N $n -var aL 0.21 -var dtfac 0.5 -var eta $eta -log none -screen none)
 mkdir -p "$out" && cd "$out"
 # the drags (F = +-0.002, linear, noise off). With TDISORDER=0 one pull each on the lattice, the
 # polymer's with tau = 0.1. Otherwise from the states that the realisations sample (below).
 if [[ $tdisorder == 0 ]]; then
   mobility() { /usr/bin/python3 "$tools/brownian.py" "$1" --skip "$2" --mobility-only; }
-  [[ -s pull_solvent.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out pull_solvent.dat \
-    -var noise no -var F 0.002 -var trun 6
-  [[ -s pull_polymer.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out pull_polymer.dat \
-    -var noise no -var F 0.002 -var trun 6 -var tequil 0 -var model oldroydb \
+  [[ -s pull_solvent.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var tdisorder 0 \
+    -var out pull_solvent.dat -var noise no -var F 0.002 -var trun 6
+  [[ -s pull_polymer.dat ]] || nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var tdisorder 0 \
+    -var out pull_polymer.dat -var noise no -var F 0.002 -var trun 6 -var tequil 0 -var model oldroydb \
     -var G "$(awk "BEGIN {print $etap / 0.1}")" -var tau 0.1
   mu=$(mobility pull_solvent.dat 4)
   mu0=$(mobility pull_polymer.dat 4)
@@ -76,8 +77,9 @@ for seed in $seeds; do
   raw=brownian_ob_seed$seed.dat
   if [[ ! -s $raw ]]; then
     # (a part file of this process's own: two invocations in one OUT may run the same seed)
-    nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var out "$raw.part$$" -var trun "$tseg" \
-      -var nout 10 -var tequil "$tage" -var tdump "$tdump" "${polymer[@]}" -var seed "$seed"
+    nice "$lmp" -in "$here/in.brownian" "${common[@]}" -var tdisorder "$tdisorder" -var out "$raw.part$$" \
+      -var trun "$tseg" -var nout 10 -var tequil "$tage" -var tdump "$tdump" "${polymer[@]}" \
+      -var seed "$seed"
     [[ $tdump == 0 ]] || mv "$raw.part$$.states" "$raw.states"
     mv "$raw.part$$" "$raw"
   fi
