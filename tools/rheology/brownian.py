@@ -81,6 +81,13 @@ def read(path):
     return header, np.array(rows)
 
 
+def run_header(path):
+    """The header lines of an in.brownian output (without '#'), which a table written from it
+    carries first, so that --ensemble can read the table alone."""
+    with open(path) as f:
+        return [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
+
+
 def block_mean(values, blocks):
     """Mean of a time series and its standard error from `blocks` consecutive block means."""
     n = len(values) // blocks * blocks
@@ -349,11 +356,8 @@ def main():
             print(f"  lag {lags[k]:8.4g}  MSD {mean_msd[k]:.5g}  closed form {closed[k]:.5g}  ratio {mean_msd[k] / closed[k]:.4f}")
     if args.msd_out:
         cols = [lags, m[0], m[1], m[2]] + ([closed] if closed is not None else [])
-        # the run's own header first, so that --ensemble can read the table alone
-        with open(args.file) as f:
-            run_header = [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
         np.savetxt(args.msd_out, np.column_stack(cols), fmt="%.10g",
-                   header="\n".join(run_header + [f"rows {len(data)} span {data[-1, 0] - data[0, 0]:.8g}",
+                   header="\n".join(run_header(args.file) + [f"rows {len(data)} span {data[-1, 0] - data[0, 0]:.8g}",
                                                    "lag msd_x msd_y msd_z" + (" closed_form" if closed is not None else "")]))
     if args.gser and args.mobility is not None:
         table = gser_table(lags, m.mean(axis=0), closed, header, args)
@@ -367,13 +371,11 @@ def response_out(args):
     header, t, x, mobility = response(args.response[0], args.response[1], args.skip)
     print(f"{mobility:.6g}")
     if args.msd_out:
-        with open(args.response[0]) as f:
-            run_header = [line[1:].strip() for line in f if line.startswith("# brownian") or line.startswith("# kT")]
         msd1 = (1.0 - header["M"] / header["Mtotal"]) * 2.0 * header["kT"] * x
         rows = slice(None, None, -(-len(t) // 200))    # at most 200 rows: a table to keep
         t, msd1 = t[rows], msd1[rows]
         np.savetxt(args.msd_out, np.column_stack([t, msd1]), fmt="%.10g",
-                   header="\n".join(run_header + [f"rows {len(t)} span {t[-1]:.8g} mobility {mobility:.8g}",
+                   header="\n".join(run_header(args.response[0]) + [f"rows {len(t)} span {t[-1]:.8g} mobility {mobility:.8g}",
                                                    "lag msd (along the pull: (1 - M/M_total) 2 kT x_F/F)"]))
 
 
