@@ -90,7 +90,7 @@ inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParam
   return check_extension(lambda, p, dimension, status);
 }
 
-// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, drawn four particles
+// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, drawn LANES particles
 // at a time with the explicit half step (sdpd_ve_conformation_noise_lanes.h)
 
 }    // namespace SDPDVE

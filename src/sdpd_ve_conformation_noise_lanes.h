@@ -44,14 +44,13 @@ inline void conformation_words(std::uint32_t seed, std::uint64_t step, const std
                                const std::uint32_t *tag_hi, int call, std::uint32_t (*out)[LANES],
                                bool allow_simd = true)
 {
-  static_assert(LANES == 4, "two blocks of four particles fill the eight AVX2 lanes");
   const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::CONFORMATION);
   const std::uint32_t step_lo = static_cast<std::uint32_t>(step);
   const std::uint32_t step_hi = static_cast<std::uint32_t>(step >> 32) << 8;
 #ifdef SDPD_VE_X86_INTRINSICS
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) {
-    conformation_words_avx2(seed, stream, step_lo, step_hi, tag_lo, tag_hi, 4 * call, out);
+    conformation_words_avx2<LANES>(seed, stream, step_lo, step_hi, tag_lo, tag_hi, 4 * call, out);
     return;
   }
 #endif

@@ -122,34 +122,42 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
     for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 16 + l];
 }
 // The conformation noise's words (sdpd_ve_conformation_noise_lanes.h): blocks first .. first + 3
-// of four particles' counters (tag_lo, tag_hi, step_lo, step_hi | block), word w of block
-// first + j to out[4 j + w][particle]; lanes 0-3 hold the particles at one block, 4-7 at the next
+// of W particles' counters (tag_lo, tag_hi, step_lo, step_hi | block), word w of block
+// first + j to out[4 j + w][particle]. Per four particles two states: lanes 0-3 hold the
+// particles at one block, 4-7 at the next; the W / 2 states go round by round together.
+template <int W>
 __attribute__((target("avx2"))) inline void
 conformation_words_avx2(std::uint32_t seed, std::uint32_t stream, std::uint32_t step_lo,
                         std::uint32_t step_hi, const std::uint32_t *tag_lo,
-                        const std::uint32_t *tag_hi, int first, std::uint32_t (*out)[4])
+                        const std::uint32_t *tag_hi, int first, std::uint32_t (*out)[W])
 {
-  const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_lo));
-  const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_hi));
-  __m256i c[8];
-  for (int s = 0; s < 2; ++s) {
-    const std::uint32_t block = step_hi | static_cast<std::uint32_t>(first + 2 * s);
-    c[4 * s] = _mm256_set_m128i(lo, lo);
-    c[4 * s + 1] = _mm256_set_m128i(hi, hi);
-    c[4 * s + 2] = _mm256_set1_epi32(static_cast<int>(step_lo));
-    c[4 * s + 3] = _mm256_set_m128i(_mm_set1_epi32(static_cast<int>(block + 1)),
-                                    _mm_set1_epi32(static_cast<int>(block)));
-  }
-  philox4x32_10_avx2<2>(c, seed, stream);
-  for (int s = 0; s < 2; ++s)
-    for (int w = 0; w < 4; ++w) {
-      alignas(32) std::uint32_t lanes[8];
-      _mm256_store_si256(reinterpret_cast<__m256i *>(lanes), c[4 * s + w]);
-      for (int l = 0; l < 4; ++l) {
-        out[4 * (2 * s) + w][l] = lanes[l];
-        out[4 * (2 * s + 1) + w][l] = lanes[4 + l];
-      }
+  static_assert(W % 4 == 0, "four particles per state");
+  constexpr int QUADS = W / 4;
+  __m256i c[8 * QUADS];
+  for (int q = 0; q < QUADS; ++q) {
+    const __m128i lo = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_lo + 4 * q));
+    const __m128i hi = _mm_loadu_si128(reinterpret_cast<const __m128i *>(tag_hi + 4 * q));
+    for (int s = 0; s < 2; ++s) {
+      const std::uint32_t block = step_hi | static_cast<std::uint32_t>(first + 2 * s);
+      __m256i *state = c + 4 * (2 * q + s);
+      state[0] = _mm256_set_m128i(lo, lo);
+      state[1] = _mm256_set_m128i(hi, hi);
+      state[2] = _mm256_set1_epi32(static_cast<int>(step_lo));
+      state[3] = _mm256_set_m128i(_mm_set1_epi32(static_cast<int>(block + 1)),
+                                  _mm_set1_epi32(static_cast<int>(block)));
     }
+  }
+  philox4x32_10_avx2<2 * QUADS>(c, seed, stream);
+  for (int q = 0; q < QUADS; ++q)
+    for (int s = 0; s < 2; ++s)
+      for (int w = 0; w < 4; ++w) {
+        alignas(32) std::uint32_t lanes[8];
+        _mm256_store_si256(reinterpret_cast<__m256i *>(lanes), c[4 * (2 * q + s) + w]);
+        for (int l = 0; l < 4; ++l) {
+          out[4 * (2 * s) + w][4 * q + l] = lanes[l];
+          out[4 * (2 * s + 1) + w][4 * q + l] = lanes[4 + l];
+        }
+      }
 }
 #endif
 

@@ -134,57 +134,69 @@ TEST(Conformation, InterleavedRediagonalisationIsTheSameAsOneAtATime)
 
 TEST(Conformation, HalfStepsInLanesAreTheSameAsOneAtATime)
 {
-  // fix sdpd/ve takes the half steps of four particles at once: each must get exactly the result
+  // fix sdpd/ve takes the half steps of LANES particles at once: each must get exactly the result
   // of its own explicit_step / implicit_step (a lane reading another lane's state, gradient or
   // polymer fails here). The lanes differ: at rest, strong shear, FENE-P near its limit, a
-  // non-finite gradient; their implicit sweeps stop at different counts; the sixth particle is
-  // the second chunk, alone with idle lanes
+  // non-finite gradient; their implicit sweeps stop at different counts; the six kinds repeat
+  // with other eigenvalues, and the last two particles are the second chunk, with idle lanes
+  constexpr int COUNT = LANES + 2;
   PolymerParams fene = hookean(0.5);
   fene.model = PolymerModel::FENE_P;
   fene.b = 5.0;
-  const PolymerParams polymers[6] = {hookean(1.0), hookean(0.1), fene,
-                                     hookean(2.0), fene,         hookean(1.0)};
-  double kappa[6][9];
-  for (int l = 0; l < 6; ++l) shear_gradient(0.0, kappa[l]);
-  shear_gradient(3.0, kappa[1]);
-  shear_gradient(1.5, kappa[2]);
-  kappa[2][5] = -0.7;
-  kappa[3][1] = std::nan("");
-  shear_gradient(-0.2, kappa[4]);
-  kappa[4][6] = 0.4;
-  kappa[5][0] = 0.3;
-  kappa[5][4] = -0.3;
+  const PolymerParams kinds[6] = {hookean(1.0), hookean(0.1), fene, hookean(2.0), fene, hookean(1.0)};
+  double kappa[COUNT][9];
+  for (int l = 0; l < COUNT; ++l) {
+    double *k = kappa[l];
+    shear_gradient(0.0, k);
+    switch (l % 6) {
+      case 1: shear_gradient(3.0, k); break;
+      case 2:
+        shear_gradient(1.5, k);
+        k[5] = -0.7;
+        break;
+      case 3: k[1] = std::nan(""); break;
+      case 4:
+        shear_gradient(-0.2, k);
+        k[6] = 0.4;
+        break;
+      case 5:
+        k[0] = 0.3;
+        k[4] = -0.3;
+        break;
+    }
+  }
   for (int dim : {2, 3})
     for (bool implicit : {false, true}) {
-      double lambda[6][3], evec[6][NEVEC], lambda1[6][3], evec1[6][NEVEC];
-      double *lp[6], *ep[6];
-      const double *kp[6];
-      const PolymerParams *pp[6];
-      for (int l = 0; l < 6; ++l) {
+      double lambda[COUNT][3], evec[COUNT][NEVEC], lambda1[COUNT][3], evec1[COUNT][NEVEC];
+      double *lp[COUNT], *ep[COUNT];
+      const double *kp[COUNT];
+      const PolymerParams *pp[COUNT];
+      for (int l = 0; l < COUNT; ++l) {
         set_identity(lambda[l], evec[l]);
-        lambda[l][0] = 1.0 + 0.3 * l;    // split, and a FENE-P particle at tr c = b + D - 0.1
-        if (l == 4) lambda[l][0] = 1.0 + fene.b - 0.1;
+        lambda[l][0] = 1.0 + 0.3 * l;    // split, and FENE-P particles at tr c = b + D - 0.1
+        if (l % 6 == 4) lambda[l][0] = 1.0 + fene.b - 0.1;
         for (int a = 0; a < 3; ++a) lambda1[l][a] = lambda[l][a];
         for (int k = 0; k < NEVEC; ++k) evec1[l][k] = evec[l][k];
         lp[l] = lambda[l];
         ep[l] = evec[l];
         kp[l] = kappa[l];
-        pp[l] = &polymers[l];
+        pp[l] = &kinds[l % 6];
       }
-      StepStatus status[6];
+      StepStatus status[COUNT];
       const double dt = 0.1;    // large, so that the lanes move far
-      conformation_steps(implicit, 6, lp, ep, kp, pp, dt, dim, 1.0, status);
-      for (int l = 0; l < 6; ++l) {
+      conformation_steps(implicit, COUNT, lp, ep, kp, pp, dt, dim, 1.0, status);
+      for (int l = 0; l < COUNT; ++l) {
         const StepStatus alone = implicit
-            ? implicit_step(lambda1[l], evec1[l], kappa[l], dt, polymers[l], dim)
-            : explicit_step(lambda1[l], evec1[l], kappa[l], dt, polymers[l], dim);
+            ? implicit_step(lambda1[l], evec1[l], kappa[l], dt, *pp[l], dim)
+            : explicit_step(lambda1[l], evec1[l], kappa[l], dt, *pp[l], dim);
         EXPECT_EQ(status[l], alone) << "lane " << l;
         for (int a = 0; a < 3; ++a) EXPECT_EQ(lambda[l][a], lambda1[l][a]) << "lane " << l;
         for (int k = 0; k < NEVEC; ++k) EXPECT_EQ(evec[l][k], evec1[l][k]) << "lane " << l;
       }
       EXPECT_EQ(status[3], StepStatus::NOT_FINITE);
       EXPECT_EQ(status[1], StepStatus::OK);
-      EXPECT_NE(lambda[1][0], 1.0);    // the sheared lanes moved
+      EXPECT_NE(lambda[1][0], 1.0 + 0.3);    // the sheared lanes moved
+      EXPECT_NE(lambda[COUNT - 2][0], 1.0 + 0.3 * (COUNT - 2));    // and the second chunk
     }
 }
 

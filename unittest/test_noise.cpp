@@ -449,9 +449,11 @@ TEST(ConformationNoise, LaneWordsAreEachParticlesPhiloxBlocks)
   // word w of block b of a particle: Random123's Philox4x32-10 of the counter
   // (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + b) under (seed, 3),
   // with and without AVX2; tags and steps past 2^32
-  const std::uint64_t tags[LANES] = {1, 77, (1ull << 32) + 9, 123456789};
+  const std::uint64_t some[4] = {1, 77, (1ull << 32) + 9, 123456789};
+  std::uint64_t tags[LANES];
   std::uint32_t lo[LANES], hi[LANES];
   for (int l = 0; l < LANES; ++l) {
+    tags[l] = some[l % 4] + 1000003ull * (l / 4);
     lo[l] = static_cast<std::uint32_t>(tags[l]);
     hi[l] = static_cast<std::uint32_t>(tags[l] >> 32);
   }
@@ -496,7 +498,7 @@ TEST(ConformationNoise, LogOfFractionIsWithinTwoUlp)
 
 TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
 {
-  // the noise part of the tensor model from c = diag(l) over dt, as fix sdpd/ve draws it four
+  // the noise part of the tensor model from c = diag(l) over dt, as fix sdpd/ve draws it LANES
   // particles at a time: M = (diag(l)^1/2 + s B)(...)^T + s^2 W, W ~ Wishart_D(Np - D, 1),
   // s^2 = dt/(tau Np): mean l + Np s^2, Var M_xy = s^2 (l_x + l_y) + Np s^4,
   // Var M_xx = 4 l_x s^2 + 2 Np s^4.
@@ -510,13 +512,15 @@ TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
     const PolymerParams p = hookean(c.np, 1.0);
     const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
     double l0[3] = {1.5, 0.8, 1.2};
-    const double *lambda[LANES] = {l0, l0, l0, l0};
-    const PolymerParams *polymer[LANES] = {&p, &p, &p, &p};
+    const double *lambda[LANES];
+    const PolymerParams *polymer[LANES];
+    std::fill(lambda, lambda + LANES, l0);
+    std::fill(polymer, polymer + LANES, &p);
     Moments xx, xy, yy;
     const int samples = 100000;
     for (int id = 0; id < samples; id += LANES) {
-      const std::uint64_t tags[LANES] = {std::uint64_t(id + 1), std::uint64_t(id + 2),
-                                         std::uint64_t(id + 3), std::uint64_t(id + 4)};
+      std::uint64_t tags[LANES];
+      for (int l = 0; l < LANES; ++l) tags[l] = id + l + 1;
       Mat3 m[LANES];
       tensor_noise_matrices(6, 2, LANES, tags, lambda, polymer, dt, c.dim, m);
       for (const Mat3 &x : m) {
@@ -555,15 +559,18 @@ TEST(ConformationNoise, CholeskyRootGivesTheSameTransition)
   EXPECT_FALSE(cholesky_factor(not_positive, 3, root));
   ASSERT_TRUE(cholesky_factor(c, 3, root));
   const PolymerParams p = hookean(8.0, 1.0);
-  const PolymerParams *polymer[LANES] = {&p, &p, &p, &p};
-  const Mat3 roots[LANES] = {root, root, root, root};
-  const double inert[LANES] = {1, 1, 1, 1};
+  const PolymerParams *polymer[LANES];
+  Mat3 roots[LANES];
+  double inert[LANES];
+  std::fill(polymer, polymer + LANES, &p);
+  std::fill(roots, roots + LANES, root);
+  std::fill(inert, inert + LANES, 1.0);
   const double dt = 0.2, s2 = dt / (p.tau * p.n_polymers);
   Moments xx, xy, yz, zz;
   const int samples = 100000;
   for (int id = 0; id < samples; id += LANES) {
-    const std::uint64_t tags[LANES] = {std::uint64_t(id + 1), std::uint64_t(id + 2),
-                                       std::uint64_t(id + 3), std::uint64_t(id + 4)};
+    std::uint64_t tags[LANES];
+    for (int l = 0; l < LANES; ++l) tags[l] = id + l + 1;
     Mat3 m[LANES];
     tensor_noise_matrices(12, 7, LANES, tags, roots, inert, polymer, dt, 3, m);
     for (const Mat3 &x : m) {
@@ -593,9 +600,17 @@ TEST(ConformationNoise, LanesNeverMix)
   // alone, and with or without AVX2
   const PolymerParams p10 = hookean(10.0, 1.0), p6 = hookean(6.0, 2.0);
   double la[3] = {1.1, 0.9, 1.0}, lb[3] = {2.0, 0.5, 0.7}, lc[3] = {1.0, 1.0, 1.0};
-  const double *lambda[LANES] = {la, lb, lc, la};
-  const PolymerParams *polymer[LANES] = {&p10, &p6, &p10, &p6};
-  const std::uint64_t tags[LANES] = {5, 6, 7, (1ull << 33) + 1};
+  const double *some_lambda[4] = {la, lb, lc, la};
+  const PolymerParams *some_polymer[4] = {&p10, &p6, &p10, &p6};
+  const std::uint64_t some_tag[4] = {5, 6, 7, (1ull << 33) + 1};
+  const double *lambda[LANES];
+  const PolymerParams *polymer[LANES];
+  std::uint64_t tags[LANES];
+  for (int l = 0; l < LANES; ++l) {
+    lambda[l] = some_lambda[l % 4];
+    polymer[l] = some_polymer[l % 4];
+    tags[l] = some_tag[l % 4] + 100 * (l / 4);
+  }
   for (int dim : {2, 3}) {
     Mat3 group[LANES], plain[LANES];
     tensor_noise_matrices(9, 30, LANES, tags, lambda, polymer, 0.01, dim, group);
