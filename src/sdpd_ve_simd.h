@@ -13,7 +13,7 @@
 
 #if defined(__x86_64__) && defined(__ELF__) && defined(__GNUC__) && !defined(__clang__) && \
     (__GNUC__ >= 12) && !defined(SDPD_VE_NO_CLONES)
-#define SDPD_VE_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define SDPD_VE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define SDPD_VE_CLONES
 #endif
