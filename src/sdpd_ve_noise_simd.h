@@ -3,9 +3,8 @@
 ------------------------------------------------------------------------- */
 
 // The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight pairs per
-// AVX2 instruction (two groups of eight interleaved), and pair_uniform_rows, which takes it where
-// the CPU has AVX2. (A single block per pair, with 16-bit numbers, costs on AVX2 what two blocks
-// on AVX-512F did: that path was dropped.) Every path is bit-identical to the scalar reference
+// AVX2 instruction or sixteen per AVX-512F one (two groups interleaved), and pair_uniform_rows,
+// which takes the widest the CPU has. Every path is bit-identical to the scalar reference
 // pair_uniforms of sdpd_ve_noise.h (test_noise checks). The x86 intrinsics are kept here, out of
 // the header that every file includes; only the row noise (pair_sdpd_ve_rows.cpp), the
 // conformation noise lanes and their tests include this one.
@@ -121,6 +120,104 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
   for (int c = 0; c < 8; ++c)
     for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 16 + l];
 }
+// The same with AVX-512F: sixteen pairs per instruction, 32 per call (CPUs with full-width
+// 512-bit units take a 16-lane instruction in the time of an 8-lane one: -45% on the AVX-512
+// machine of tools/benchmark/README.md). Bit-identical to the AVX2 and scalar paths.
+template <int N>
+__attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
+                                                                   std::uint32_t k1)
+{
+  const __m512i m0 = _mm512_set1_epi64(0xD2511F53u), m1 = _mm512_set1_epi64(0xCD9E8D57u);
+  constexpr __mmask16 odd = 0xAAAA;
+  for (int round = 0; round < 10; ++round) {
+    const __m512i key0 = _mm512_set1_epi32(static_cast<int>(k0));
+    const __m512i key1 = _mm512_set1_epi32(static_cast<int>(k1));
+    for (int s = 0; s < N; ++s) {
+      __m512i *w = c + 4 * s;
+      const __m512i even0 = _mm512_mul_epu32(w[0], m0);
+      const __m512i odd0 = _mm512_mul_epu32(_mm512_srli_epi64(w[0], 32), m0);
+      const __m512i even1 = _mm512_mul_epu32(w[2], m1);
+      const __m512i odd1 = _mm512_mul_epu32(_mm512_srli_epi64(w[2], 32), m1);
+      const __m512i hi0 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even0, 32), odd0);
+      const __m512i lo0 = _mm512_mask_blend_epi32(odd, even0, _mm512_slli_epi64(odd0, 32));
+      const __m512i hi1 = _mm512_mask_blend_epi32(odd, _mm512_srli_epi64(even1, 32), odd1);
+      const __m512i lo1 = _mm512_mask_blend_epi32(odd, even1, _mm512_slli_epi64(odd1, 32));
+      w[0] = _mm512_ternarylogic_epi32(hi1, w[1], key0, 0x96);    // hi1 ^ w1 ^ key0
+      w[2] = _mm512_ternarylogic_epi32(hi0, w[3], key1, 0x96);
+      w[1] = lo1;
+      w[3] = lo0;
+    }
+    k0 += 0x9E3779B9u;
+    k1 += 0xBB67AE85u;
+  }
+}
+
+// unit_halves_avx2 for sixteen words
+__attribute__((target("avx512f"))) inline void unit_halves_avx512(__m512i words, double *low,
+                                                                 double *high)
+{
+  const __m512i mask = _mm512_set1_epi32(0xFFFF), offset = _mm512_set1_epi32(32768);
+  const __m512d scale = _mm512_set1_pd(1.7320508075688772935 * 0x1.0p-15);
+  const __m512d half = _mm512_set1_pd(0.5);
+  const __m512i halves[2] = {_mm512_sub_epi32(_mm512_and_si512(words, mask), offset),
+                             _mm512_sub_epi32(_mm512_srli_epi32(words, 16), offset)};
+  double *out[2] = {low, high};
+  for (int h = 0; h < 2; ++h) {
+    const __m512d a = _mm512_cvtepi32_pd(_mm512_castsi512_si256(halves[h]));
+    const __m512d b = _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(halves[h], 1));
+    _mm512_storeu_pd(out[h], _mm512_mul_pd(_mm512_add_pd(a, half), scale));
+    _mm512_storeu_pd(out[h] + 8, _mm512_mul_pd(_mm512_add_pd(b, half), scale));
+  }
+}
+
+// pair_uniforms_avx2 for 16 N pairs (pairs 16 s .. 16 s + 15 in state s)
+template <int N>
+__attribute__((target("avx512f"))) inline void
+pair_uniforms_avx512(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                     const std::uint32_t *hi, double *out, int stride)
+{
+  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::PAIR_MOMENTUM);
+  const __m512i step_lo = _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep)));
+  const __m512i step_hi =
+      _mm512_set1_epi32(static_cast<int>(static_cast<std::uint32_t>(timestep >> 32) << 1));
+  __m512i c[4 * N];
+  for (int s = 0; s < N; ++s) {
+    c[4 * s] = _mm512_loadu_si512(lo + 16 * s);
+    c[4 * s + 1] = _mm512_loadu_si512(hi + 16 * s);
+    c[4 * s + 2] = step_lo;
+    c[4 * s + 3] = step_hi;
+  }
+  philox4x32_10_avx512<N>(c, seed, stream);
+  for (int s = 0; s < N; ++s)
+    for (int w = 0; w < 4; ++w)
+      unit_halves_avx512(c[4 * s + w], out + 2 * w * stride + 16 * s,
+                         out + (2 * w + 1) * stride + 16 * s);
+}
+
+__attribute__((target("avx512f"))) inline void
+pair_uniform_rows_avx512(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
+                         const std::uint32_t *hi, int n, int stride, double *out)
+{
+  int k = 0;
+  for (; k + 32 <= n; k += 32)
+    pair_uniforms_avx512<2>(seed, timestep, lo + k, hi + k, out + k, stride);
+  if (k == n) return;
+  // the tail of 1 to 31 pairs in padded lanes
+  alignas(64) std::uint32_t tail_lo[32] = {}, tail_hi[32] = {};
+  alignas(64) double tail[8 * 32];
+  const int m = n - k;
+  for (int l = 0; l < m; ++l) {
+    tail_lo[l] = lo[k + l];
+    tail_hi[l] = hi[k + l];
+  }
+  if (m > 16)
+    pair_uniforms_avx512<2>(seed, timestep, tail_lo, tail_hi, tail, 32);
+  else
+    pair_uniforms_avx512<1>(seed, timestep, tail_lo, tail_hi, tail, 32);
+  for (int c = 0; c < 8; ++c)
+    for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 32 + l];
+}
+
 // The conformation noise's words (sdpd_ve_conformation_noise_lanes.h): blocks first .. first + 3
 // of W particles' counters (tag_lo, tag_hi, step_lo, step_hi | block), word w of block
 // first + j to out[4 j + w][particle]. Per four particles two states: lanes 0-3 hold the
@@ -162,12 +259,18 @@ conformation_words_avx2(std::uint32_t seed, std::uint32_t stream, std::uint32_t 
 #endif
 
 // The eight numbers of n pairs given by their (min, max) tags: number c of pair k goes to
-// out[c stride + k]. Uses AVX2 where the CPU has it; the result is the same either way.
+// out[c stride + k]. Uses AVX-512F or AVX2 where the CPU has it (allow_avx512 false: AVX2 at
+// most); the result is the same either way.
 inline void pair_uniform_rows(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
                               const std::uint32_t *hi, int n, int stride, double *out,
-                              bool allow_simd = true)
+                              bool allow_simd = true, bool allow_avx512 = true)
 {
 #ifdef SDPD_VE_X86_INTRINSICS
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512 && allow_simd && allow_avx512) {
+    pair_uniform_rows_avx512(seed, timestep, lo, hi, n, stride, out);
+    return;
+  }
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2 && allow_simd) {
     pair_uniform_rows_avx2(seed, timestep, lo, hi, n, stride, out);

@@ -3,10 +3,11 @@
 ------------------------------------------------------------------------- */
 
 // SDPD_VE_CLONES before a function that holds vectorised loops (the pair rows, the conformation
-// lanes): with GCC >= 12 on x86-64 ELF an AVX2/FMA clone is built beside the baseline one and
-// chosen at load time by the CPU, so no -march is needed and the binary runs anywhere. The
-// clones round differently (FMA), so results are reproducible on one kind of CPU, not across
-// kinds. -DSDPD_VE_NO_CLONES turns it off.
+// lanes): with GCC >= 12 on x86-64 ELF an AVX-512 (x86-64-v4) and an AVX2/FMA (x86-64-v3) clone
+// are built beside the baseline one and chosen at load time by the CPU, so no -march is needed
+// and the binary runs anywhere. The clones round differently (FMA, row sums over four or eight
+// lanes), so results are reproducible on one kind of CPU, not across kinds.
+// -DSDPD_VE_NO_CLONES turns it off.
 
 #ifndef SDPD_VE_SIMD_H
 #define SDPD_VE_SIMD_H

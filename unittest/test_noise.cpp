@@ -99,9 +99,9 @@ TEST(PairUniforms, PhiloxIsRandom123s)
 
 TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
 {
-  // rows of 1 to 40 pairs: groups of 16 with AVX2 (where the CPU has it), a padded tail of 1 to
-  // 15, which must not write past the row; steps across the 2^32 boundary
-  constexpr int longest = 40, stride = 48;
+  // rows of 1 to 80 pairs: groups of 32 with AVX-512F and 16 with AVX2 (where the CPU has
+  // them), a padded tail, which must not write past the row; steps across the 2^32 boundary
+  constexpr int longest = 80, stride = 88;
   constexpr double untouched = 1234.5;
   std::uint32_t lo[longest], hi[longest];
   for (int k = 0; k < longest; ++k) {
@@ -111,7 +111,9 @@ TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
   for (int n = 1; n <= longest; ++n)
     for (std::uint64_t step : {0ull, 99ull, (1ull << 32) + 5}) {
       std::vector<double> simd(8 * stride, untouched), plain(8 * stride, untouched);
+      std::vector<double> avx2(8 * stride, untouched);
       pair_uniform_rows(42, step, lo, hi, n, stride, simd.data(), true);
+      pair_uniform_rows(42, step, lo, hi, n, stride, avx2.data(), true, false);
       pair_uniform_rows(42, step, lo, hi, n, stride, plain.data(), false);
       for (int k = 0; k < stride; ++k) {
         double ref[8], swapped[8];
@@ -122,6 +124,7 @@ TEST(PairUniforms, RowsMatchThePairFunctionWithAndWithoutSimd)
         for (int c = 0; c < 8; ++c) {
           const double want = k < n ? ref[c] : untouched;
           ASSERT_EQ(simd[c * stride + k], want) << n << " pairs: pair " << k << " number " << c;
+          ASSERT_EQ(avx2[c * stride + k], want) << n << " pairs: pair " << k << " number " << c;
           ASSERT_EQ(plain[c * stride + k], want) << n << " pairs: pair " << k << " number " << c;
           if (k < n) ASSERT_EQ(swapped[c], ref[c]);
         }
