@@ -125,27 +125,56 @@ inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
   return true;
 }
 
+// cholesky_factor of every lane at once (the same operations lane by lane); ok[l] = 0 where
+// lane l is not positive definite or not finite (its root is then not to be used)
+template <int D> inline void cholesky_lanes(const LaneMatrices &m, LaneMatrices &root, LaneFlag *ok)
+{
+  for (int k = 0; k < MATRIX_ELEMENTS; ++k)
+    for (int l = 0; l < LANES; ++l) root.e[k][l] = 0.0;
+  for (int l = 0; l < LANES; ++l) ok[l] = 1;
+  for (int r = 0; r < D; ++r) {
+    for (int c = 0; c < r; ++c)
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l) {
+        double sum = m.e[element(c, r)][l];
+        for (int k = 0; k < c; ++k) sum -= root.e[element(r, k)][l] * root.e[element(c, k)][l];
+        root.e[element(r, c)][l] = sum / root.e[element(c, c)][l];
+      }
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) {
+      double diagonal = m.e[element(r, r)][l];
+      for (int k = 0; k < r; ++k) diagonal -= root.e[element(r, k)][l] * root.e[element(r, k)][l];
+      const bool good = diagonal > 0.0 && std::fabs(diagonal) <= std::numeric_limits<double>::max();
+      ok[l] = good ? ok[l] : 0;
+      root.e[element(r, r)][l] = std::sqrt(good ? diagonal : 1.0);
+    }
+  }
+}
+
 // The tensor noise matrices M' = (A + s B)(A + s B)^T + s^2 W of count (<= LANES) particles from
 // square roots A A^T = c of their conformations (any root: B is isotropic, so (A Q + s B) has
-// the law of (A + s B) Q for orthogonal Q), in the basis that A is given in; in 2D
-// out-of-plane[l] is M'(2, 2), the inert axis. From tags, Np and tau.
-inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
-                                  const std::uint64_t *tag, const Mat3 *root,
-                                  const double *out_of_plane, const PolymerParams *const *polymer,
-                                  double dt, int dimension, Mat3 *out, bool allow_simd = true)
+// the law of (A + s B) Q for orthogonal Q), in the basis that A is given in, lane-minor as the
+// conformation step's matrices; in 2D out_of_plane[l] is M'(2, 2), the inert axis. From tags,
+// Np and tau. Every lane is formed (the idle ones from tag 0 and the first particle's polymer)
+// and the lanes never mix.
+template <int D>
+inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count,
+                               const std::uint64_t *tag, const LaneMatrices &root,
+                               const double *out_of_plane, const PolymerParams *const *polymer,
+                               double dt, LaneMatrices &out, bool allow_simd = true)
 {
-  const int d = dimension;
   // normals per particle: B (D^2), L below the diagonal, one per chi-squared attempt
-  const int wanted = d * d + d * (d - 1) / 2 + d;
-  constexpr int MOST = 16;    // 3D: 15
+  constexpr int WANTED = D * D + D * (D - 1) / 2 + D, BELOW = D * D, ATTEMPT = BELOW + D * (D - 1) / 2;
+  // (a lane that still needs normals takes at most 16 more per call: room for 14 + 16)
+  constexpr int ROOM = WANTED + 2 * CONFORMATION_WORDS;
   std::uint32_t tag_lo[LANES] = {}, tag_hi[LANES] = {};
   for (int l = 0; l < count; ++l) {
     tag_lo[l] = static_cast<std::uint32_t>(tag[l]);
     tag_hi[l] = static_cast<std::uint32_t>(tag[l] >> 32);
   }
-  double normal[LANES][MOST + 2 * CONFORMATION_WORDS];
+  alignas(64) double normal[ROOM][LANES];
   int have[LANES] = {};
-  double uniform[3][LANES];    // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
+  alignas(64) double uniform[3][LANES];    // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
   std::uint32_t words[CONFORMATION_WORDS][LANES];
   for (int call = 0;; ++call) {
     conformation_words(static_cast<std::uint32_t>(seed), step, tag_lo, tag_hi, call, words,
@@ -163,78 +192,142 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
         word_u[p * LANES + l] = words[2 * p][l];
         word_v[p * LANES + l] = words[2 * p + 1][l];
       }
-    double nu[FLAT], nv[FLAT], inside[FLAT];
+    double nu[FLAT], nv[FLAT];
+    int inside[FLAT];
 #pragma omp simd
     for (int q = first / 2 * LANES; q < FLAT; ++q) {
       const double u = signed_unit_of_word(word_u[q]);
       const double v = signed_unit_of_word(word_v[q]);
       const double s = u * u + v * v;
-      inside[q] = s < 1.0 ? 1.0 : 0.0;
+      inside[q] = s < 1.0 ? 2 : 0;
       const double t = s < 1.0 ? s : 0.5;    // any value in (0, 1): the point is dropped
       const double scale = std::sqrt(-2.0 * log_of_fraction(t) / t);
       nu[q] = u * scale;
       nv[q] = v * scale;
     }
+    // each lane keeps its accepted points in order: written always, counted where inside (no
+    // branch on the 21% of points outside the disc); a lane that has enough takes no more
     bool done = true;
-    for (int l = 0; l < count; ++l) {
-      for (int p = first / 2; p < POINTS && have[l] < wanted; ++p)
-        if (inside[p * LANES + l] != 0.0) {
-          normal[l][have[l]++] = nu[p * LANES + l];
-          normal[l][have[l]++] = nv[p * LANES + l];
-        }
-      done = done && have[l] >= wanted;
+    for (int l = 0; l < LANES; ++l) {
+      if (have[l] >= WANTED) continue;
+      for (int p = first / 2; p < POINTS; ++p) {
+        normal[have[l]][l] = nu[p * LANES + l];
+        normal[have[l] + 1][l] = nv[p * LANES + l];
+        have[l] += inside[p * LANES + l];
+      }
+      done = done && (have[l] >= WANTED || l >= count);
     }
     // 2^8 blocks per step; the chance of needing more than the first 64 is below 1e-300
     if (done || call == 63) break;
   }
   for (int l = 0; l < count; ++l) {    // (never in practice: the rest one particle at a time)
-    if (have[l] >= wanted) continue;
+    if (have[l] >= WANTED) continue;
     CounterRandom more(seed, NoiseStream::CONFORMATION, step, tag[l], 4);
-    while (have[l] < wanted) normal[l][have[l]++] = more.gaussian();
+    while (have[l] < WANTED) normal[have[l]++][l] = more.gaussian();
   }
-  for (int l = 0; l < count; ++l) {
-    const PolymerParams &p = *polymer[l];
-    const double s = std::sqrt(dt / (p.tau * p.n_polymers));
-    const double n = p.n_polymers - d;
-    const double *g = normal[l];
-    Mat3 a = root[l];
-    for (int r = 0; r < d; ++r)
-      for (int c = 0; c < d; ++c) a(r, c) += s * g[r * d + c];
-    Mat3 w = Mat3::Zero();
-    if (n > d - 1.0) {
-      // Bartlett: L_aa^2 ~ chi^2(n - a), L_ab ~ N(0, 1) below the diagonal
-      Mat3 factor = Mat3::Zero();
-      const double *below = g + d * d, *attempt = below + d * (d - 1) / 2;
-      for (int r = 0; r < d; ++r) {
-        const double shape = 0.5 * (n - r);
-        bool accepted = false;
-        double gamma = 0.0;
-        if (shape >= 1.0) {
-          const double dd = shape - 1.0 / 3.0, cc = 1.0 / std::sqrt(9.0 * dd);
-          const double x = attempt[r], t = 1.0 + cc * x, u = uniform[r][l];
-          if (t > 0.0) {
-            const double v = t * t * t, x2 = x * x;
-            accepted = u < 1.0 - 0.0331 * x2 * x2 ||
-                std::log(u) < 0.5 * x2 + dd - dd * v + dd * std::log(v);
-            gamma = dd * v;
-          }
-        }
-        if (!accepted) {
-          CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1 + r);
-          gamma = retry.gamma(shape);
-        }
-        factor(r, r) = std::sqrt(2.0 * gamma);
-        for (int c = 0; c < r; ++c) factor(r, c) = *below++;
-      }
-      w = factor * factor.transpose();
-    } else {
-      // the singular Wishart of an integer n <= D - 1: one particle at a time
-      CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1);
-      w = wishart_identity(d, n, retry);
+  double s[LANES], n[LANES];
+  for (int l = 0; l < LANES; ++l) {
+    const PolymerParams &p = *polymer[l < count ? l : 0];
+    s[l] = std::sqrt(dt / (p.tau * p.n_polymers));
+    n[l] = p.n_polymers - D;
+  }
+  // Bartlett's factor L of Wishart_D(n, 1): L_aa^2 ~ chi^2(n - a) = 2 Gamma((n - a)/2) by
+  // Marsaglia and Tsang from the attempt's normal and uniform (its squeeze in the lanes, the
+  // logarithmic test and the rejections one lane at a time), L_ab ~ N(0, 1) below the diagonal
+  alignas(64) double diagonal[D][LANES];
+  for (int r = 0; r < D; ++r) {
+    LaneFlag accepted[LANES], log_test[LANES];
+    double gamma[LANES], dd_of[LANES], v_of[LANES];
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) {
+      const double shape = 0.5 * (n[l] - r);
+      const bool regular = shape >= 1.0;
+      const double dd = regular ? shape - 1.0 / 3.0 : 1.0, cc = 1.0 / std::sqrt(9.0 * dd);
+      const double x = normal[ATTEMPT + r][l], t = 1.0 + cc * x, u = uniform[r][l];
+      const double v = t * t * t, x2 = x * x;
+      const bool squeeze = u < 1.0 - 0.0331 * x2 * x2;
+      accepted[l] = regular && t > 0.0 && squeeze;
+      log_test[l] = regular && t > 0.0 && !squeeze;
+      gamma[l] = dd * v;
+      dd_of[l] = dd;
+      v_of[l] = v;
     }
-    out[l] = a * a.transpose() + s * s * w;
-    if (d == 2) out[l](2, 2) = out_of_plane[l];    // the inert out-of-plane axis
+    for (int l = 0; l < count; ++l) {
+      if (!(n[l] > D - 1.0)) continue;    // the singular Wishart, below
+      if (log_test[l]) {
+        const double x = normal[ATTEMPT + r][l], x2 = x * x, dd = dd_of[l], v = v_of[l];
+        accepted[l] = std::log(uniform[r][l]) < 0.5 * x2 + dd - dd * v + dd * std::log(v);
+      }
+      if (!accepted[l]) {
+        CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1 + r);
+        gamma[l] = retry.gamma(0.5 * (n[l] - r));
+      }
+    }
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) diagonal[r][l] = std::sqrt(2.0 * std::fabs(gamma[l]));
   }
+  // M' = (A + s B)(A + s B)^T + s^2 L L^T over the DxD block; L_rk below the diagonal is
+  // normal BELOW + r (r - 1)/2 + k (zero above: the sums over k < D add exact zeros)
+  LaneMatrices a, lower;
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c)
+      for (int l = 0; l < LANES; ++l) {
+        a.e[element(r, c)][l] = root.e[element(r, c)][l] + s[l] * normal[r * D + c][l];
+        lower.e[element(r, c)][l] =
+            c < r ? normal[BELOW + r * (r - 1) / 2 + c][l] : (c == r ? diagonal[r][l] : 0.0);
+      }
+  for (int r = 0; r < 3; ++r)
+    for (int c = r; c < 3; ++c) {
+      const int rc = element(r, c), cr = element(c, r);
+      if (r >= D || c >= D) {
+        for (int l = 0; l < LANES; ++l) {
+          out.e[rc][l] = r == c ? out_of_plane[l] : 0.0;
+          out.e[cr][l] = out.e[rc][l];
+        }
+        continue;
+      }
+#pragma omp simd
+      for (int l = 0; l < LANES; ++l) {
+        double product = 0.0, wishart = 0.0;
+        for (int k = 0; k < D; ++k) {
+          product += a.e[element(r, k)][l] * a.e[element(c, k)][l];
+          wishart += lower.e[element(r, k)][l] * lower.e[element(c, k)][l];
+        }
+        out.e[rc][l] = product + s[l] * s[l] * wishart;
+      }
+      for (int l = 0; l < LANES; ++l) out.e[cr][l] = out.e[rc][l];
+    }
+  // the singular Wishart of an integer n <= D - 1: one particle at a time
+  for (int l = 0; l < count; ++l) {
+    if (n[l] > D - 1.0) continue;
+    CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1);
+    const Mat3 w = wishart_identity(D, n[l], retry);
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) {
+        double product = 0.0;
+        for (int k = 0; k < D; ++k) product += a.e[element(r, k)][l] * a.e[element(c, k)][l];
+        out.e[element(r, c)][l] = product + s[l] * s[l] * w(r, c);
+      }
+  }
+}
+
+// the same from roots and results as 3x3 matrices (count of them)
+inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int count,
+                                  const std::uint64_t *tag, const Mat3 *root,
+                                  const double *out_of_plane, const PolymerParams *const *polymer,
+                                  double dt, int dimension, Mat3 *out, bool allow_simd = true)
+{
+  LaneMatrices roots, noisy;
+  double inert[LANES];
+  for (int l = 0; l < LANES; ++l) {
+    roots.set(l, l < count ? root[l] : Mat3::Identity());
+    inert[l] = l < count ? out_of_plane[l] : 1.0;
+  }
+  if (dimension == 3)
+    tensor_noise_lanes<3>(seed, step, count, tag, roots, inert, polymer, dt, noisy, allow_simd);
+  else
+    tensor_noise_lanes<2>(seed, step, count, tag, roots, inert, polymer, dt, noisy, allow_simd);
+  for (int l = 0; l < count; ++l) out[l] = noisy.get(l);
 }
 
 // the same from the eigenvalues, in the eigenbasis (A = diag(lambda)^(1/2))
@@ -260,6 +353,33 @@ inline void tensor_noise_matrices(std::uint64_t seed, std::uint64_t step, int co
 // the noisy M' gives the new eigen-pairs. A lane whose M is not positive definite (a discrete
 // step left the cone) is rediagonalised and repaired first (half_step_status[l]), then takes the
 // noise from its eigenvalues. status[l]: the final rediagonalisation, then FENE-P overextension.
+template <int D>
+inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,
+                                                 const std::uint64_t *tag, double *const *lambda,
+                                                 double *const *evec, const double *const *kappa,
+                                                 const PolymerParams *const *polymer, double dt,
+                                                 double source, StepStatus *half_step_status,
+                                                 StepStatus *status)
+{
+  LaneMatrices m, root, noisy;
+  step_matrices(false, lanes, lambda, evec, kappa, polymer, 0.5 * dt, D, source, m);
+  LaneFlag ok[LANES];
+  cholesky_lanes<D>(m, root, ok);
+  double out_of_plane[LANES];
+  for (int l = 0; l < LANES; ++l) out_of_plane[l] = m.e[diagonal_element(2)][l];
+  for (int l = 0; l < lanes; ++l) {
+    half_step_status[l] = StepStatus::OK;
+    if (ok[l]) continue;
+    half_step_status[l] = rediagonalise(m.get(l), D, lambda[l], evec[l]);
+    root.set(l, eigenvalue_root(lambda[l], D));
+    out_of_plane[l] = lambda[l][2];
+  }
+  tensor_noise_lanes<D>(seed, step, lanes, tag, root, out_of_plane, polymer, dt, noisy);
+  rediagonalise(noisy, lanes, D, lambda, evec, status);
+  for (int l = 0; l < lanes; ++l)
+    status[l] = check_extension(lambda[l], *polymer[l], D, status[l]);
+}
+
 inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,
                                                  const std::uint64_t *tag, double *const *lambda,
                                                  double *const *evec, const double *const *kappa,
@@ -267,23 +387,12 @@ inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64
                                                  int dimension, double source,
                                                  StepStatus *half_step_status, StepStatus *status)
 {
-  LaneMatrices m;
-  step_matrices(false, lanes, lambda, evec, kappa, polymer, 0.5 * dt, dimension, source, m);
-  Mat3 root[LANES], noisy[LANES];
-  double out_of_plane[LANES];
-  for (int l = 0; l < lanes; ++l) {
-    const Mat3 half_step = m.get(l);
-    half_step_status[l] = StepStatus::OK;
-    out_of_plane[l] = half_step(2, 2);
-    if (cholesky_factor(half_step, dimension, root[l])) continue;
-    half_step_status[l] = rediagonalise(half_step, dimension, lambda[l], evec[l]);
-    root[l] = eigenvalue_root(lambda[l], dimension);
-    out_of_plane[l] = lambda[l][2];
-  }
-  tensor_noise_matrices(seed, step, lanes, tag, root, out_of_plane, polymer, dt, dimension, noisy);
-  rediagonalise(noisy, lanes, dimension, lambda, evec, status);
-  for (int l = 0; l < lanes; ++l)
-    status[l] = check_extension(lambda[l], *polymer[l], dimension, status[l]);
+  if (dimension == 3)
+    explicit_half_step_with_tensor_noise<3>(seed, step, lanes, tag, lambda, evec, kappa, polymer,
+                                            dt, source, half_step_status, status);
+  else
+    explicit_half_step_with_tensor_noise<2>(seed, step, lanes, tag, lambda, evec, kappa, polymer,
+                                            dt, source, half_step_status, status);
 }
 
 }    // namespace SDPDVE
