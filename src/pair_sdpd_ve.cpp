@@ -1166,6 +1166,24 @@ void PairSDPDVE::compute_wall_extrapolation()
   const double two_kT_over_dt = 2.0 * kT / update->dt;
   const std::uint64_t step = update->ntimestep;
   double **accel_state = wall_acceleration_store ? wall_acceleration_store->astore : nullptr;
+  // the slip and noise velocities of LANES solid atoms at a time (sdpd_ve_wall.h)
+  int batch[SDPDVE::LANES], nbatch = 0;
+  double xi[SDPDVE::LANES][3];
+  auto slip_and_noise = [&]() {
+    const double *gamma[SDPDVE::LANES], *flux[SDPDVE::LANES], *numbers[SDPDVE::LANES];
+    double *slip[SDPDVE::LANES], *noise[SDPDVE::LANES];
+    for (int l = 0; l < nbatch; l++) {
+      const int i = batch[l];
+      gamma[l] = wall_sums[i] + 10;
+      flux[l] = wall_sums[i] + 7;
+      numbers[l] = xi[l];
+      slip[l] = wall_slip[i];
+      noise[l] = wall_noise[i];
+    }
+    SDPDVE::wall_slip_and_noise(nbatch, gamma, flux, two_kT_over_dt, noise_flag ? numbers : nullptr,
+                                slip, noise);
+    nbatch = 0;
+  };
   for (int i = 0; i < nlocal; i++) {
     for (int c = 0; c < 3; c++) wall_slip[i][c] = wall_noise[i][c] = 0.0;
     if (!solid_[type[i]]) continue;
@@ -1185,14 +1203,15 @@ void PairSDPDVE::compute_wall_extrapolation()
     }
     for (int c = 0; c < 6; c++)
       stress_d2[i][c] = (sum[1 + c] + (c < dimension ? p_hydrostatic : 0.0)) * inv * inv_d2;
-    double xi[3] = {0.0, 0.0, 0.0};
     if (noise_flag) {
       SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::WALL, step, tag[i], 0);
-      for (int c = 0; c < 3; c++) xi[c] = gaussian_noise ? rng.gaussian() : rng.uniform_unit();
+      for (int c = 0; c < 3; c++)
+        xi[nbatch][c] = gaussian_noise ? rng.gaussian() : rng.uniform_unit();
     }
-    SDPDVE::wall_slip_and_noise(sum + 10, sum + 7, two_kT_over_dt, noise_flag ? xi : nullptr,
-                                wall_slip[i], wall_noise[i]);
+    batch[nbatch++] = i;
+    if (nbatch == SDPDVE::LANES) slip_and_noise();
   }
+  if (nbatch) slip_and_noise();
   comm_stage = STAGE_WALL;
   comm->forward_comm(this, WALL_FORWARD);
   for (int i = 0; i < nall; i++)

@@ -27,9 +27,8 @@
 #ifndef SDPD_VE_WALL_H
 #define SDPD_VE_WALL_H
 
+#include "sdpd_ve_conformation.h"
 #include "sdpd_ve_friction.h"
-
-#include <Eigen/Dense>
 
 #include <cmath>
 
@@ -60,33 +59,64 @@ inline void symmetric_times(const SymmetricMatrix &m, const double *u, double *o
 // summed in a different order with newton on and off, or on other ranks), so that the noise is a
 // function of the numbers xi alone. Gamma^+ is the pseudo-inverse: directions in which no fluid
 // neighbour exerts friction (eigenvalues below 1e-12 of the largest, e.g. z in 2D, or a single
-// central pair) get neither.
+// central pair) get neither. Up to LANES solid atoms at once (atom l: gamma[l], flux[l], xi[l] or
+// no xi at all, slip[l], noise[l]): the eigen-decompositions by the conformation step's cyclic
+// Jacobi rotations in SIMD lanes (sdpd_ve_conformation.h; Eigen's solver, one atom at a time,
+// cost five times as much); each atom gets the result it would get alone.
+inline void wall_slip_and_noise(int count, const double *const *gamma, const double *const *flux,
+                                double two_kT_over_dt, const double *const *xi,
+                                double *const *slip, double *const *noise)
+{
+  LaneMatrices m, q;
+  double fl[3][LANES], x[3][LANES];
+  for (int l = 0; l < LANES; ++l) {
+    const bool used = l < count;
+    const double *g = gamma[used ? l : 0];
+    // (the upper triangle: xx xy xz / yy yz / zz; idle lanes are zero and give zero)
+    const double upper[MATRIX_ELEMENTS] = {g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]};
+    for (int k = 0; k < MATRIX_ELEMENTS; ++k) m.e[k][l] = used ? upper[k] : 0.0;
+    for (int c = 0; c < 3; ++c) {
+      fl[c][l] = used ? flux[l][c] : 0.0;
+      x[c][l] = used && xi ? xi[l][c] : 0.0;
+    }
+  }
+  jacobi_eigen(m, 3, q);    // m = q diag q^T: the eigenvalues on the diagonal of m
+  double s[3][LANES] = {}, y[3][LANES] = {};
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    const double l0 = m.e[diagonal_element(0)][l], l1 = m.e[diagonal_element(1)][l],
+                 l2 = m.e[diagonal_element(2)][l];
+    const double floor = 1e-12 * std::fmax(std::fmax(l0, l1), l2);
+    for (int k = 0; k < 3; ++k) {
+      const double lambda = m.e[diagonal_element(k)][l];
+      const bool kept = lambda > floor;
+      const double safe = kept ? lambda : 1.0;
+      const double q0 = q.e[element(0, k)][l], q1 = q.e[element(1, k)][l],
+                   q2 = q.e[element(2, k)][l];
+      const double along = kept ? (q0 * fl[0][l] + q1 * fl[1][l] + q2 * fl[2][l]) / safe : 0.0;
+      const double random =
+          kept ? std::sqrt(two_kT_over_dt / safe) * (q0 * x[0][l] + q1 * x[1][l] + q2 * x[2][l])
+               : 0.0;
+      s[0][l] += q0 * along;
+      s[1][l] += q1 * along;
+      s[2][l] += q2 * along;
+      y[0][l] += q0 * random;
+      y[1][l] += q1 * random;
+      y[2][l] += q2 * random;
+    }
+  }
+  for (int l = 0; l < count; ++l)
+    for (int c = 0; c < 3; ++c) {
+      slip[l][c] = -s[c][l];
+      noise[l][c] = y[c][l];
+    }
+}
+
+// one solid atom (xi may be null: no noise)
 inline void wall_slip_and_noise(const double *gamma, const double *flux, double two_kT_over_dt,
                                 const double *xi, double *slip, double *noise)
 {
-  Eigen::Matrix3d g;
-  g << gamma[0], gamma[3], gamma[4], gamma[3], gamma[1], gamma[5], gamma[4], gamma[5], gamma[2];
-  for (int c = 0; c < 3; c++) slip[c] = noise[c] = 0.0;
-  const double largest = g.cwiseAbs().maxCoeff();
-  if (!(largest > 0.0)) return;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(g);
-  const Eigen::Vector3d lambda = eig.eigenvalues();
-  const Eigen::Matrix3d &q = eig.eigenvectors();
-  const Eigen::Vector3d fl(flux[0], flux[1], flux[2]);
-  const double floor = 1e-12 * lambda.maxCoeff();
-  Eigen::Vector3d s = Eigen::Vector3d::Zero(), y = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; k++) {
-    if (!(lambda[k] > floor)) continue;
-    s += q.col(k) * (q.col(k).dot(fl) / lambda[k]);
-    if (xi)
-      y += q.col(k) *
-          (std::sqrt(two_kT_over_dt / lambda[k]) *
-           (q(0, k) * xi[0] + q(1, k) * xi[1] + q(2, k) * xi[2]));
-  }
-  for (int c = 0; c < 3; c++) {
-    slip[c] = -s[c];
-    noise[c] = y[c];
-  }
+  wall_slip_and_noise(1, &gamma, &flux, two_kT_over_dt, xi ? &xi : nullptr, &slip, &noise);
 }
 
 // Adami, Hu & Adams' hydrostatic term of the wall pressure (Howto_sdpd_ve §14): a fluid particle f

@@ -296,6 +296,87 @@ TEST(WallPressure, BodyForceTermCarriesTheHydrostaticPressureToTheWall)
   EXPECT_GT(std::fabs(sum_plain / wsum - p_at(xw)), 0.1);    // the term matters here
 }
 
+// The solid atoms' slip and noise velocities in lanes against Eigen's eigensolver applied to the
+// formula: Gamma^+ flux and sqrt(2 kT/dt) (Gamma^+)^(1/2) xi, eigenvalues below 1e-12 of the
+// largest dropped. Full rank, rank 2 (2D: no z), rank 1 (one central pair), zero, and nearly
+// degenerate matrices; more atoms than lanes; each lane also alone, bit for bit.
+TEST(WallNoise, LanesMatchTheEigenSolverFormula)
+{
+  constexpr int COUNT = LANES + 3;
+  std::uint64_t draw = 1;
+  auto uniform = [&draw]() {
+    CounterRandom r(11, NoiseStream::WALL, 0, draw++, 0);
+    return r.uniform();
+  };
+  double gamma[COUNT][6], flux[COUNT][3], xi[COUNT][3];
+  for (int l = 0; l < COUNT; ++l) {
+    Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
+    const int kind = l % 5;
+    const int pairs = kind == 0 ? 6 : (kind == 1 || kind == 2 ? 1 : (kind == 3 ? 0 : 30));
+    for (int p = 0; p < pairs; ++p) {
+      Eigen::Vector3d e(uniform() - 0.5, uniform() - 0.5, kind == 1 ? 0.0 : uniform() - 0.5);
+      e.normalize();
+      // kind 1: in-plane friction (2D), kind 2: one central pair (rank 1), kind 4: many
+      // pairs of nearly equal weight (close to isotropic)
+      const double a = kind == 2 ? 0.0 : (kind == 1 ? 1.0 : 0.3), b = 1.0;
+      Eigen::Matrix3d t = a * Eigen::Matrix3d::Identity() + b * e * e.transpose();
+      if (kind == 1) t(2, 2) = 0.0;
+      g += (0.5 + (kind == 4 ? 0.01 : 1.0) * uniform()) * t;
+    }
+    const double sym[6] = {g(0, 0), g(1, 1), g(2, 2), g(0, 1), g(0, 2), g(1, 2)};
+    for (int c = 0; c < 6; ++c) gamma[l][c] = sym[c];
+    for (int c = 0; c < 3; ++c) {
+      flux[l][c] = uniform() - 0.5;
+      xi[l][c] = uniform() - 0.5;
+    }
+  }
+  const double two_kT_over_dt = 2.0 * 0.4 / 0.01;
+  const double *gp[COUNT], *fp[COUNT], *xp[COUNT];
+  double slip[COUNT][3], noise[COUNT][3];
+  double *sp[COUNT], *np[COUNT];
+  for (int l = 0; l < COUNT; ++l) {
+    gp[l] = gamma[l];
+    fp[l] = flux[l];
+    xp[l] = xi[l];
+    sp[l] = slip[l];
+    np[l] = noise[l];
+  }
+  wall_slip_and_noise(LANES, gp, fp, two_kT_over_dt, xp, sp, np);
+  wall_slip_and_noise(COUNT - LANES, gp + LANES, fp + LANES, two_kT_over_dt, xp + LANES,
+                      sp + LANES, np + LANES);
+  for (int l = 0; l < COUNT; ++l) {
+    const double *g = gamma[l];
+    Eigen::Matrix3d m;
+    m << g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2];
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+    const Eigen::Vector3d lambda = eig.eigenvalues();
+    const Eigen::Matrix3d &q = eig.eigenvectors();
+    const Eigen::Vector3d fl(flux[l][0], flux[l][1], flux[l][2]), x(xi[l][0], xi[l][1], xi[l][2]);
+    Eigen::Vector3d s = Eigen::Vector3d::Zero(), y = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      if (!(lambda[k] > 1e-12 * lambda.maxCoeff())) continue;
+      s += q.col(k) * (q.col(k).dot(fl) / lambda[k]);
+      y += q.col(k) * (std::sqrt(two_kT_over_dt / lambda[k]) * q.col(k).dot(x));
+    }
+    const double scale_s = std::max(s.norm(), 1e-300), scale_y = std::max(y.norm(), 1e-300);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(slip[l][c], -s[c], 1e-12 * scale_s) << "atom " << l << " kind " << l % 5;
+      EXPECT_NEAR(noise[l][c], y[c], 1e-12 * scale_y) << "atom " << l << " kind " << l % 5;
+    }
+    if (l % 5 == 3)
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(slip[l][c], 0.0);
+        EXPECT_EQ(noise[l][c], 0.0);
+      }
+    double alone_slip[3], alone_noise[3];
+    wall_slip_and_noise(gamma[l], flux[l], two_kT_over_dt, xi[l], alone_slip, alone_noise);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(alone_slip[c], slip[l][c]) << "atom " << l;
+      EXPECT_EQ(alone_noise[c], noise[l][c]) << "atom " << l;
+    }
+  }
+}
+
 // The wall boundary condition and its noise against fluctuation-dissipation, by linear algebra
 // and not by the formula of sdpd_ve_wall.h: one solid atom w among n fluid atoms with pair
 // friction tensors A_f (random distances and directions). The forces are linear in the
