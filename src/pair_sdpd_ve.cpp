@@ -766,17 +766,27 @@ double PairSDPDVE::init_one(int i, int j)
 
 void PairSDPDVE::TypeRows::find_uniform()
 {
-  uniform.assign(stride, 0);
-  bool same_cv = true;
-  for (int t = 2; t < stride; t++) same_cv = same_cv && cv[t] == cv[1];
+  density_uniform.assign(stride, 0);
+  force_uniform.assign(stride, 0);
+  force_type.assign(stride, 1);
   for (int i = 1; i < stride; i++) {
-    bool same = same_cv;
-    for (const auto *row : {&inv_h, &w0, &w0_over_h, &a, &b, &amp_a, &amp_b, &conductivity,
-                            &force_cutsq}) {
-      const double *r = row->data() + (size_t) i * stride;
-      for (int j = 2; j < stride; j++) same = same && r[j] == r[1];
+    const size_t row = (size_t) i * stride;
+    bool same = true;
+    for (const auto *r : {&inv_h, &w0, &force_cutsq})
+      for (int j = 2; j < stride; j++) same = same && (*r)[row + j] == (*r)[row + 1];
+    density_uniform[i] = same;
+    int first = 0;    // the first type j whose pairs with i reach the force pass
+    for (int j = 1; j < stride && !first; j++)
+      if (force_cutsq[row + j] > 0.0) first = j;
+    same = true;
+    for (int j = first + 1; first && j < stride; j++) {
+      if (!(force_cutsq[row + j] > 0.0)) continue;
+      same = same && cv[j] == cv[first];
+      for (const auto *r : {&inv_h, &w0_over_h, &a, &b, &amp_a, &amp_b, &conductivity})
+        same = same && (*r)[row + j] == (*r)[row + first];
     }
-    uniform[i] = same;
+    force_uniform[i] = same;
+    force_type[i] = first ? first : 1;
   }
 }
 
@@ -836,7 +846,7 @@ void PairSDPDVE::compute_density()
     const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
     const double *w0 = rows_.w0.data() + (size_t) itype * stride;
     const double *force_cutsq = rows_.force_cutsq.data() + (size_t) itype * stride;
-    const bool uniform = rows_.uniform[itype];
+    const bool uniform = rows_.density_uniform[itype];
     const DensityRowFn density_row = density_rows[uniform];
     in_range_first[ii] = next;
     uint64_t *bits = in_range_bits.data() + next;
@@ -1441,6 +1451,7 @@ void PairSDPDVE::compute_forces()
     in.amp_a = rows_.amp_a.data() + row_offset;
     in.amp_b = rows_.amp_b.data() + row_offset;
     in.conductivity = rows_.conductivity.data() + row_offset;
+    in.uniform_type = rows_.force_type[itype];
 
     // the in-range neighbours, from the density pass's bits
     const int *jlist = firstneigh[i];
@@ -1458,7 +1469,7 @@ void PairSDPDVE::compute_forces()
         gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
-      rows[rows_.uniform[itype]](in, jc, n, columns, sums);
+      rows[rows_.force_uniform[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
       scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);

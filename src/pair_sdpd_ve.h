@@ -158,9 +158,13 @@ class PairSDPDVE : public Pair {
     std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight,
         force_cutsq;
     std::vector<double> cv;    // heat capacity per type (1 when isothermal)
-    // per type i: its row is the same for every type j (and so is cv), so that the row
-    // functions read the constants once (SDPDVERows, uniform)
-    std::vector<char> uniform;
+    // per type i: its row is the same for every type j, so that the row functions read the
+    // constants once (SDPDVERows, uniform): density_uniform over what the density pass reads
+    // (inv_h, w0, force_cutsq); force_uniform over what the force pass reads (the other rows,
+    // cv), among the types j that reach it (force_cutsq > 0: for a solid i the fluid types
+    // only), which read the constants of force_type
+    std::vector<char> density_uniform, force_uniform;
+    std::vector<int> force_type;
     void find_uniform();
   } rows_;
   // the in-range neighbours of list entry ii, found by the density pass, as one bit per entry of

@@ -64,7 +64,8 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
 
 // The force row (ForceRowFn). D: the dimension (in 2D the noise has 3 numbers and the velocity
 // gradient 4 nonzero components). VIRIAL: the reversible part of each force is kept too.
-// UNIFORM: as for density_row (and the heat capacity the same for every type).
+// UNIFORM: as for density_row over the types j of the row's pairs (and their heat capacity),
+// read at in.uniform_type.
 template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL,
           bool UNIFORM>
 SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
@@ -100,6 +101,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   const double si0 = in.s[0], si1 = in.s[1], si2 = in.s[2], si3 = in.s[3], si4 = in.s[4],
                si5 = in.s[5];
   const tagint tagi = in.tag;
+  const int jt_uniform = in.uniform_type;
 
   // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
   // with AVX2, two vectors for every double, and spills twice the registers (-20% force row)
@@ -109,7 +111,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
 #pragma omp simd reduction(+ : dei, dsi)
   for (int k = 0; k < n; k++) {
     const std::int64_t j = jw[k];
-    const int jt = UNIFORM ? 1 : type[j];
+    const int jt = UNIFORM ? jt_uniform : type[j];
     SDPDVE::PairInput p;
     p.dx = xt - x[3 * j];
     p.dy = yt - x[3 * j + 1];

@@ -62,6 +62,7 @@ namespace SDPDVERows {
     const int *type;
     const tagint *tag_all;
     const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
+    int uniform_type;    // the type j whose constants a uniform row reads
     double kT, inv_dt;
   };
 
@@ -75,8 +76,9 @@ namespace SDPDVERows {
   using ForceRowFn = void (*)(const ForceRowInput &in, const int *jc, int n, double *columns,
                               ForceRowSums &sums);
   // kappa: the velocity gradient is wanted (without it the stress is isotropic, one number per
-  // neighbour); virial: the reversible part of each force is kept (COL_REV); uniform: as for the
-  // density row (the heat capacity of j too)
+  // neighbour); virial: the reversible part of each force is kept (COL_REV); uniform: the
+  // constants (and the heat capacity of j) are the same for every type j of the row's pairs,
+  // read once from in.uniform_type
   ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
                            bool kappa, bool virial, bool uniform);
 
