@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 namespace SDPDVE {
 
@@ -106,27 +107,9 @@ inline Mat3 eigenvalue_root(const double *lambda, int dimension)
   return root;
 }
 
-// Lower Cholesky factor of the DxD block of a symmetric m (upper triangle read), or false where
-// m is not positive definite (or not finite)
-inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
-{
-  root = Mat3::Zero();
-  for (int r = 0; r < dimension; ++r) {
-    for (int c = 0; c < r; ++c) {
-      double sum = m(c, r);
-      for (int k = 0; k < c; ++k) sum -= root(r, k) * root(c, k);
-      root(r, c) = sum / root(c, c);
-    }
-    double diagonal = m(r, r);
-    for (int k = 0; k < r; ++k) diagonal -= root(r, k) * root(r, k);
-    if (!(diagonal > 0.0) || !std::isfinite(diagonal)) return false;
-    root(r, r) = std::sqrt(diagonal);
-  }
-  return true;
-}
-
-// cholesky_factor of every lane at once (the same operations lane by lane); ok[l] = 0 where
-// lane l is not positive definite or not finite (its root is then not to be used)
+// Lower Cholesky factors of the DxD blocks of the lanes' symmetric m (upper triangles read);
+// ok[l] = 0 where lane l is not positive definite or not finite (its root is then not to be
+// used)
 template <int D> inline void cholesky_lanes(const LaneMatrices &m, LaneMatrices &root, LaneFlag *ok)
 {
   for (int k = 0; k < MATRIX_ELEMENTS; ++k)
@@ -144,11 +127,26 @@ template <int D> inline void cholesky_lanes(const LaneMatrices &m, LaneMatrices 
     for (int l = 0; l < LANES; ++l) {
       double diagonal = m.e[element(r, r)][l];
       for (int k = 0; k < r; ++k) diagonal -= root.e[element(r, k)][l] * root.e[element(r, k)][l];
-      const bool good = diagonal > 0.0 && std::fabs(diagonal) <= std::numeric_limits<double>::max();
+      const bool good =
+          diagonal > 0.0 && std::fabs(diagonal) <= std::numeric_limits<double>::max();
       ok[l] = good ? ok[l] : 0;
       root.e[element(r, r)][l] = std::sqrt(good ? diagonal : 1.0);
     }
   }
+}
+
+// the same for one matrix: false where m is not positive definite (or not finite)
+inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
+{
+  LaneMatrices lanes, roots;
+  for (int l = 0; l < LANES; ++l) lanes.set(l, l == 0 ? m : Mat3::Identity());
+  LaneFlag ok[LANES];
+  if (dimension == 3)
+    cholesky_lanes<3>(lanes, roots, ok);
+  else
+    cholesky_lanes<2>(lanes, roots, ok);
+  root = roots.get(0);
+  return ok[0] != 0;
 }
 
 // The tensor noise matrices M' = (A + s B)(A + s B)^T + s^2 W of count (<= LANES) particles from
@@ -164,7 +162,7 @@ inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count
                                double dt, LaneMatrices &out, bool allow_simd = true)
 {
   // normals per particle: B (D^2), L below the diagonal, one per chi-squared attempt
-  constexpr int WANTED = D * D + D * (D - 1) / 2 + D, BELOW = D * D, ATTEMPT = BELOW + D * (D - 1) / 2;
+  constexpr int BELOW = D * D, ATTEMPT = BELOW + D * (D - 1) / 2, WANTED = ATTEMPT + D;
   // (a lane that still needs normals takes at most 16 more per call: room for 14 + 16)
   constexpr int ROOM = WANTED + 2 * CONFORMATION_WORDS;
   std::uint32_t tag_lo[LANES] = {}, tag_hi[LANES] = {};
@@ -174,7 +172,8 @@ inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count
   }
   alignas(64) double normal[ROOM][LANES];
   int have[LANES] = {};
-  alignas(64) double uniform[3][LANES];    // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
+  // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
+  alignas(64) double uniform[3][LANES];
   std::uint32_t words[CONFORMATION_WORDS][LANES];
   for (int call = 0;; ++call) {
     conformation_words(static_cast<std::uint32_t>(seed), step, tag_lo, tag_hi, call, words,

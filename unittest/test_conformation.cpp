@@ -143,7 +143,8 @@ TEST(Conformation, HalfStepsInLanesAreTheSameAsOneAtATime)
   PolymerParams fene = hookean(0.5);
   fene.model = PolymerModel::FENE_P;
   fene.b = 5.0;
-  const PolymerParams kinds[6] = {hookean(1.0), hookean(0.1), fene, hookean(2.0), fene, hookean(1.0)};
+  const PolymerParams kinds[6] = {hookean(1.0), hookean(0.1), fene,
+                                  hookean(2.0), fene,         hookean(1.0)};
   double kappa[COUNT][9];
   for (int l = 0; l < COUNT; ++l) {
     double *k = kappa[l];
