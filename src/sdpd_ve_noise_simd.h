@@ -124,8 +124,8 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
     for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 16 + l];
 }
 // The same with AVX-512F: sixteen pairs per instruction, 32 per call (CPUs with full-width
-// 512-bit units take a 16-lane instruction in the time of an 8-lane one: -45% on the AVX-512
-// machine of tools/benchmark/README.md). Bit-identical to the AVX2 and scalar paths.
+// 512-bit units take a 16-lane instruction in the time of an 8-lane one: -42% per pair on the
+// AVX-512 machine of tools/benchmark/README.md). Bit-identical to the AVX2 and scalar paths.
 template <int N>
 __attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
                                                                    std::uint32_t k1)

@@ -463,6 +463,38 @@ TEST(WallDeterminism, NewtonOnOffAndRankCountAgree)
   expect_newton_and_rank_count_agree(wall_commands);
 }
 
+TEST(WallDeterminism, SolidRowsReadOnceOrByTypeAgree)
+{
+  // A solid atom's force pass meets fluid atoms only (its solid pairs are cut): with one fluid
+  // type its row reads the constants once, at that type. A second, different fluid type 3
+  // without atoms makes the solid rows (and the fluid's) take the by-type path: the physics is
+  // the same, and so is the arithmetic, bit for bit
+  auto reference = make_lammps(MPI_COMM_WORLD);
+  run_commands(reference, wall_commands("on"));
+  run_commands(reference, {"run 40"});
+  const auto s_ref = gather_state(reference);
+  delete reference;
+  std::vector<std::string> typed = wall_commands("on");
+  const double dr = 1.0 / 12;
+  for (auto it = typed.begin(); it != typed.end(); ++it) {
+    if (*it == "create_box 2 box") *it = "create_box 3 box";
+    if (it->rfind("pair_coeff 2 2", 0) == 0) {
+      typed.insert(
+          it + 1,
+          {fmt::format("pair_coeff 3 3 {} viscosity 0.3 eos ideal 1.0 polymer hookean 10 0.5",
+                       1.5 * dr),
+           fmt::format("pair_coeff 1 3 {} viscosity 0.3", 1.5 * dr)});
+      break;
+    }
+  }
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_commands(lmp, typed);
+  run_commands(lmp, {"run 40"});
+  EXPECT_EQ(lmp->atom->ntypes, 3);
+  EXPECT_EQ(max_difference(s_ref, gather_state(lmp)), 0.0);
+  delete lmp;
+}
+
 // A Brownian rigid disk (fix rigid/small) in a thermal 2D fluid, straddling the boundary between
 // two ranks side by side: the body's force and torque are summed across ranks, and the fluid-solid
 // pairs with the mirror's noise (Howto_sdpd_ve §14) cross the rank boundary.
