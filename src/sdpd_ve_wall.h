@@ -70,14 +70,16 @@ inline void wall_slip_and_noise(int count, const double *const *gamma, const dou
   LaneMatrices m, q;
   double fl[3][LANES], x[3][LANES];
   for (int l = 0; l < LANES; ++l) {
-    const bool used = l < count;
-    const double *g = gamma[used ? l : 0];
-    // (the upper triangle: xx xy xz / yy yz / zz; idle lanes are zero and give zero)
-    const double upper[MATRIX_ELEMENTS] = {g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]};
-    for (int k = 0; k < MATRIX_ELEMENTS; ++k) m.e[k][l] = used ? upper[k] : 0.0;
+    // idle lanes are zero and give zero
+    for (int k = 0; k < MATRIX_ELEMENTS; ++k) m.e[k][l] = 0.0;
+    for (int c = 0; c < 3; ++c) fl[c][l] = x[c][l] = 0.0;
+    if (l >= count) continue;
+    const double *g = gamma[l];
+    const double full[MATRIX_ELEMENTS] = {g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]};
+    for (int k = 0; k < MATRIX_ELEMENTS; ++k) m.e[k][l] = full[k];
     for (int c = 0; c < 3; ++c) {
-      fl[c][l] = used ? flux[l][c] : 0.0;
-      x[c][l] = used && xi ? xi[l][c] : 0.0;
+      fl[c][l] = flux[l][c];
+      x[c][l] = xi ? xi[l][c] : 0.0;
     }
   }
   jacobi_eigen(m, 3, q);    // m = q diag q^T: the eigenvalues on the diagonal of m
