@@ -18,13 +18,13 @@ bugs=(
   "4|src/pair_sdpd_ve.cpp|s/s\[k\] += g \* (f \* c\[k\] - 1.0);/s[k] += g * f * c[k];/|test_stress"
   "5|src/sdpd_ve_friction.h|s/return {std::sqrt(4.0 \* fr.a), std::sqrt(4.0 \* /return {std::sqrt(4.16 * fr.a), std::sqrt(4.16 * /|test_fluctuations"
   "6|src/pair_sdpd_ve.cpp|s/const double g = -pp.n_polymers \* t \/ d;/const double g = pp.n_polymers * t \/ d;/|test_stress"
-  "7|src/sdpd_ve_wall.h|s/    if (xi) y += /    if (false \&\& xi) y += /|test_noise|test_colloid"
-  "8|src/sdpd_ve_wall.h|s/(q(0, k) \* xi\[0\] + q(1, k) \* xi\[1\] + q(2, k) \* xi\[2\])/xi[k]/|test_determinism_np1"
+  "7|src/sdpd_ve_wall.h|s/      x\[c\]\[l\] = xi ? xi\[l\]\[c\] : 0.0;/      x[c][l] = 0.0;/|test_noise|test_colloid"
+  "8|src/sdpd_ve_wall.h|s/(q0 \* x\[0\]\[l\] + q1 \* x\[1\]\[l\] + q2 \* x\[2\]\[l\])/x[k][l]/|test_determinism_np1"
   "9|src/sdpd_ve_box.h|s/  domain->pbc();/  \/\/ domain->pbc();/|test_thermal"
   "10|src/fix_rigid_small_le.cpp|s/  flip_body_images();/  \/\/ flip_body_images();/|test_colloid"
   "11|src/pair_sdpd_ve.cpp|s/g_rel\[c\] -= accel_state\[i\]\[3 + c\];/g_rel[c] += accel_state[i][3 + c];/|test_walls"
   "12|src/pair_sdpd_ve.cpp|s/ + wall_slip\[wall\]\[c\];/;/|test_walls"
-  "13|src/sdpd_ve_conformation_noise_lanes.h|s/            gamma = dd \* v;/            gamma = 1.1 * dd * v;/|test_noise|test_fluctuations"
+  "13|src/sdpd_ve_conformation_noise_lanes.h|s/      gamma\[l\] = dd \* v;/      gamma[l] = 1.1 * dd * v;/|test_noise|test_fluctuations"
 )
 describe=(
   "" "friction b without the (D+2) factor on zeta" "friction a x 1.02 (the noise follows)"
