@@ -97,6 +97,24 @@ pair_uniforms_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32
                        out + (2 * w + 1) * stride + 8 * s);
 }
 
+// The tail of m < 2 W pairs of a row, W pairs per state, in padded lanes (a scalar Philox costs
+// four times a lane): draw(lo, hi, out, stride, two_states) fills one or two states' worth of
+// the padded copy, whose first m pairs go to out (number c of pair k at out[c stride + k])
+template <int W, class Draw>
+inline void padded_tail(const std::uint32_t *lo, const std::uint32_t *hi, int m, int stride,
+                        double *out, Draw draw)
+{
+  alignas(64) std::uint32_t tail_lo[2 * W] = {}, tail_hi[2 * W] = {};
+  alignas(64) double tail[8 * 2 * W];
+  for (int l = 0; l < m; ++l) {
+    tail_lo[l] = lo[l];
+    tail_hi[l] = hi[l];
+  }
+  draw(tail_lo, tail_hi, tail, 2 * W, m > W);
+  for (int c = 0; c < 8; ++c)
+    for (int l = 0; l < m; ++l) out[c * stride + l] = tail[c * 2 * W + l];
+}
+
 __attribute__((target("avx2"))) inline void
 pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::uint32_t *lo,
                        const std::uint32_t *hi, int n, int stride, double *out)
@@ -108,20 +126,14 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
   for (; k + 16 <= n; k += 16)
     pair_uniforms_avx2<2>(seed, timestep, lo + k, hi + k, out + k, stride);
   if (k == n) return;
-  // the tail of 1 to 15 pairs in padded lanes (a scalar Philox costs four times a lane)
-  alignas(32) std::uint32_t tail_lo[16] = {}, tail_hi[16] = {};
-  alignas(32) double tail[8 * 16];
-  const int m = n - k;
-  for (int l = 0; l < m; ++l) {
-    tail_lo[l] = lo[k + l];
-    tail_hi[l] = hi[k + l];
-  }
-  if (m > 8)
-    pair_uniforms_avx2<2>(seed, timestep, tail_lo, tail_hi, tail, 16);
-  else
-    pair_uniforms_avx2<1>(seed, timestep, tail_lo, tail_hi, tail, 16);
-  for (int c = 0; c < 8; ++c)
-    for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 16 + l];
+  padded_tail<8>(lo + k, hi + k, n - k, stride, out + k,
+                 [&](const std::uint32_t *tail_lo, const std::uint32_t *tail_hi, double *tail,
+                     int tail_stride, bool two_states) {
+                   if (two_states)
+                     pair_uniforms_avx2<2>(seed, timestep, tail_lo, tail_hi, tail, tail_stride);
+                   else
+                     pair_uniforms_avx2<1>(seed, timestep, tail_lo, tail_hi, tail, tail_stride);
+                 });
 }
 // The same with AVX-512F: sixteen pairs per instruction, 32 per call (CPUs with full-width
 // 512-bit units take a 16-lane instruction in the time of an 8-lane one: -42% per pair on the
@@ -205,20 +217,14 @@ pair_uniform_rows_avx512(std::uint32_t seed, std::uint64_t timestep, const std::
   for (; k + 32 <= n; k += 32)
     pair_uniforms_avx512<2>(seed, timestep, lo + k, hi + k, out + k, stride);
   if (k == n) return;
-  // the tail of 1 to 31 pairs in padded lanes
-  alignas(64) std::uint32_t tail_lo[32] = {}, tail_hi[32] = {};
-  alignas(64) double tail[8 * 32];
-  const int m = n - k;
-  for (int l = 0; l < m; ++l) {
-    tail_lo[l] = lo[k + l];
-    tail_hi[l] = hi[k + l];
-  }
-  if (m > 16)
-    pair_uniforms_avx512<2>(seed, timestep, tail_lo, tail_hi, tail, 32);
-  else
-    pair_uniforms_avx512<1>(seed, timestep, tail_lo, tail_hi, tail, 32);
-  for (int c = 0; c < 8; ++c)
-    for (int l = 0; l < m; ++l) out[c * stride + k + l] = tail[c * 32 + l];
+  padded_tail<16>(lo + k, hi + k, n - k, stride, out + k,
+                  [&](const std::uint32_t *tail_lo, const std::uint32_t *tail_hi, double *tail,
+                      int tail_stride, bool two_states) {
+                    if (two_states)
+                      pair_uniforms_avx512<2>(seed, timestep, tail_lo, tail_hi, tail, tail_stride);
+                    else
+                      pair_uniforms_avx512<1>(seed, timestep, tail_lo, tail_hi, tail, tail_stride);
+                  });
 }
 
 // The conformation noise's words (sdpd_ve_conformation_noise_lanes.h): blocks first .. first + 3
