@@ -13,7 +13,7 @@
 # edit them there, or set the variables and run "make yes-sdpd-ve" again). Makefile.package gets
 # $(sdpd_ve_SYSINC) in PKG_SYSINC. Makefile.package.settings also gives the package's object
 # files the compile flags of its vectorised loops (where the compiler takes them) and
-# pair_sdpd_ve.o the folder where pair_coeff ... file NAME looks last (LAMMPS' potentials/).
+# sdpd_ve_material.o the folder where pair_coeff ... file NAME looks last (LAMMPS' potentials/).
 
 mode=$1
 
@@ -104,7 +104,7 @@ sdpd_ve_OBJ = $(patsubst %.cpp,%.o,$(notdir $(wildcard ../SDPD-VE/*.cpp)))
 ifneq ($(sdpd_ve_OBJ),)
 $(sdpd_ve_OBJ): CCFLAGS += $(sdpd_ve_FLAGS)
 endif
-pair_sdpd_ve.o: CCFLAGS += -DSDPD_VE_POTENTIALS_DIR=\"$(abspath ../../potentials)\"
+sdpd_ve_material.o: CCFLAGS += -DSDPD_VE_POTENTIALS_DIR=\"$(abspath ../../potentials)\"
 # SDPD-VE end
 SETTINGS
   fi

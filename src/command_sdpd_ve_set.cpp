@@ -97,7 +97,7 @@ std::vector<double> SDPDVESet::per_atom_values(const std::string &keyword, const
       error->all(FLERR, "Sdpd/ve/set {}: variable {} is not atom-style", keyword, arg + 2);
     input->variable->compute_atom(ivar, igroup, values.data(), 1, 0);
   } else {
-    const double value = SDPDVE::keyword_number(lmp, "Sdpd/ve/set", keyword, arg);
+    const double value = SDPDVE::keyword_number(FLERR, lmp, "Sdpd/ve/set", keyword, arg);
     std::fill(values.begin(), values.end(), value);
   }
   return values;

@@ -79,18 +79,13 @@ void ComputeSDPDVEConformation::compute_vector()
     sums[NORMAL_DIFFERENCE] += c(0, 0) - c(1, 1);
     sums[NVALUES] += 1.0;
 
-    // Howto_sdpd_ve §3: tau_p = n kB T (f c - 1), n = N_p d; in 2D the out-of-plane pair
-    // carries no stress (as in the pair style)
-    const SDPDVE::PolymerParams &pp = pair->polymer(type[i]);
+    // tau_p = n kB T (f c - 1) with n = N_p d (sdpd_ve_polymer.h)
+    const SDPDVE::PolymerParams &pp = pair->material().polymer(type[i]);
     if (!pp.active()) continue;
-    const double f = pp.peterlin(c.topLeftCorner(dimension, dimension).trace(), dimension);
-    const double modulus = pp.n_polymers * avec->density[i] * kT;
-    for (int k = 0; k < NCOMP; k++) {
-      const int row = TENSOR_ROW[k], col = TENSOR_COL[k];
-      if (row >= dimension || col >= dimension) continue;
-      const double identity = (row == col) ? 1.0 : 0.0;
-      sums[FIRST_STRESS + k] += modulus * (f * c(row, col) - identity);
-    }
+    double tau[6];
+    SDPDVE::polymer_stress(pp, avec->lambda[i], avec->evec[i], dimension,
+                           pp.n_polymers * avec->density[i] * kT, tau);
+    for (int k = 0; k < NCOMP; k++) sums[FIRST_STRESS + k] += tau[k];    // xx yy zz xy xz yz
   }
 
   double total[NVALUES + 1];

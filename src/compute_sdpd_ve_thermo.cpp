@@ -76,9 +76,9 @@ void ComputeSDPDVEThermo::compute_vector()
     local[KINETIC] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     local[INTERNAL] += avec->energy[i];
     local[SOLVENT_ENTROPY] +=
-        SDPDVE::solvent_entropy(avec->energy[i], pair->heat_capacity(t), 1.0 / avec->density[i], m,
-                                pair->sound_speed(t), t0);
-    const SDPDVE::PolymerParams &p = pair->polymer(t);
+        SDPDVE::solvent_entropy(avec->energy[i], pair->material().heat_capacity(t), 1.0 / avec->density[i], m,
+                                pair->material().sound_speed(t), t0);
+    const SDPDVE::PolymerParams &p = pair->material().polymer(t);
     local[POLYMER_ENTROPY] += SDPDVE::polymer_entropy(avec->lambda[i], p, dimension);
     local[ENTROPY_PRODUCTION] += (entropy_rate ? entropy_rate[i] : 0.0) +
         SDPDVE::polymer_entropy_production(avec->lambda[i], p, dimension);

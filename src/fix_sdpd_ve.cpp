@@ -108,7 +108,7 @@ FixSDPDVE::FixSDPDVE(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix sdpd/ve: noise must be none, eigen or tensor (got {})", m);
     } else if (key == "seed") {
-      seed = SDPDVE::keyword_integer(lmp, "Fix sdpd/ve", key, arg[iarg + 1]);
+      seed = SDPDVE::keyword_integer(FLERR, lmp, "Fix sdpd/ve", key, arg[iarg + 1]);
       if (seed <= 0)
         error->all(FLERR, "Fix sdpd/ve: seed must be a positive integer (got {})", seed);
     } else
@@ -147,11 +147,11 @@ void FixSDPDVE::init()
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   max_step.assign(atom->ntypes + 1, 0.0);
-  for (int t = 1; t <= atom->ntypes; t++) max_step[t] = 0.5 * pair->smoothing_length(t);
+  for (int t = 1; t <= atom->ntypes; t++) max_step[t] = 0.5 * pair->material().smoothing_length(t);
   // solid particles (pair_coeff I I h solid) have no conformation and are moved by LAMMPS only
   int solid_type = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && pair->solid(atom->type[i])) solid_type = atom->type[i];
+    if ((atom->mask[i] & groupbit) && pair->material().solid(atom->type[i])) solid_type = atom->type[i];
   int any = 0;
   MPI_Allreduce(&solid_type, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
@@ -176,7 +176,7 @@ void FixSDPDVE::init()
                    deforms.size());
   if (noise_model == SDPDVE::ConformationNoise::TENSOR)
     for (int t = 1; t <= atom->ntypes; t++) {
-      const SDPDVE::PolymerParams &p = pair->polymer(t);
+      const SDPDVE::PolymerParams &p = pair->material().polymer(t);
       const char *why = SDPDVE::tensor_noise_unsupported(p.n_polymers, domain->dimension);
       if (p.active() && why)
         error->all(FLERR,
@@ -198,7 +198,7 @@ template <class Step> void FixSDPDVE::for_polymer_atoms(Step step)
   const int *type = atom->type;
   int atoms[SDPDVE::LANES], n = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit) || !pair->polymer(type[i]).active()) continue;
+    if (!(mask[i] & groupbit) || !pair->material().polymer(type[i]).active()) continue;
     atoms[n++] = i;
     if (n == SDPDVE::LANES) {
       step(atoms, n);
@@ -226,7 +226,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
     for_polymer_atoms([&](const int *atoms, int n) {
       for (int a = 0; a < n; a++) {
         const int i = atoms[a];
-        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, pair->polymer(type[i]),
+        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, pair->material().polymer(type[i]),
                                          dimension, source),
                      i);
       }
@@ -244,7 +244,7 @@ void FixSDPDVE::conformation_half_step(bool implicit)
       lane_lambda[a] = lambda[i];
       lane_evec[a] = evec[i];
       lane_kappa[a] = kappa[i];
-      lane_polymer[a] = &pair->polymer(type[i]);
+      lane_polymer[a] = &pair->material().polymer(type[i]);
     }
     simd_conformation_steps(implicit, n, lane_lambda, lane_evec, lane_kappa, lane_polymer, half,
                             dimension, source, status);
@@ -270,7 +270,7 @@ void FixSDPDVE::conformation_noise_step()
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];
       SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-      count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->polymer(type[i]), dimension, rng),
+      count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->material().polymer(type[i]), dimension, rng),
                    i);
     }
   });
@@ -301,7 +301,7 @@ void FixSDPDVE::explicit_half_step_with_tensor_noise()
       lane_lambda[a] = lambda[i];
       lane_evec[a] = evec[i];
       lane_kappa[a] = kappa[i];
-      lane_polymer[a] = &pair->polymer(type[i]);
+      lane_polymer[a] = &pair->material().polymer(type[i]);
       lane_tag[a] = static_cast<std::uint64_t>(tag[i]);
     }
     SDPDVE::StepStatus half_step_status[SDPDVE::LANES], status[SDPDVE::LANES];
@@ -632,15 +632,15 @@ void FixSDPDVE::check_timestep_limits()
   MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
   const double dt = update->dt;
   for (int t = 1; t <= ntypes; t++) {
-    if (pair->solid(t)) continue;
-    const double h = pair->smoothing_length(t);
+    if (pair->material().solid(t)) continue;
+    const double h = pair->material().smoothing_length(t);
     if (sums[2 * t + 1] == 0.0) continue;
     const double d = sums[2 * t] / sums[2 * t + 1], rho = atom->mass[t] * d;
-    const SDPDVE::PolymerParams &p = pair->polymer(t);
+    const SDPDVE::PolymerParams &p = pair->material().polymer(t);
     const double modulus = p.active() ? p.n_polymers * d * pair->temperature() : 0.0;
-    const double cs = pair->sound_speed(t);
+    const double cs = pair->material().sound_speed(t);
     const double sound = 0.25 * h / std::sqrt(cs * cs + modulus / rho);
-    const double viscous = 0.125 * rho * h * h / pair->viscosity(t);
+    const double viscous = 0.125 * rho * h * h / pair->material().viscosity(t);
     const double relaxation = p.active() ? 0.1 * p.tau : 0.0;
     const bool too_large = dt > sound || dt > viscous || (p.active() && dt > relaxation);
     if (too_large && comm->me == 0)

@@ -62,8 +62,8 @@ constexpr int RESTART_INTS = 9;     // the integer settings in restart files
 /* ---------------------------------------------------------------------- */
 
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
-    Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC), cut(nullptr), h(nullptr),
-    eta(nullptr), zeta(nullptr), conductivity(nullptr), noise_flag(false), gaussian_noise(false),
+    Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC),
+    material_table(new SDPDVEMaterial(lmp)), cut(nullptr), noise_flag(false), gaussian_noise(false),
     thermal_flag(false), kappa_flag(true), any_polymer(false), central_friction(false),
     momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr),
     temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr), wall_sums(nullptr),
@@ -96,14 +96,11 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(rigid_sums);
   memory->destroy(rigid_gradient);
   memory->destroy(pressure_d2_);
+  delete material_table;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(cut);
-    memory->destroy(h);
-    memory->destroy(eta);
-    memory->destroy(zeta);
-    memory->destroy(conductivity);
   }
 }
 
@@ -116,25 +113,9 @@ void PairSDPDVE::allocate()
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
   memory->create(cut, n, n, "pair:cut");
-  memory->create(h, n, n, "pair:h");
-  memory->create(eta, n, n, "pair:eta");
-  memory->create(zeta, n, n, "pair:zeta");
-  memory->create(conductivity, n, n, "pair:conductivity");
   for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) {
-      setflag[i][j] = 0;
-      h[i][j] = eta[i][j] = zeta[i][j] = conductivity[i][j] = cut[i][j] = 0.0;
-    }
-  solvent.assign(n, Solvent());
-  polymer_.assign(n, SDPDVE::PolymerParams());
-  heat_capacity_.assign(n, 0.0);
-  solid_.assign(n, 0);
-  kernel.assign(n, std::vector<SDPDVE::Kernel>(n));
-  rows_.stride = n;
-  for (auto *row : {&rows_.inv_h, &rows_.w0, &rows_.w0_over_h, &rows_.a, &rows_.b, &rows_.amp_a,
-                    &rows_.amp_b, &rows_.conductivity, &rows_.virial_weight, &rows_.force_cutsq})
-    row->assign((size_t) n * n, 0.0);
-  rows_.cv.assign(n, 1.0);
+    for (int j = 0; j < n; j++) cut[i][j] = 0.0;
+  material_table->allocate(atom->ntypes, setflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -158,7 +139,7 @@ void PairSDPDVE::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
     if (key == "temperature") {
-      kT = SDPDVE::keyword_number(lmp, STYLE, key, arg[iarg + 1]);
+      kT = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1]);
       if (!(kT > 0.0))
         error->all(FLERR, "Pair style sdpd/ve: temperature must be > 0 (got {})", kT);
       have_temperature = true;
@@ -171,7 +152,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
     } else if (key == "noise") {
-      noise_flag = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
+      noise_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "friction") {
       const std::string fr = arg[iarg + 1];
       if (fr == "full")
@@ -189,7 +170,7 @@ void PairSDPDVE::settings(int narg, char **arg)
       else
         error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
     } else if (key == "thermal") {
-      thermal_flag = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
+      thermal_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "distribution") {
       const std::string d = arg[iarg + 1];
       if (d == "uniform")
@@ -203,10 +184,10 @@ void PairSDPDVE::settings(int narg, char **arg)
       if (iarg + 4 > narg)
         error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
       for (int c = 0; c < 3; c++)
-        gravity[c] = SDPDVE::keyword_number(lmp, STYLE, key, arg[iarg + 1 + c]);
+        gravity[c] = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1 + c]);
       iarg += 2;    // + 2 below
     } else if (key == "wall_acceleration") {
-      wall_acceleration = SDPDVE::keyword_yes_no(lmp, STYLE, key, arg[iarg + 1]);
+      wall_acceleration = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "wall_polymer") {
       const std::string wp = arg[iarg + 1];
       if (wp == "mirror")
@@ -217,7 +198,7 @@ void PairSDPDVE::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sdpd/ve: wall_polymer must be mirror or extrapolate (got {})",
                    wp);
     } else if (key == "seed") {
-      seed = SDPDVE::keyword_integer(lmp, STYLE, key, arg[iarg + 1]);
+      seed = SDPDVE::keyword_integer(FLERR, lmp, STYLE, key, arg[iarg + 1]);
       if (seed <= 0)
         error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
       have_seed = true;
@@ -236,237 +217,13 @@ void PairSDPDVE::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J h keyword values ...
-     viscosity eta | bulk zeta | eos ideal cs | eos tait rho0 cs gamma
-     | polymer none | polymer hookean Np tau | polymer fenep Np tau b
-     | heat_capacity Cv | conductivity kappa_T
-   eos, polymer and heat_capacity are properties of a type: they are applied to the I == J
-   entries in range
+   pair_coeff I J h keyword values ... (SDPDVEMaterial::coeff)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::coeff(int narg, char **arg)
 {
-  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sdpd/ve", error);
-  if (narg > 3 && strcmp(arg[3], "file") == 0) {
-    coeff_from_file(narg, arg);
-    return;
-  }
   if (!allocated) allocate();
-
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-
-  const double h_one = SDPDVE::keyword_number(lmp, COEFF, "smoothing length h", arg[2]);
-  if (!(h_one > 0.0))
-    error->all(FLERR, "Pair_coeff sdpd/ve: smoothing length h must be > 0 (got {})", h_one);
-
-  double eta_one = -1.0, zeta_one = 0.0, conductivity_one = 0.0, heat_capacity_one = 0.0;
-  Solvent solvent_one;
-  SDPDVE::PolymerParams polymer_one;
-  bool have_polymer = false, solid_one = false;
-
-  for (int iarg = 3; iarg < narg;) {
-    const std::string key = arg[iarg];
-    auto need = [&](int n) {
-      if (iarg + n >= narg)
-        error->all(FLERR, "Pair_coeff sdpd/ve: keyword {} needs {} value(s)", key, n);
-    };
-    auto positive = [&](const char *what, const char *s) {
-      const double v = SDPDVE::keyword_number(lmp, COEFF, what, s);
-      if (!(v > 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
-      return v;
-    };
-    if (key == "solid") {
-      solid_one = true;
-      iarg += 1;
-    } else if (key == "viscosity") {
-      need(1);
-      eta_one = positive("viscosity", arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "conductivity") {
-      need(1);
-      conductivity_one = SDPDVE::keyword_number(lmp, COEFF, key, arg[iarg + 1]);
-      if (!(conductivity_one >= 0.0))
-        error->all(FLERR, "Pair_coeff sdpd/ve: conductivity must be >= 0 (got {})",
-                   conductivity_one);
-      iarg += 2;
-    } else if (key == "heat_capacity") {
-      need(1);
-      heat_capacity_one = positive("heat_capacity", arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "bulk") {
-      need(1);
-      zeta_one = SDPDVE::keyword_number(lmp, COEFF, key, arg[iarg + 1]);
-      if (!(zeta_one >= 0.0))
-        error->all(FLERR, "Pair_coeff sdpd/ve: bulk viscosity must be >= 0 (got {})", zeta_one);
-      iarg += 2;
-    } else if (key == "eos") {
-      need(1);
-      const std::string e = arg[iarg + 1];
-      if (e == "ideal") {
-        need(2);
-        solvent_one.eos = EOS::IDEAL;
-        solvent_one.sound_speed = positive("eos ideal sound speed", arg[iarg + 2]);
-        iarg += 3;
-      } else if (e == "tait") {
-        need(4);
-        solvent_one.eos = EOS::TAIT;
-        solvent_one.rho0 = positive("eos tait rho0", arg[iarg + 2]);
-        solvent_one.sound_speed = positive("eos tait sound speed", arg[iarg + 3]);
-        solvent_one.gamma = positive("eos tait gamma", arg[iarg + 4]);
-        iarg += 5;
-      } else
-        error->all(FLERR, "Pair_coeff sdpd/ve: eos must be ideal or tait (got {})", e);
-      solvent_one.set = true;
-    } else if (key == "polymer") {
-      need(1);
-      const std::string m = arg[iarg + 1];
-      have_polymer = true;
-      if (m == "none") {
-        polymer_one = SDPDVE::PolymerParams();
-        iarg += 2;
-      } else if (m == "hookean" || m == "fenep") {
-        const bool fene = (m == "fenep");
-        need(fene ? 4 : 3);
-        polymer_one.model = fene ? SDPDVE::PolymerModel::FENE_P : SDPDVE::PolymerModel::HOOKEAN;
-        polymer_one.n_polymers = positive("polymer N_p", arg[iarg + 2]);
-        polymer_one.tau = positive("polymer relaxation time tau", arg[iarg + 3]);
-        if (fene) polymer_one.b = positive("polymer fenep extensibility b", arg[iarg + 4]);
-        iarg += fene ? 5 : 4;
-      } else
-        error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})", m);
-    } else if (key == "file")
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
-                 "appear in a fluid entry)");
-    else
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer, heat_capacity, conductivity, solid, file)",
-                 key);
-  }
-  if (solid_one) {
-    // pair_coeff I I h solid: a solid type (Howto_sdpd_ve §14); its pairs with a fluid take the
-    // fluid's viscosity unless pair_coeff I J sets them
-    if (ilo != jlo || ihi != jhi)
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: keyword solid is a per-type property: give it with "
-                 "pair_coeff I I h solid");
-    if (solvent_one.set || have_polymer || heat_capacity_one > 0.0 || eta_one >= 0.0)
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: a solid type takes no other keyword (its pressure, "
-                 "stress and velocity seen by the fluid are extrapolated from the fluid)");
-    for (int i = ilo; i <= ihi; i++) {
-      solid_[i] = 1;
-      polymer_[i] = SDPDVE::PolymerParams();
-      h[i][i] = h_one;
-      eta[i][i] = zeta[i][i] = conductivity[i][i] = 0.0;
-      setflag[i][i] = 1;
-    }
-    return;
-  }
-  if (eta_one < 0.0) error->all(FLERR, "Pair_coeff sdpd/ve: keyword viscosity is required");
-
-  int count = 0, ndiagonal = 0;
-  for (int i = ilo; i <= ihi; i++) {
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      h[i][j] = h_one;
-      eta[i][j] = eta_one;
-      zeta[i][j] = zeta_one;
-      conductivity[i][j] = conductivity_one;
-      setflag[i][j] = 1;
-      count++;
-      if (i == j) {
-        ndiagonal++;
-        solid_[i] = 0;
-        if (solvent_one.set) solvent[i] = solvent_one;
-        if (have_polymer) polymer_[i] = polymer_one;
-        if (heat_capacity_one > 0.0) heat_capacity_[i] = heat_capacity_one;
-      }
-    }
-  }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
-  if ((solvent_one.set || have_polymer || heat_capacity_one > 0.0) && ndiagonal == 0)
-    error->all(
-        FLERR,
-        "Pair_coeff sdpd/ve: eos, polymer and heat_capacity are per-type properties; give them "
-        "with pair_coeff I I (or a wildcard range that includes I I)");
-}
-
-/* ----------------------------------------------------------------------
-   pair_coeff I J h file filename fluid [keyword values ...]
-   the fluid's entry in the file supplies keywords as on the pair_coeff line; inline keywords
-   after the fluid name come later and therefore override them
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::coeff_from_file(int narg, char **arg)
-{
-  if (narg < 6)
-    error->all(FLERR, "Pair_coeff sdpd/ve: keyword file needs a file name and a fluid name");
-  std::vector<std::string> words(arg, arg + 3);
-  for (const auto &w : read_fluid(arg[4], arg[5])) words.push_back(w);
-  words.insert(words.end(), arg + 6, arg + narg);
-  std::vector<char *> args;
-  for (auto &w : words) args.push_back(&w[0]);
-  coeff(args.size(), args.data());
-}
-
-/* ----------------------------------------------------------------------
-   the keywords and values of one fluid: a line "name keyword values ..." of a file in LAMMPS'
-   potential-file format (UNITS metadata checked against the units command)
-------------------------------------------------------------------------- */
-
-std::vector<std::string> PairSDPDVE::read_fluid(const std::string &file, const std::string &name)
-{
-  // on rank 0: the entry's words if the fluid is found once, else the names the file defines
-  std::string text;
-  int found = 0;
-  if (comm->me == 0) {
-    std::string entry, names;
-    PotentialFileReader reader(lmp, fluid_file_path(file), "pair sdpd/ve", " fluid");
-    while (char *line = reader.next_line()) {
-      ValueTokenizer words(line);
-      const std::string fluid = words.next_string();
-      names += " " + fluid;
-      if (fluid != name) continue;
-      found++;
-      while (words.has_next()) entry += words.next_string() + " ";
-    }
-    text = (found == 1) ? entry : names;
-  }
-  MPI_Bcast(&found, 1, MPI_INT, 0, world);
-  int length = text.size();
-  MPI_Bcast(&length, 1, MPI_INT, 0, world);
-  text.resize(length);
-  MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
-  if (found == 0)
-    error->all(FLERR, "Pair_coeff sdpd/ve: no fluid {} in file {} (it defines:{})", name, file,
-               text);
-  if (found > 1)
-    error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} is defined {} times in file {}", name, found,
-               file);
-  const std::vector<std::string> words = Tokenizer(text).as_vector();
-  for (const auto &w : words)
-    if (w == "file")
-      error->all(FLERR, "Pair_coeff sdpd/ve: fluid {} in file {} may not use keyword file", name,
-                 file);
-  return words;
-}
-
-/* ----------------------------------------------------------------------
-   where a fluid file is looked for: as LAMMPS looks for potential files (the name as given,
-   then the folders in $LAMMPS_POTENTIALS), last in this package's potentials/ folder
-------------------------------------------------------------------------- */
-
-std::string PairSDPDVE::fluid_file_path(const std::string &file)
-{
-  if (!utils::get_potential_file_path(file).empty()) return file;
-#ifdef SDPD_VE_POTENTIALS_DIR
-  const std::string packaged = platform::path_join(SDPD_VE_POTENTIALS_DIR, file);
-  if (platform::file_is_readable(packaged)) return packaged;
-#endif
-  return file;
+  material_table->coeff(narg, arg, setflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -487,33 +244,8 @@ void PairSDPDVE::init_style()
                "Pair style sdpd/ve requires units lj, si, cgs, micro or nano (mass, "
                "velocity, force and energy consistent without conversion factors), not units {}",
                update->unit_style);
-  any_solid = false;
-  for (int i = 1; i <= atom->ntypes; i++) {
-    if (solid_[i]) {
-      any_solid = true;
-      continue;
-    }
-    if (!solvent[i].set) {
-      bool any_coeff = false;
-      for (int j = 1; j <= atom->ntypes; j++)
-        any_coeff = any_coeff || setflag[std::min(i, j)][std::max(i, j)];
-      if (!any_coeff && force->pair != this)
-        error->all(
-            FLERR,
-            "Pair style sdpd/ve: atom type {} has no sdpd/ve coefficients. Under "
-            "pair_style hybrid, sdpd/ve must see every type its particles touch (the "
-            "densities count all neighbours): make type {} a fluid (pair_coeff {} {} "
-            "sdpd/ve h viscosity ... eos ...) or a solid (pair_coeff {} {} sdpd/ve h solid), "
-            "and add other potentials between solid types with pair_style hybrid/overlay",
-            i, i, i, i, i, i);
-      error->all(FLERR,
-                 "Pair style sdpd/ve: no equation of state for atom type {} (pair_coeff "
-                 "{} {} ... eos ideal|tait ..., or pair_coeff {} {} h solid for a solid type)",
-                 i, i, i, i, i);
-    }
-  }
-  if (any_solid && thermal_flag)
-    error->all(FLERR, "Pair style sdpd/ve: thermal yes is not available with solid types");
+  material_table->check_types(setflag, force->pair != this, thermal_flag);
+  any_solid = material_table->any_solid();
   // the solid atoms' velocities of the previous force evaluation, for their acceleration: kept
   // by a fix STORE/ATOM, which migrates them and writes them to restart files (created again
   // here after read_restart, it takes them back); kept when the pair style is re-issued
@@ -538,27 +270,11 @@ void PairSDPDVE::init_style()
                "Pair style sdpd/ve: neigh_modify exclude would remove pairs from the "
                "density sums and change the fluid's density; pairs of solid particles are "
                "skipped by the pair style itself, so no exclusion is needed");
-  if (thermal_flag)
-    for (int i = 1; i <= atom->ntypes; i++) {
-      if (solid_[i]) continue;
-      if (!(heat_capacity_[i] > 0.0))
-        error->all(FLERR,
-                   "Pair style sdpd/ve: thermal yes needs heat_capacity > 0 for atom type "
-                   "{} (pair_coeff {} {} ... heat_capacity Cv)",
-                   i, i, i);
-      if (solvent[i].eos != EOS::IDEAL)
-        error->all(FLERR,
-                   "Pair style sdpd/ve: thermal yes needs eos ideal for atom type {} (the "
-                   "Tait solvent has no temperature dependence)",
-                   i);
-    }
   // the velocity gradient: for the conformation (any type with a polymer), the reversible work
   // of the thermal model, and output (compute property/atom asked the atom style for it);
   // a Newtonian isothermal fluid with no such output skips it. The force row relies on this:
   // without kappa the stress is isotropic
-  any_polymer = false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    if (polymer_[i].active()) any_polymer = true;
+  any_polymer = material_table->any_polymer();
   kappa_flag = thermal_flag || avec->kappa_requested || any_polymer;
   // the most values per atom a stage communicates (Comm sizes its buffers by them): the density
   // (with the stress of a polymer fluid: 7), kappa and the thermal rates (9 + 2), the solid
@@ -623,7 +339,7 @@ void PairSDPDVE::check_conformation_integrated()
     if (strcmp(fix->style, "sdpd/ve") == 0) groupbits |= fix->groupbit;
   bigint local = 0, count = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if (polymer_[atom->type[i]].active() && !(atom->mask[i] & groupbits)) local++;
+    if (material_table->polymer(atom->type[i]).active() && !(atom->mask[i] & groupbits)) local++;
   MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (count && comm->me == 0)
     error->warning(FLERR,
@@ -703,98 +419,13 @@ void PairSDPDVE::check_noise_images()
 
 double PairSDPDVE::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    // unset cross pair: arithmetic means of the like pairs
-    if (!setflag[i][i] || !setflag[j][j])
-      error->all(FLERR, "Pair sdpd/ve: coefficients for types {} {} are not set", i, j);
-    h[i][j] = 0.5 * (h[i][i] + h[j][j]);
-    if (solid_[i] != solid_[j]) {
-      // fluid-solid: the fluid's friction
-      const int fluid = solid_[i] ? j : i;
-      eta[i][j] = eta[fluid][fluid];
-      zeta[i][j] = zeta[fluid][fluid];
-      conductivity[i][j] = conductivity[fluid][fluid];
-    } else {
-      eta[i][j] = 0.5 * (eta[i][i] + eta[j][j]);
-      zeta[i][j] = 0.5 * (zeta[i][i] + zeta[j][j]);
-      conductivity[i][j] = 0.5 * (conductivity[i][i] + conductivity[j][j]);
-    }
-  }
-  conductivity[j][i] = conductivity[i][j];
-  h[j][i] = h[i][j];
-  eta[j][i] = eta[i][j];
-  zeta[j][i] = zeta[i][j];
-  const int dimension = domain->dimension;
-  // friction central: the angular-momentum-conserving central form of the same shear viscosity
-  // (Howto_sdpd_ve §4, §14); its bulk viscosity is fixed at (D+2) eta / D
-  if (central_friction && zeta[i][j] != 0.0)
-    error->all(FLERR,
-               "Pair sdpd/ve: friction central fixes the bulk viscosity at (D+2) eta/D; "
-               "remove keyword bulk (types {} {} have bulk {})",
-               i, j, zeta[i][j]);
-  const SDPDVE::Friction fr = central_friction
-      ? SDPDVE::central_friction_coefficients(dimension, eta[i][j])
-      : SDPDVE::friction_coefficients(dimension, eta[i][j], zeta[i][j]);
-  if (fr.a < 0.0)
-    error->all(FLERR,
-               "Pair sdpd/ve: bulk viscosity {} too large for shear viscosity {} of types "
-               "{} {} (friction a = (D+2) eta/D - zeta must be >= 0)",
-               zeta[i][j], eta[i][j], i, j);
-  const SDPDVE::Friction amp = SDPDVE::noise_amplitudes(dimension, fr);
-  kernel[i][j] = kernel[j][i] = SDPDVE::Kernel(kernel_type, domain->dimension, h[i][j]);
-  cut[i][j] = cut[j][i] = kernel[i][j].cutoff();
-  // the constants the pair loops read by the type of j (this is also where fix adapt's reinit
-  // lands): entries (i, j) and (j, i) of the rows
-  const SDPDVE::Kernel &w = kernel[i][j];
-  for (const size_t k : {(size_t) i * rows_.stride + j, (size_t) j * rows_.stride + i}) {
-    rows_.inv_h[k] = w.inv_h();
-    rows_.w0[k] = w.w0();
-    rows_.w0_over_h[k] = w.w0() * w.inv_h();
-    rows_.a[k] = fr.a;
-    rows_.b[k] = fr.b;
-    rows_.amp_a[k] = amp.a;
-    rows_.amp_b[k] = amp.b;
-    rows_.conductivity[k] = conductivity[i][j];
-    rows_.virial_weight[k] = SDPDVE::dissipative_virial_weight(fr);
-    // the force pass sees no pair of two solid particles (their densities count them)
-    rows_.force_cutsq[k] = solid_[i] && solid_[j] ? 0.0 : cut[i][j] * cut[i][j];
-  }
-  for (const int t : {i, j}) rows_.cv[t] = thermal_flag && !solid_[t] ? heat_capacity_[t] : 1.0;
-  rows_.find_uniform();
+  SDPDVEMaterial::Settings settings;
+  settings.kernel_type = kernel_type;
+  settings.dimension = domain->dimension;
+  settings.central_friction = central_friction;
+  settings.thermal = thermal_flag;
+  cut[i][j] = cut[j][i] = material_table->init_pair(i, j, setflag, settings);
   return cut[i][j];
-}
-
-void PairSDPDVE::TypeRows::find_uniform()
-{
-  density_uniform.assign(stride, 0);
-  force_uniform.assign(stride, 0);
-  force_type.assign(stride, 1);
-  for (int i = 1; i < stride; i++) {
-    const size_t row = (size_t) i * stride;
-    bool same = true;
-    for (const auto *r : {&inv_h, &w0, &force_cutsq})
-      for (int j = 2; j < stride; j++) same = same && (*r)[row + j] == (*r)[row + 1];
-    density_uniform[i] = same;
-    int first = 0;    // the first type j whose pairs with i reach the force pass
-    for (int j = 1; j < stride && !first; j++)
-      if (force_cutsq[row + j] > 0.0) first = j;
-    same = true;
-    for (int j = first + 1; first && j < stride; j++) {
-      if (!(force_cutsq[row + j] > 0.0)) continue;
-      same = same && cv[j] == cv[first];
-      for (const auto *r : {&inv_h, &w0_over_h, &a, &b, &amp_a, &amp_b, &conductivity})
-        same = same && (*r)[row + j] == (*r)[row + first];
-    }
-    force_uniform[i] = same;
-    force_type[i] = first ? first : 1;
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-double PairSDPDVE::pressure(int type, double rho) const
-{
-  return solvent[type].pressure(rho);
 }
 
 /* ----------------------------------------------------------------------
@@ -832,7 +463,7 @@ void PairSDPDVE::compute_density()
   in_range_row.resize(longest + SDPDVE::IN_RANGE_SLACK);
   columns_.resize((size_t) NCOL * ROW_CHUNK);
   double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
-  const int stride = rows_.stride;
+  const int stride = rows().stride;
   const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
                                          density_row_for(kernel_type, true)};
   static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
@@ -843,14 +474,14 @@ void PairSDPDVE::compute_density()
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const double *inv_h = rows_.inv_h.data() + (size_t) itype * stride;
-    const double *w0 = rows_.w0.data() + (size_t) itype * stride;
-    const double *force_cutsq = rows_.force_cutsq.data() + (size_t) itype * stride;
-    const bool uniform = rows_.density_uniform[itype];
+    const double *inv_h = rows().inv_h.data() + (size_t) itype * stride;
+    const double *w0 = rows().w0.data() + (size_t) itype * stride;
+    const double *force_cutsq = rows().force_cutsq.data() + (size_t) itype * stride;
+    const bool uniform = rows().density_same[itype];
     const DensityRowFn density_row = density_rows[uniform];
     in_range_first[ii] = next;
     uint64_t *bits = in_range_bits.data() + next;
-    double di = kernel[itype][itype].value(0.0);
+    double di = material_table->kernel(itype, itype).value(0.0);
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
@@ -943,7 +574,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
   for (int i = first; i < last; i++) {
     const int itype = type[i];
     const double d = density[i];
-    if (solid_[itype]) {    // extrapolated from the fluid by compute_wall_extrapolation()
+    if (is_solid(itype)) {    // extrapolated from the fluid by compute_wall_extrapolation()
       if (with_polymer)
         for (int k = 0; k < 6; k++) stress_d2[i][k] = 0.0;
       continue;
@@ -952,7 +583,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
     // (sdpd_ve_thermal.h); isothermal: T_i = T0
     double t = kT;
     if (thermal_flag) {
-      t = energy[i] / heat_capacity_[itype];
+      t = energy[i] / material_table->heat_capacity(itype);
       if (!(t > 0.0) && i < atom->nlocal)
         error->one(FLERR,
                    "Pair sdpd/ve: internal energy of atom {} is {} at step {}: the "
@@ -960,42 +591,25 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
                    atom->tag[i], energy[i], update->ntimestep);
     }
     if (thermal_flag) temperature_[i] = t;
-    double p_over_d2 = pressure(itype, mass[itype] * d) / (d * d);
+    double p_over_d2 = material_table->pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
     if (pressure_d2_) pressure_d2_[i] = p_over_d2;
     if (!with_polymer) continue;
     double *s = stress_d2[i];
     s[0] = s[1] = s[2] = p_over_d2;
     s[3] = s[4] = s[5] = 0.0;
-    const SDPDVE::PolymerParams &pp = polymer_[itype];
+    const SDPDVE::PolymerParams &pp = material_table->polymer(itype);
     if (!pp.active()) continue;
-    const double *l = lambda[i];
-    const double trace = l[0] + l[1] + (dimension == 3 ? l[2] : 0.0);
+    const double trace = SDPDVE::conformation_trace(lambda[i], dimension);
     if (pp.overextended(trace, dimension) && i < atom->nlocal)
       error->one(FLERR,
                  "Pair sdpd/ve: FENE-P conformation of atom {} overextended at step {} "
                  "(tr c = {} >= b + D = {})",
                  atom->tag[i], update->ntimestep, trace, pp.b + dimension);
-    const double f = pp.peterlin(trace, dimension);
-    // polymer part over d^2: -Np kB T_i (f c - 1) / d, with c = sum_a lambda_a u_a u_a^T
-    const double g = -pp.n_polymers * t / d;
-    double u[9];
-    for (int k = 0; k < SDPDVE::NEVEC; k++) u[k] = evec[i][k];
-    SDPDVE::third_eigenvector(evec[i], u + 6);
-    double c[6] = {0, 0, 0, 0, 0, 0};
-    for (int a = 0; a < dimension; a++) {    // 2D: the out-of-plane pair carries no stress
-      const double *ua = u + 3 * a;
-      c[0] += l[a] * ua[0] * ua[0];
-      c[1] += l[a] * ua[1] * ua[1];
-      c[2] += l[a] * ua[2] * ua[2];
-      c[3] += l[a] * ua[0] * ua[1];
-      c[4] += l[a] * ua[0] * ua[2];
-      c[5] += l[a] * ua[1] * ua[2];
-    }
-    for (int k = 0; k < dimension; k++) s[k] += g * (f * c[k] - 1.0);
-    s[3] += g * f * c[3];
-    s[4] += g * f * c[4];
-    s[5] += g * f * c[5];
+    // the polymer part over d^2: -N_p kB T_i (f c - 1) / d
+    double tau[6];
+    SDPDVE::polymer_stress(pp, lambda[i], evec[i], dimension, -pp.n_polymers * t / d, tau);
+    for (int k = 0; k < 6; k++) s[k] += tau[k];
   }
 }
 
@@ -1041,24 +655,24 @@ void PairSDPDVE::compute_rigid_gradient()
   const int nclear = newton_pair ? nall : nlocal;
   const int dimension = domain->dimension;
   for (int i = 0; i < nclear; i++)
-    if (solid_[type[i]])    // the sums of solid atoms only (nothing else reads or sends them)
+    if (is_solid(type[i]))    // the sums of solid atoms only (nothing else reads or sends them)
       for (int k = 0; k < RIGID_SUMS; k++) rigid_sums[i][k] = 0.0;
   const int inum = list->inum;
   const int *ilist = list->ilist;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    if (!solid_[itype]) continue;
+    if (!is_solid(itype)) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      if (!solid_[jtype]) continue;
+      if (!is_solid(jtype)) continue;
       const double r[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
       if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
-      const double w = kernel[itype][jtype].value(std::sqrt(rsq));
+      const double w = material_table->kernel(itype, jtype).value(std::sqrt(rsq));
       const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
       // the same products for i and j: (v_j - v_i)(x_j - x_i) = (v_i - v_j)(x_i - x_j)
       for (const int a : {i, j}) {
@@ -1076,7 +690,7 @@ void PairSDPDVE::compute_rigid_gradient()
   if (newton_pair) comm->reverse_comm(this, RIGID_SUMS);
   for (int i = 0; i < nlocal; i++) {
     for (int k = 0; k < 9; k++) rigid_gradient[i][k] = 0.0;
-    if (!solid_[type[i]]) continue;
+    if (!is_solid(type[i])) continue;
     const double *sum = rigid_sums[i];
     // L = A B^-1 over the D x D block (B symmetric positive definite unless the solid
     // neighbours lie on a line or plane: then no rotation is extrapolated)
@@ -1125,7 +739,7 @@ void PairSDPDVE::compute_wall_extrapolation()
   const bool hydrostatic = hydrostatic_term();
   const int nsums = wall_sum_count();
   for (int i = 0; i < nclear; i++)
-    if (solid_[type[i]])    // the sums of solid atoms only (nothing else reads or sends them)
+    if (is_solid(type[i]))    // the sums of solid atoms only (nothing else reads or sends them)
       for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
 
   // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
@@ -1196,7 +810,7 @@ void PairSDPDVE::compute_wall_extrapolation()
   };
   for (int i = 0; i < nlocal; i++) {
     for (int c = 0; c < 3; c++) wall_slip[i][c] = wall_noise[i][c] = 0.0;
-    if (!solid_[type[i]]) continue;
+    if (!is_solid(type[i])) continue;
     const double *sum = wall_sums[i];
     const double inv = sum[0] > 0.0 ? 1.0 / sum[0] : 0.0;
     const double inv_d2 = 1.0 / (density[i] * density[i]);
@@ -1225,7 +839,7 @@ void PairSDPDVE::compute_wall_extrapolation()
   comm_stage = STAGE_WALL;
   comm->forward_comm(this, WALL_FORWARD);
   for (int i = 0; i < nall; i++)
-    for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (solid_[type[i]] ? wall_slip[i][c] : 0.0);
+    for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (is_solid(type[i]) ? wall_slip[i][c] : 0.0);
 }
 
 // the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
@@ -1239,7 +853,7 @@ void PairSDPDVE::tally_wall_pair_virial(int i, int j, const double *fi)
       ? SDPDVE::pair_momentum_flux(r, fi)
       : SDPDVE::pair_virial(
             domain->dimension, r, zero, fi,
-            rows_.virial_weight[(size_t) atom->type[i] * rows_.stride + atom->type[j]]);
+            rows().virial_weight[(size_t) atom->type[i] * rows().stride + atom->type[j]]);
   v_tally_tensor(i, j, atom->nlocal, force->newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz,
                  vir.yz);
 }
@@ -1252,11 +866,11 @@ void PairSDPDVE::set_wall_row_common(SDPDVERows::WallRowCommon &in) const
   in.x_all = atom->x[0];
   in.v_all = atom->v[0];
   in.d_all = avec->density;
-  in.inv_h = rows_.inv_h.data();
-  in.w0 = rows_.w0.data();
-  in.a = rows_.a.data();
-  in.b = rows_.b.data();
-  in.force_cutsq = rows_.force_cutsq.data();
+  in.inv_h = rows().inv_h.data();
+  in.w0 = rows().w0.data();
+  in.a = rows().friction_a.data();
+  in.b = rows().friction_b.data();
+  in.force_cutsq = rows().force_cutsq.data();
 }
 
 void PairSDPDVE::set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const
@@ -1272,7 +886,7 @@ void PairSDPDVE::set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) cons
 void PairSDPDVE::collect_wall_candidates()
 {
   const int *type = atom->type;
-  const int stride = rows_.stride;
+  const int stride = rows().stride;
   struct Candidate {
     int i, j, wall, fluid;
   };
@@ -1282,8 +896,8 @@ void PairSDPDVE::collect_wall_candidates()
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (solid_[type[i]] == solid_[type[j]]) continue;
-      const int wall = solid_[type[i]] ? i : j;
+      if (is_solid(type[i]) == is_solid(type[j])) continue;
+      const int wall = is_solid(type[i]) ? i : j;
       found.push_back({i, j, wall, wall == i ? j : i});
     }
   }
@@ -1419,12 +1033,12 @@ void PairSDPDVE::compute_forces()
   in.s_all = stress_d2[0];
   in.d_all = density;
   in.t_all = temperature_;
-  in.cv_type = rows_.cv.data();
+  in.cv_type = rows().heat_capacity.data();
   in.type = type;
   in.tag_all = tag;
   in.kT = kT;
   in.inv_dt = 1.0 / update->dt;
-  const ForceRowFn rows[2] = {
+  const ForceRowFn force_rows[2] = {
       force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
                     vflag_either != 0, false),
       force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
@@ -1434,7 +1048,7 @@ void PairSDPDVE::compute_forces()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
-    const size_t row_offset = (size_t) itype * rows_.stride;
+    const size_t row_offset = (size_t) itype * rows().stride;
     for (int c = 0; c < 3; c++) {
       in.x[c] = x[i][c];
       in.v[c] = v[i][c];
@@ -1442,16 +1056,16 @@ void PairSDPDVE::compute_forces()
     for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
     in.d = density[i];
     in.t = thermal_flag ? temperature_[i] : kT;
-    in.cv = rows_.cv[itype];
+    in.cv = rows().heat_capacity[itype];
     in.tag = tag[i];
-    in.inv_h = rows_.inv_h.data() + row_offset;
-    in.w0_over_h = rows_.w0_over_h.data() + row_offset;
-    in.a = rows_.a.data() + row_offset;
-    in.b = rows_.b.data() + row_offset;
-    in.amp_a = rows_.amp_a.data() + row_offset;
-    in.amp_b = rows_.amp_b.data() + row_offset;
-    in.conductivity = rows_.conductivity.data() + row_offset;
-    in.uniform_type = rows_.force_type[itype];
+    in.inv_h = rows().inv_h.data() + row_offset;
+    in.w0_over_h = rows().w0_over_h.data() + row_offset;
+    in.a = rows().friction_a.data() + row_offset;
+    in.b = rows().friction_b.data() + row_offset;
+    in.amp_a = rows().noise_a.data() + row_offset;
+    in.amp_b = rows().noise_b.data() + row_offset;
+    in.conductivity = rows().conductivity.data() + row_offset;
+    in.uniform_type = rows().force_type[itype];
 
     // the in-range neighbours, from the density pass's bits
     const int *jlist = firstneigh[i];
@@ -1469,11 +1083,11 @@ void PairSDPDVE::compute_forces()
         gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
-      rows[rows_.force_uniform[itype]](in, jc, n, columns, sums);
+      force_rows[rows().force_same[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
       scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);
-      if (vflag_either) tally_row_virial(i, jc, n, rows_.virial_weight.data() + row_offset);
+      if (vflag_either) tally_row_virial(i, jc, n, rows().virial_weight.data() + row_offset);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
@@ -1553,7 +1167,7 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
   if (comm_stage == STAGE_RIGID) {
     int m = 0;
     for (int k = 0; k < n; k++)
-      if (solid_[type[list[k]]])
+      if (is_solid(type[list[k]]))
         for (int c = 0; c < RIGID_FORWARD; c++) buf[m++] = rigid_gradient[list[k]][c];
     return m;
   }
@@ -1561,7 +1175,7 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
     int m = 0;
     for (int k = 0; k < n; k++) {
       const int i = list[k];
-      if (!solid_[type[i]]) continue;
+      if (!is_solid(type[i])) continue;
       for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
       for (int c = 0; c < 3; c++) buf[m++] = wall_slip[i][c];
       for (int c = 0; c < 3; c++) buf[m++] = wall_noise[i][c];
@@ -1588,14 +1202,14 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
   if (comm_stage == STAGE_RIGID) {
     int m = 0;
     for (int i = first; i < first + n; i++)
-      if (solid_[type[i]])
+      if (is_solid(type[i]))
         for (int c = 0; c < RIGID_FORWARD; c++) rigid_gradient[i][c] = buf[m++];
     return;
   }
   if (comm_stage == STAGE_WALL) {
     int m = 0;
     for (int i = first; i < first + n; i++) {
-      if (!solid_[type[i]]) continue;
+      if (!is_solid(type[i])) continue;
       for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
       for (int c = 0; c < 3; c++) wall_slip[i][c] = buf[m++];
       for (int c = 0; c < 3; c++) wall_noise[i][c] = buf[m++];
@@ -1635,7 +1249,7 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
     int ncol;    // solid atoms only, as in pack_forward_comm
     double **sums = solid_sums(ncol);
     for (int i = first; i < first + n; i++)
-      if (solid_[atom->type[i]])
+      if (is_solid(atom->type[i]))
         for (int c = 0; c < ncol; c++) buf[m++] = sums[i][c];
   } else {
     for (int i = first; i < first + n; i++) {
@@ -1659,7 +1273,7 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
     int ncol;
     double **sums = solid_sums(ncol);
     for (int k = 0; k < n; k++)
-      if (solid_[atom->type[list[k]]])
+      if (is_solid(atom->type[list[k]]))
         for (int c = 0; c < ncol; c++) sums[list[k]][c] += buf[m++];
   } else {
     for (int k = 0; k < n; k++) {
@@ -1711,58 +1325,14 @@ void PairSDPDVE::read_restart_settings(FILE *fp)
 void PairSDPDVE::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++) {
-    const Solvent &s = solvent[i];
-    const SDPDVE::PolymerParams &p = polymer_[i];
-    const double per_type[11] = {
-        static_cast<double>(s.eos),   s.sound_speed, s.rho0, s.gamma, s.set ? 1.0 : 0.0,
-        static_cast<double>(p.model), p.n_polymers,  p.tau,  p.b,     heat_capacity_[i],
-        solid_[i] ? 1.0 : 0.0};
-    fwrite(per_type, sizeof(double), 11, fp);
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        const double pair_values[4] = {h[i][j], eta[i][j], zeta[i][j], conductivity[i][j]};
-        fwrite(pair_values, sizeof(double), 4, fp);
-      }
-    }
-  }
+  material_table->write_restart(fp, setflag);
 }
 
 void PairSDPDVE::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  const int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++) {
-    double per_type[11];
-    if (me == 0) utils::sfread(FLERR, per_type, sizeof(double), 11, fp, nullptr, error);
-    MPI_Bcast(per_type, 11, MPI_DOUBLE, 0, world);
-    solvent[i].eos = static_cast<EOS>(static_cast<int>(per_type[0]));
-    solvent[i].sound_speed = per_type[1];
-    solvent[i].rho0 = per_type[2];
-    solvent[i].gamma = per_type[3];
-    solvent[i].set = per_type[4] != 0.0;
-    polymer_[i].model = static_cast<SDPDVE::PolymerModel>(static_cast<int>(per_type[5]));
-    polymer_[i].n_polymers = per_type[6];
-    polymer_[i].tau = per_type[7];
-    polymer_[i].b = per_type[8];
-    heat_capacity_[i] = per_type[9];
-    solid_[i] = per_type[10] != 0.0 ? 1 : 0;
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (setflag[i][j]) {
-        double v[4];
-        if (me == 0) utils::sfread(FLERR, v, sizeof(double), 4, fp, nullptr, error);
-        MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
-        h[i][j] = v[0];
-        eta[i][j] = v[1];
-        zeta[i][j] = v[2];
-        conductivity[i][j] = v[3];
-      }
-    }
-  }
+  material_table->read_restart(fp, setflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -1773,15 +1343,15 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 {
   if (strcmp(str, "viscosity") == 0) {
     dim = 2;
-    return (void *) eta;
+    return (void *) material_table->shear_viscosity_array();
   }
   if (strcmp(str, "bulk") == 0) {
     dim = 2;
-    return (void *) zeta;
+    return (void *) material_table->bulk_viscosity_array();
   }
   if (strcmp(str, "conductivity") == 0) {
     dim = 2;
-    return (void *) conductivity;
+    return (void *) material_table->conductivity_array();
   }
   if (strcmp(str, "temperature") == 0) {
     dim = 0;
@@ -1798,7 +1368,7 @@ double PairSDPDVE::memory_usage()
   const int solid_columns = WALL_SUMS + 3 + 3 + 3 + RIGID_SUMS + 9;
   const int columns =
       6 + (thermal_flag ? 3 : 0) + (any_solid ? solid_columns : 0) + (pressure_d2_ ? 1 : 0);
-  return Pair::memory_usage() + (double) columns * nmax * sizeof(double) +
+  return Pair::memory_usage() + material_table->memory_usage() + (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) columns_.capacity() * sizeof(double);

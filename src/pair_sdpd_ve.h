@@ -13,11 +13,8 @@ PairStyle(sdpd/ve,PairSDPDVE);
 
 #include "pair.h"
 
-#include "sdpd_ve_eos.h"
-#include "sdpd_ve_friction.h"
 #include "sdpd_ve_kernel.h"
-#include "sdpd_ve_polymer.h"
-#include "sdpd_ve_thermal.h"
+#include "sdpd_ve_material.h"
 
 #include <cstdint>
 #include <string>
@@ -43,9 +40,6 @@ namespace SDPDVERows {
 // the same pairs for the mirror's noise and polymer (before kappa's reverse comm).
 class PairSDPDVE : public Pair {
  public:
-  using EOS = SDPDVE::EOS;
-  using Solvent = SDPDVE::Solvent;
-
   PairSDPDVE(class LAMMPS *);
   ~PairSDPDVE() override;
 
@@ -68,34 +62,21 @@ class PairSDPDVE : public Pair {
   const double *stress_over_density(int i) const { return stress_d2[i]; }
   double memory_usage() override;
 
-  // what the fix and the computes read
-  const SDPDVE::PolymerParams &polymer(int type) const { return polymer_[type]; }
+  // the per-type material table (pair_coeff), what the fix and the computes read
+  const SDPDVEMaterial &material() const { return *material_table; }
   double temperature() const { return kT; }
   bool noise() const { return noise_flag; }
   // non-isothermal model (sdpd_ve_thermal.h): energies evolve, T_i = E_i / C_v
   bool thermal() const { return thermal_flag; }
-  double heat_capacity(int type) const { return heat_capacity_[type]; }
-  double sound_speed(int type) const { return solvent[type].sound_speed; }
-  double smoothing_length(int type) const { return h[type][type]; }
-  double viscosity(int type) const { return eta[type][type]; }
   // dE_i/dt of the last force computation, and its irreversible part over T_i (owned atoms)
   const double *energy_rate() const { return energy_rate_; }
   const double *entropy_rate() const { return entropy_rate_; }
-  // solvent pressure P(rho) of the equation of state of a type
-  double pressure(int type, double rho) const;
-  // a solid type (pair_coeff I I h solid): no conformation, moved only by LAMMPS
-  bool solid(int type) const { return solid_[type] != 0; }
 
  protected:
   double kT;    // kB T, energy units (isothermal)
   SDPDVE::KernelType kernel_type;
-  std::vector<Solvent> solvent;                   // per type
-  std::vector<SDPDVE::PolymerParams> polymer_;    // per type
-  std::vector<double> heat_capacity_;    // per type, C_v per particle (kB = 1), thermal model
-  std::vector<int> solid_;               // per type: 1 for a solid type
-  double **cut;                          // per type pair cutoff = kernel support
-  double **h, **eta, **zeta;             // per type pair: smoothing length, shear, bulk viscosity
-  double **conductivity;                 // per type pair: thermal conductivity kappa_T
+  class SDPDVEMaterial *material_table;    // per type and type pair: pair_coeff's values
+  double **cut;                            // per type pair cutoff = kernel support
   bool noise_flag;                       // momentum noise on
   bool gaussian_noise;                   // normal rather than variance-matched uniform numbers
   bool thermal_flag;                     // energies evolve (non-isothermal model)
@@ -104,7 +85,6 @@ class PairSDPDVE : public Pair {
   bool central_friction;                 // friction central: b e (e . v_ij) only
   bool momentum_flux_virial;             // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
   int seed;                              // of the counter-based generator (sdpd_ve_noise.h)
-  std::vector<std::vector<SDPDVE::Kernel>> kernel;    // per type pair
   // pair_style ... gravity: the fluid's body-force acceleration, for the wall pressure
   double gravity[3] = {0.0, 0.0, 0.0};
   // pair_style ... wall_acceleration yes: the solid atoms' own acceleration in that term, from
@@ -148,25 +128,9 @@ class PairSDPDVE : public Pair {
   double **rigid_sums, **rigid_gradient;
   bool any_solid;
   class AtomVecSDPDVE *avec;
+  bool is_solid(int type) const { return material_table->solid(type); }
+  const SDPDVEMaterial::Rows &rows() const { return material_table->rows(); }
 
-  // per type pair constants of the pair loops, read by the type of j: row i (ntypes + 1
-  // entries) of each, set by init_one. Kernel: 1/h, w0, w0/h; friction a, b (Howto_sdpd_ve §4);
-  // noise amplitudes A, B without F/(di dj) (Howto_sdpd_ve §5.1); conductivity kappa_T; the
-  // weight w = a/(a+b) of the dissipative virial (Howto_sdpd_ve §12, sdpd_ve_virial.h)
-  struct TypeRows {
-    int stride = 0;
-    std::vector<double> inv_h, w0, w0_over_h, a, b, amp_a, amp_b, conductivity, virial_weight,
-        force_cutsq;
-    std::vector<double> cv;    // heat capacity per type (1 when isothermal)
-    // per type i: its row is the same for every type j, so that the row functions read the
-    // constants once (SDPDVERows, uniform): density_uniform over what the density pass reads
-    // (inv_h, w0, force_cutsq); force_uniform over what the force pass reads (the other rows,
-    // cv), among the types j that reach it (force_cutsq > 0: for a solid i the fluid types
-    // only), which read the constants of force_type
-    std::vector<char> density_uniform, force_uniform;
-    std::vector<int> force_type;
-    void find_uniform();
-  } rows_;
   // the in-range neighbours of list entry ii, found by the density pass, as one bit per entry of
   // its neighbour list (bit k of word k / 64 from in_range_first[ii], sdpd_ve_in_range.h): 16
   // bytes per atom where a list of indices took 300; the force pass expands them into in_range_row
@@ -176,9 +140,6 @@ class PairSDPDVE : public Pair {
   std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
 
   void allocate();
-  void coeff_from_file(int, char **);
-  std::vector<std::string> read_fluid(const std::string &file, const std::string &name);
-  static std::string fluid_file_path(const std::string &file);
   void compute_density();
   void grow_per_atom_arrays();
   void compute_stress_over_density(int first, int last, bool with_polymer);

@@ -60,11 +60,33 @@ inline void store_eigenvectors(const Mat3 &u, double *evec)
   }
 }
 
-// c = U^T diag(lambda) U, U with eigenvectors as rows.
+// c = sum_a lambda_a u_a u_a^T over the first `pairs` eigenpairs, as its entries xx yy zz xy xz
+// yz. The polymer stress takes pairs = D: in 2D the out-of-plane pair carries none.
+inline void conformation_entries(const double *lambda, const double *evec, int pairs, double c[6])
+{
+  double u[9];
+  for (int k = 0; k < NEVEC; k++) u[k] = evec[k];
+  third_eigenvector(evec, u + 6);
+  for (int k = 0; k < 6; k++) c[k] = 0.0;
+  for (int a = 0; a < pairs; a++) {
+    const double *ua = u + 3 * a;
+    c[0] += lambda[a] * ua[0] * ua[0];
+    c[1] += lambda[a] * ua[1] * ua[1];
+    c[2] += lambda[a] * ua[2] * ua[2];
+    c[3] += lambda[a] * ua[0] * ua[1];
+    c[4] += lambda[a] * ua[0] * ua[2];
+    c[5] += lambda[a] * ua[1] * ua[2];
+  }
+}
+
+// the whole tensor, all three pairs (in 2D c_zz = lambda_2 = 1)
 inline Mat3 tensor_from_eigenpairs(const double *lambda, const double *evec)
 {
-  const Mat3 u = eigenvector_matrix(evec);
-  return u.transpose() * Vec3(lambda[0], lambda[1], lambda[2]).asDiagonal() * u;
+  double c[6];
+  conformation_entries(lambda, evec, 3, c);
+  Mat3 m;
+  m << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+  return m;
 }
 
 // max_{ab} |u_a . u_b - delta_ab|: the orthonormality error reported and checked.

@@ -18,30 +18,34 @@
 
 namespace SDPDVE {
 
+// Called as keyword_number(FLERR, lmp, ...): the error names the caller's file and line.
 // command: as it starts the message ("Pair style sdpd/ve"); what: the keyword or the value's name
-inline double keyword_number(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
-                             const std::string &what, const std::string &text)
+inline double keyword_number(const std::string &file, int line, LAMMPS_NS::LAMMPS *lmp,
+                             const std::string &command, const std::string &what,
+                             const std::string &text)
 {
   if (!LAMMPS_NS::utils::is_double(text))
-    lmp->error->all(FLERR, "{}: {} must be a number (got '{}')", command, what, text);
-  return LAMMPS_NS::utils::numeric(FLERR, text, false, lmp);
+    lmp->error->all(file, line, "{}: {} must be a number (got '{}')", command, what, text);
+  return LAMMPS_NS::utils::numeric(file.c_str(), line, text, false, lmp);
 }
 
-inline int keyword_integer(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
-                           const std::string &what, const std::string &text)
+inline int keyword_integer(const std::string &file, int line, LAMMPS_NS::LAMMPS *lmp,
+                           const std::string &command, const std::string &what,
+                           const std::string &text)
 {
   if (!LAMMPS_NS::utils::is_integer(text))
-    lmp->error->all(FLERR, "{}: {} must be an integer (got '{}')", command, what, text);
-  return LAMMPS_NS::utils::inumeric(FLERR, text, false, lmp);
+    lmp->error->all(file, line, "{}: {} must be an integer (got '{}')", command, what, text);
+  return LAMMPS_NS::utils::inumeric(file.c_str(), line, text, false, lmp);
 }
 
 // the words utils::logical takes
-inline bool keyword_yes_no(LAMMPS_NS::LAMMPS *lmp, const std::string &command,
-                           const std::string &what, const std::string &text)
+inline bool keyword_yes_no(const std::string &file, int line, LAMMPS_NS::LAMMPS *lmp,
+                           const std::string &command, const std::string &what,
+                           const std::string &text)
 {
   if (text == "yes" || text == "on" || text == "true" || text == "1") return true;
   if (text == "no" || text == "off" || text == "false" || text == "0") return false;
-  lmp->error->all(FLERR, "{}: {} must be yes or no (got '{}')", command, what, text);
+  lmp->error->all(file, line, "{}: {} must be yes or no (got '{}')", command, what, text);
   return false;
 }
 

@@ -10,6 +10,8 @@
 #ifndef SDPD_VE_POLYMER_H
 #define SDPD_VE_POLYMER_H
 
+#include "sdpd_ve_eigenpairs.h"
+
 #include <cmath>
 #include <limits>
 
@@ -46,6 +48,25 @@ struct PolymerParams {
     return model == PolymerModel::FENE_P && !(trace < b + dimension);
   }
 };
+
+// tr c over the D in-plane eigenvalues, the argument of the Peterlin factor
+inline double conformation_trace(const double *lambda, int dimension)
+{
+  return lambda[0] + lambda[1] + (dimension == 3 ? lambda[2] : 0.0);
+}
+
+// The polymer stress tau_p = n kB T (f c - 1) of the stored eigenpairs (Howto_sdpd_ve §3), times
+// `scale` = n kB T (the reversible stress Pi holds -tau_p; the pair style passes -N_p kB T_i / d_i
+// for its Pi_i / d_i^2), entries xx yy zz xy xz yz. 2D: the out-of-plane pair carries none.
+inline void polymer_stress(const PolymerParams &pp, const double *lambda, const double *evec,
+                           int dimension, double scale, double tau[6])
+{
+  const double f = pp.peterlin(conformation_trace(lambda, dimension), dimension);
+  double c[6];
+  conformation_entries(lambda, evec, dimension, c);
+  for (int k = 0; k < 3; k++) tau[k] = k < dimension ? scale * (f * c[k] - 1.0) : 0.0;
+  for (int k = 3; k < 6; k++) tau[k] = scale * f * c[k];
+}
 
 }    // namespace SDPDVE
 

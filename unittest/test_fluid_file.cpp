@@ -40,7 +40,7 @@ class FluidFile : public LammpsTest {
     auto eta = static_cast<double **>(pair->extract("viscosity", dim));
     auto zeta = static_cast<double **>(pair->extract("bulk", dim));
     const double rho = 2.0;    // any density away from the ideal and Tait reference values
-    return {eta[1][1], zeta[1][1], pair->pressure(1, rho), pair->polymer(1)};
+    return {eta[1][1], zeta[1][1], pair->material().pressure(1, rho), pair->material().polymer(1)};
   }
 
   void expect_same(const std::string &from_file, const std::string &inline_form)

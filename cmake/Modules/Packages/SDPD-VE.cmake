@@ -78,7 +78,7 @@ endif()
 if(_sdpd_ve_props)
   # pair_coeff ... file NAME looks in SDPD_VE_POTENTIALS_DIR last
   if(SDPD_VE_POTENTIALS_DIR)
-    set_source_files_properties(${SDPD_VE_SOURCE_DIR}/pair_sdpd_ve.cpp ${_sdpd_ve_scope} PROPERTIES
+    set_source_files_properties(${SDPD_VE_SOURCE_DIR}/sdpd_ve_material.cpp ${_sdpd_ve_scope} PROPERTIES
       COMPILE_DEFINITIONS SDPD_VE_POTENTIALS_DIR="${SDPD_VE_POTENTIALS_DIR}")
   endif()
   # the pair loops (over neighbours) and the conformation step (over particles) are written to
