@@ -5,7 +5,7 @@
 # (examples/colloid/run_gser_ensemble.sh: GSER from the mean MSD of independent realisations), over
 # the closed forms; then fig_moduli.png/.pdf.
 #   ./run.sh            (LMP=path/to/lmp, OUT=dir, NSAOS=particles across for SAOS, TGK=tau of GK)
-# About 25 minutes on one core at the defaults with the committed passive realisations (FRESH=yes:
+# About 25 minutes on one core at the defaults with the committed passive ensemble (FRESH=yes:
 # about 2.5 hours more).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,12 +28,15 @@ if [[ ! -s gk_tensor.dat ]]; then
 fi
 /usr/bin/python3 "$tools/greenkubo.py" gk_tensor.dat --fit 0.075 0.75 --moduli --plot fig_gt.png | tee greenkubo.txt
 # passive microrheology: GSER of a Brownian sphere in Oldroyd-B (8 across, a = 2 dr) from the mean
-# MSD of the independent realisations of ../colloid/run_gser_ensemble.sh, in passive/. Their
-# tables (MSD, the sampled states' responses and drags) are those committed in
-# ../colloid/gser_ensemble unless FRESH=yes (then about 7 minutes per realisation on one core,
-# 2.5 hours for the script's 20)
-mkdir -p passive
-[[ ${FRESH:-no} == yes ]] || cp -n "$here/../colloid/gser_ensemble/"{msd,response,drags}_seed*.txt passive/
-OUT="$out/passive" LMP="$lmp" "$here/../colloid/run_gser_ensemble.sh"
+# MSD of independent realisations (../colloid/run_gser_ensemble.sh). By default the ensemble's
+# result committed in ../colloid/gser_ensemble/gser_ensemble.txt (33 realisations); FRESH=yes runs
+# the script's own realisations in passive/ (about 8 minutes each on one core, 17 by default)
+if [[ ${FRESH:-no} == yes ]]; then
+  mkdir -p passive
+  OUT="$out/passive" LMP="$lmp" "$here/../colloid/run_gser_ensemble.sh"
+  gser=passive/gser_ensemble.txt
+else
+  gser=$here/../colloid/gser_ensemble/gser_ensemble.txt
+fi
 /usr/bin/python3 "$here/plot.py" saos3d.txt greenkubo.txt --beta 0.0909090909 --tau-gk 0.25 \
-  --gser passive/gser_ensemble.txt --out fig_moduli
+  --gser "$gser" --out fig_moduli
