@@ -147,6 +147,10 @@ def fmt(x):
     return "%.8g" % x
 
 
+# particles across the printed box when neither --L nor --N is given
+DEFAULT_N = 20
+
+
 def lammps_lines(p, r, style):
     D = p["dim"]
     dd = dims(D)
@@ -158,15 +162,21 @@ def lammps_lines(p, r, style):
     lat = "sq" if D == 2 else "sc"
     lines.append("lattice     %s %s   # scale = lattice constant dr (a density only in units lj)"
                  % (lat, fmt(dr)))
+    # the box: L if given (--L, or --N with --dr), else DEFAULT_N spacings across, so that the
+    # printed input always runs
     if r["L"]:
         L = convert(r["L"], dd["length"], style)
-        if D == 2:
-            lines.append("region      box prism 0 %s 0 %s %s %s 0 0 0 units box"
-                         % (fmt(L), fmt(L), fmt(-0.5 * dr), fmt(0.5 * dr)))
-        else:
-            lines.append("region      box prism 0 %s 0 %s 0 %s 0 0 0 units box"
-                         % (fmt(L), fmt(L), fmt(L)))
-        lines += ["create_box  1 box", "create_atoms 1 box"]
+        box_note = ""
+    else:
+        L = DEFAULT_N * dr
+        box_note = "   # %d spacings across: give --L or --N for your box" % DEFAULT_N
+    if D == 2:
+        lines.append("region      box prism 0 %s 0 %s %s %s 0 0 0 units box%s"
+                     % (fmt(L), fmt(L), fmt(-0.5 * dr), fmt(0.5 * dr), box_note))
+    else:
+        lines.append("region      box prism 0 %s 0 %s 0 %s 0 0 0 units box%s"
+                     % (fmt(L), fmt(L), fmt(L), box_note))
+    lines += ["create_box  1 box", "create_atoms 1 box"]
     lines.append("mass        1 %s" % cv(r["mass"], "mass"))
     lines.append("pair_style  sdpd/ve temperature %s" % cv(r["kT"], "energy"))
     if p["eos"] == "tait":
@@ -180,9 +190,14 @@ def lammps_lines(p, r, style):
     if r["rate"] is not None:
         lines.append("fix         shear all deform 1 xy erate %s remap v flip yes"
                      % cv(r["rate"], "rate"))
+    # the integrator: positions, velocities and the conformation (doc/fix_sdpd_ve.rst)
+    lines.append("fix         integrate all sdpd/ve")
     lines.append("timestep    %s" % cv(r["dt"], "time"))
+    lines.append("thermo      100")
     if r.get("nstep"):
         lines.append("run         %d" % r["nstep"])
+    else:
+        lines.append("run         1000   # give --tend for the run length")
     return lines
 
 
