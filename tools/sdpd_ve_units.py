@@ -192,6 +192,8 @@ def lammps_lines(p, r, style):
                      % cv(r["rate"], "rate"))
     # the integrator: positions, velocities and the conformation (doc/fix_sdpd_ve.rst)
     lines.append("fix         integrate all sdpd/ve")
+    if D == 2:
+        lines.append("fix         plane all enforce2d")
     lines.append("timestep    %s" % cv(r["dt"], "time"))
     lines.append("thermo      100")
     if r.get("nstep"):

@@ -21,6 +21,7 @@ d2_evec, d2_kappa.
 """
 
 import argparse
+import math
 import os
 import sys
 
@@ -59,16 +60,22 @@ def main():
     rate = su.convert(r["rate"], su.dims(2)["rate"], "micro")      # 1/us
     nstep = r["nstep"]
 
+    # the start-up from c = 1 (Howto_sdpd_ve §6.2): c_xy(t) = Wi (1 - e^{-t/tau}), and the shear
+    # stress eta_s + eta_p (1 - e^{-t/tau}) times the rate (the solvent's from the first step: the
+    # fluid starts in the linear velocity profile)
+    grow = 1.0 - math.exp(-nstep * r["dt"] / p["tau"])
+    cxy_exact = r["Wi"] * grow
+    eta_exact = p["eta_s"] + p["eta_p"] * grow
+
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none"])
     print("LAMMPS", lmp.version(), "from", lmp.lib._name)
+    # the tool's input without its thermo and run lines (this script sets its own)
     for line in lines:
-        if not line.startswith("run"):
+        if not line.startswith(("run", "thermo")):
             lmp.command(line.split("#")[0])
     lmp.commands_string(f"""
         velocity    all ramp vx 0.0 {rate * su.convert(r['L'], (0, 1, 0), 'micro')} y 0.0 \
                     {su.convert(r['L'], (0, 1, 0), 'micro')} units box
-        fix         integrate all sdpd/ve
-        fix         plane all enforce2d
         compute     p all pressure NULL virial
         compute     c all property/atom cxx cyy cxy density
         compute     d all property/atom density
@@ -104,7 +111,7 @@ def main():
     print(f"atoms {nlocal}, steps {nstep}, dt {su.convert(r['dt'], (0, 0, 1), 'micro'):.6g} us, "
           f"Wi {r['Wi']:.6g}, N_p {r['Np']:.6g}")
     print(f"per-atom c_xy: mean {cxy.mean():.6f} min {cxy.min():.6f} max {cxy.max():.6f} "
-          f"(steady Oldroyd-B: Wi = {r['Wi']:.6f})")
+          f"(Oldroyd-B start-up: Wi (1 - e^(-t/tau)) = {cxy_exact:.6f})")
     print(f"per-atom c_xx: mean {cxx.mean():.6f} (1 + 2 Wi^2 = {1 + 2 * r['Wi'] ** 2:.6f}), "
           f"c_yy mean {cyy.mean():.6f}")
     print(f"number density d: mean {dens.mean():.6g} um^-2 (1/dr^2 = {1 / dr ** 2:.6g}), "
@@ -112,14 +119,15 @@ def main():
           f"{np.allclose(d_vec, dens)}")
     print(f"first atoms by ID: " + ", ".join(f"{int(ids[i])}: y={x[i, 1]:.3f} cxy={cxy[i]:.5f}"
                                              for i in order[:3]))
-    print(f"-pxy/gamma_dot = {eta_si:.6g} Pa s (last step; eta_s + eta_p = {r['eta0']:.6g}),"
+    print(f"-pxy/gamma_dot = {eta_si:.6g} Pa s (last step; eta_s + eta_p (1 - e^(-t/tau)) = "
+          f"{eta_exact:.6g}),"
           f" <c_xy> (compute reduce) = {cav[2]:.6f}")
     # trace of c from the eigenvalues in place against the compute's cxx + cyy (+ czz = 1 in 2D)
     trace_ok = np.allclose(lam.sum(axis=1), cxx + cyy + 1.0, rtol=1e-12)
     print(f"extract_atom('d_density') equals the compute's density: {np.array_equal(d_field, dens)};"
           f" trace of c from extract_atom('d2_lambda') equals cxx + cyy + 1: {trace_ok}")
     lmp.close()
-    ok = (abs(cxy.mean() / r["Wi"] - 1) < 0.02 and abs(eta_si / r["eta0"] - 1) < 0.02
+    ok = (abs(cxy.mean() / cxy_exact - 1) < 0.02 and abs(eta_si / eta_exact - 1) < 0.02
           and np.array_equal(d_field, dens) and trace_ok)
     print("shear.py:", "ok" if ok else "MISMATCH")
     return 0 if ok else 1
