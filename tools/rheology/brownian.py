@@ -37,7 +37,7 @@ With --mobility mu (measured in a Newtonian fluid of viscosity --eta-mobility) t
 prints the closed-form MSD of a bead in Oldroyd-B (section 6.12, with the bead's mass, fluid
 inertia neglected) and its ratio to the measured one, using the drag coefficients
 zeta = eta / (eta_mobility mu) (the correspondence principle: the box's mobility scales with the
-viscosity). --gser FILE writes G'(w), G''(w) from the measured MSD by Mason's local power-law form
+viscosity). --gser FILE (which needs --mobility) writes G'(w), G''(w) from the measured MSD by Mason's local power-law form
 of the generalized Stokes-Einstein relation, G*(w) = kT / (pi a i w <dr^2>^(w)), with
 <dr^2> = 3 <dx^2> the 3D MSD, <dr^2>^ its one-sided Fourier transform by the piecewise-linear
 method of Evans et al. (2009; the fitted long-time slope continues it beyond the last lag) and
@@ -286,6 +286,11 @@ def main():
     p.add_argument("--response-tables", nargs="+", default=None, metavar="TABLE",
                    help="with --ensemble: the MSD against the mean response of these --response tables")
     args = p.parse_args()
+    if args.gser and args.mobility is None:
+        # GSER needs the hydrodynamic radius a = 1/(6 pi eta mu) of the body in this box
+        p.error("--gser needs --mobility (and --eta-mobility if it was measured at another viscosity): the body's mobility V/F in this box, "
+                "from a pulled run (brownian.py PULLED.dat --mobility-only), sets the hydrodynamic "
+                "radius a = 1/(6 pi eta mu) that GSER uses")
     if args.ensemble:
         return ensemble(args)
     if args.response:
