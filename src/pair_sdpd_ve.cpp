@@ -11,7 +11,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
-#include "fix_store_atom.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
@@ -19,15 +18,14 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sdpd_ve_rows.h"
-#include "potential_file_reader.h"
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_keywords.h"
 #include "sdpd_ve_noise.h"
 #include "sdpd_ve_virial.h"
-#include "sdpd_ve_wall.h"
 
 #include "sdpd_ve_citation.h"
 
@@ -42,33 +40,23 @@ using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
-// what the comm calls pack: the density; the sums of the force stage; the wall extrapolation's
-// sums (reverse) and its results (forward: Pi/d^2, v - v_mirror and the mirror's noise of solid atoms)
-enum { STAGE_DENSITY, STAGE_FORCE, STAGE_WALL_SUMS, STAGE_WALL, STAGE_RIGID_SUMS, STAGE_RIGID };
-// Shepard weight, Pi (6), friction flux (3), Gamma (6); then the hydrostatic moment (3), formed
-// and communicated only with gravity or wall_acceleration
-constexpr int WALL_SUMS_BASE = 16, WALL_MOMENT = 16, WALL_SUMS = 19;
-// the fix STORE/ATOM of pair_style ... wall_acceleration yes (sdpd_ve_wall.h
-// update_wall_acceleration: v, a, step, tag)
-// how the messages of settings() and coeff() start
-const char *const STYLE = "Pair style sdpd/ve", *const COEFF = "Pair_coeff sdpd/ve";
-const char *const WALL_ACCELERATION_STORE_ID = "SDPD_VE_WALL_ACCELERATION";
-constexpr int WALL_FORWARD = 12;    // Pi/d^2 (6), v - v_mirror (3), the mirror's noise (3)
-constexpr int RIGID_SUMS = 18;      // A and B of the rigid velocity gradient (9 each)
-constexpr int RIGID_FORWARD = 9;    // the rigid velocity gradient L
-constexpr int RESTART_INTS = 9;     // the integer settings in restart files
+// what the comm calls pack besides the solid boundary's stages (SDPDVESolidBoundary::Stage, >= 0)
+enum { STAGE_DENSITY = -2, STAGE_FORCE = -1 };
+// how the messages of settings() start
+const char *const STYLE = "Pair style sdpd/ve";
+constexpr int RESTART_INTS = 9;    // the integer settings in restart files
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC),
-    material_table(new SDPDVEMaterial(lmp)), cut(nullptr), noise_flag(false), gaussian_noise(false),
-    thermal_flag(false), kappa_flag(true), any_polymer(false), central_friction(false),
-    momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr),
-    temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr), wall_sums(nullptr),
-    wall_slip(nullptr), wall_noise(nullptr), v_eff(nullptr), rigid_sums(nullptr),
-    rigid_gradient(nullptr), any_solid(false), avec(nullptr)
+    material_table(new SDPDVEMaterial(lmp)), solid_boundary(new SDPDVESolidBoundary(lmp, this)),
+    cut(nullptr), noise_flag(false), gaussian_flag(false),
+    thermal_flag(false), kappa_flag(true), any_polymer(false), any_solid(false),
+    central_flag(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
+    stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
+    avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
@@ -78,9 +66,9 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
   // the virial is tallied per pair, by the parts of the force (sdpd_ve_virial.h): sum_i x_i f_i
   // would store r_x f_y as xy, the stress only of central forces
   no_virial_fdotr_compute = 1;
-  comm_forward = WALL_FORWARD;    // the density, or the wall extrapolation's results
-  // kappa (9) and dE/dt, dS/dt of the thermal model (11); the wall sums (10); the rigid sums (18)
-  comm_reverse = RIGID_SUMS;
+  // set by init_style: the most values per atom a stage communicates
+  comm_forward = solid_boundary->forward_size();
+  comm_reverse = solid_boundary->reverse_size();
 }
 
 PairSDPDVE::~PairSDPDVE()
@@ -89,13 +77,7 @@ PairSDPDVE::~PairSDPDVE()
   memory->destroy(temperature_);
   memory->destroy(energy_rate_);
   memory->destroy(entropy_rate_);
-  memory->destroy(wall_sums);
-  memory->destroy(wall_slip);
-  memory->destroy(wall_noise);
-  memory->destroy(v_eff);
-  memory->destroy(rigid_sums);
-  memory->destroy(rigid_gradient);
-  memory->destroy(pressure_d2_);
+  delete solid_boundary;
   delete material_table;
   if (allocated) {
     memory->destroy(setflag);
@@ -128,13 +110,12 @@ void PairSDPDVE::settings(int narg, char **arg)
 {
   bool have_temperature = false, have_seed = false;
   noise_flag = false;
-  gaussian_noise = false;
+  gaussian_flag = false;
   thermal_flag = false;
-  central_friction = false;
+  central_flag = false;
   momentum_flux_virial = false;
-  for (double &g : gravity) g = 0.0;
-  wall_acceleration = false;
-  wall_polymer_mirror = true;
+  SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
+  solid = SDPDVESolidBoundary::Settings();
   for (int iarg = 0; iarg < narg;) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
@@ -156,9 +137,9 @@ void PairSDPDVE::settings(int narg, char **arg)
     } else if (key == "friction") {
       const std::string fr = arg[iarg + 1];
       if (fr == "full")
-        central_friction = false;
+        central_flag = false;
       else if (fr == "central")
-        central_friction = true;
+        central_flag = true;
       else
         error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
     } else if (key == "stress") {
@@ -174,9 +155,9 @@ void PairSDPDVE::settings(int narg, char **arg)
     } else if (key == "distribution") {
       const std::string d = arg[iarg + 1];
       if (d == "uniform")
-        gaussian_noise = false;
+        gaussian_flag = false;
       else if (d == "gaussian")
-        gaussian_noise = true;
+        gaussian_flag = true;
       else
         error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})",
                    d);
@@ -184,16 +165,16 @@ void PairSDPDVE::settings(int narg, char **arg)
       if (iarg + 4 > narg)
         error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
       for (int c = 0; c < 3; c++)
-        gravity[c] = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1 + c]);
+        solid.gravity[c] = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1 + c]);
       iarg += 2;    // + 2 below
     } else if (key == "wall_acceleration") {
-      wall_acceleration = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      solid.wall_acceleration = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
     } else if (key == "wall_polymer") {
       const std::string wp = arg[iarg + 1];
       if (wp == "mirror")
-        wall_polymer_mirror = true;
+        solid.polymer_mirror = true;
       else if (wp == "extrapolate")
-        wall_polymer_mirror = false;
+        solid.polymer_mirror = false;
       else
         error->all(FLERR, "Pair style sdpd/ve: wall_polymer must be mirror or extrapolate (got {})",
                    wp);
@@ -232,7 +213,6 @@ void PairSDPDVE::init_style()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
-  wall_candidates_valid_ = false;    // the lists are built again at setup
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
@@ -246,22 +226,7 @@ void PairSDPDVE::init_style()
                update->unit_style);
   material_table->check_types(setflag, force->pair != this, thermal_flag);
   any_solid = material_table->any_solid();
-  // the solid atoms' velocities of the previous force evaluation, for their acceleration: kept
-  // by a fix STORE/ATOM, which migrates them and writes them to restart files (created again
-  // here after read_restart, it takes them back); kept when the pair style is re-issued
-  wall_acceleration_store = nullptr;
-  if (wall_acceleration && !any_solid && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair style sdpd/ve: wall_acceleration yes has no effect without "
-                   "solid types (pair_coeff I I h solid)");
-  if (wall_acceleration && any_solid) {
-    wall_acceleration_store =
-        dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(WALL_ACCELERATION_STORE_ID));
-    if (!wall_acceleration_store)
-      wall_acceleration_store = dynamic_cast<FixStoreAtom *>(
-          modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", WALL_ACCELERATION_STORE_ID,
-                                      SDPDVE::WALL_ACCELERATION_COLUMNS)));
-  }
+  solid_boundary->init(any_solid);
   // every pair counts in the density sums (solid-solid pairs too, for the density of solid
   // particles); the pair style itself skips solid-solid pairs in the forces
   // (Neighbor::exclude is set only later, by Neighbor::init: read the lists themselves)
@@ -279,10 +244,9 @@ void PairSDPDVE::init_style()
   // the most values per atom a stage communicates (Comm sizes its buffers by them): the density
   // (with the stress of a polymer fluid: 7), kappa and the thermal rates (9 + 2), the solid
   // stages
-  comm_forward =
-      std::max(any_solid ? std::max<int>(WALL_FORWARD, RIGID_FORWARD) : 1, density_forward_size());
-  comm_reverse = any_solid ? std::max<int>(WALL_SUMS, RIGID_SUMS)
-                           : std::max(1, (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0));
+  comm_forward = std::max(any_solid ? solid_boundary->forward_size() : 1, density_forward_size());
+  comm_reverse = std::max(any_solid ? solid_boundary->reverse_size() : 1,
+                          (kappa_flag ? 9 : 0) + (thermal_flag ? 2 : 0));
   neighbor->add_request(this);
 }
 
@@ -422,7 +386,7 @@ double PairSDPDVE::init_one(int i, int j)
   SDPDVEMaterial::Settings settings;
   settings.kernel_type = kernel_type;
   settings.dimension = domain->dimension;
-  settings.central_friction = central_friction;
+  settings.central_friction = central_flag;
   settings.thermal = thermal_flag;
   cut[i][j] = cut[j][i] = material_table->init_pair(i, j, setflag, settings);
   return cut[i][j];
@@ -525,30 +489,13 @@ void PairSDPDVE::grow_per_atom_arrays()
   const int nall = atom->nlocal + atom->nghost;
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
   // the arrays of solid atoms only where there are solid types
-  const bool want_pressure = any_solid && wall_polymer_mirror;
-  if (nall > nmax || !stress_d2 || (any_solid && !wall_sums) || (thermal_flag != !!energy_rate_) ||
-      (want_pressure != !!pressure_d2_)) {
+  if (any_solid) solid_boundary->grow(atom->nmax);
+  if (nall > nmax || !stress_d2 || (thermal_flag != !!energy_rate_)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
     memory->destroy(temperature_);
     memory->destroy(energy_rate_);
     memory->destroy(entropy_rate_);
-    memory->destroy(wall_sums);
-    memory->destroy(wall_slip);
-    memory->destroy(wall_noise);
-    memory->destroy(v_eff);
-    memory->destroy(rigid_sums);
-    memory->destroy(rigid_gradient);
-    memory->destroy(pressure_d2_);
-    if (want_pressure) memory->create(pressure_d2_, nmax, "pair:pressure_d2");
-    if (any_solid) {
-      memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
-      memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
-      memory->create(wall_sums, nmax, WALL_SUMS, "pair:wall_sums");
-      memory->create(wall_slip, nmax, 3, "pair:wall_slip");
-      memory->create(wall_noise, nmax, 3, "pair:wall_noise");
-      memory->create(v_eff, nmax, 3, "pair:v_eff");
-    }
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     // the thermal model's temperatures and rates only where it is on (isothermal: T = kT;
     // compute sdpd/ve/thermo then counts no solvent entropy production)
@@ -571,6 +518,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
   double **lambda = avec->lambda;
   double **evec = avec->evec;
   const double *energy = avec->energy;
+  double *pressure_d2 = any_solid ? solid_boundary->pressure_over_density2() : nullptr;
   for (int i = first; i < last; i++) {
     const int itype = type[i];
     const double d = density[i];
@@ -593,7 +541,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
     if (thermal_flag) temperature_[i] = t;
     double p_over_d2 = material_table->pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
-    if (pressure_d2_) pressure_d2_[i] = p_over_d2;
+    if (pressure_d2) pressure_d2[i] = p_over_d2;
     if (!with_polymer) continue;
     double *s = stress_d2[i];
     s[0] = s[1] = s[2] = p_over_d2;
@@ -624,370 +572,14 @@ void PairSDPDVE::compute(int eflag, int vflag)
   grow_per_atom_arrays();
   compute_density();    // 1: d_i (reverse comm), S_i = Pi_i / d_i^2 of owned atoms, forward comm
   compute_ghost_stress_over_density();    // 2: S_i (Newtonian) or T_i, P_i / d_i^2 of ghosts
-  compute_rigid_gradient();               //    solid atoms: the rigid motion of their body
-  compute_wall_extrapolation();           //    solid atoms: Pi and velocity seen by the fluid
-  compute_forces();                       // 3: forces, kappa and thermal sums, virial
-  apply_wall_pair_forces();               //    fluid-solid pairs: the mirror's noise and polymer
-  finish_pair_sums();                     //    reverse comm, kappa_i /= d_i, reversible work
-}
-
-/* ----------------------------------------------------------------------
-   stage 2, solid atoms: the velocity gradient of the rigid motion of each solid atom's body (or
-   wall), L = A B^-1 with A = sum_s (v_s - v_w) (x) (x_s - x_w) W and B = sum_s (x_s - x_w) (x)
-   (x_s - x_w) W over its solid neighbours s: exact for any rigid motion (v_s - v_w =
-   Omega x (x_s - x_w)) whatever the neighbours, as long as they span the D dimensions. The wall
-   extrapolation then mirrors the fluid velocity relative to the body's motion at the fluid
-   particle, so that a fluid co-rotating with a body is left alone (Howto_sdpd_ve §14). Zero for
-   walls that translate. Relative velocities and positions: unchanged by Lees-Edwards shifts.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::compute_rigid_gradient()
-{
-  // with friction central the friction tensor of a pair is along e_fw, and e_fw . L r_fw = 0 for
-  // the antisymmetric L of a rigid motion: the gradient drops out of the mirror (not computed)
-  if (!any_solid || central_friction) return;
-  double **x = atom->x;
-  double **v = atom->v;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-  const int nclear = newton_pair ? nall : nlocal;
-  const int dimension = domain->dimension;
-  for (int i = 0; i < nclear; i++)
-    if (is_solid(type[i]))    // the sums of solid atoms only (nothing else reads or sends them)
-      for (int k = 0; k < RIGID_SUMS; k++) rigid_sums[i][k] = 0.0;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    if (!is_solid(itype)) continue;
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      if (!is_solid(jtype)) continue;
-      const double r[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double rsq = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      if (rsq >= cutsq[itype][jtype] || rsq == 0.0) continue;
-      const double w = material_table->kernel(itype, jtype).value(std::sqrt(rsq));
-      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-      // the same products for i and j: (v_j - v_i)(x_j - x_i) = (v_i - v_j)(x_i - x_j)
-      for (const int a : {i, j}) {
-        if (a >= nclear) continue;
-        double *sum = rigid_sums[a];
-        for (int m = 0; m < 3; m++)
-          for (int n = 0; n < 3; n++) {
-            sum[3 * m + n] += w * dv[m] * r[n];
-            sum[9 + 3 * m + n] += w * r[m] * r[n];
-          }
-      }
-    }
+  if (any_solid) {
+    solid_boundary->compute_rigid_gradient(list);    // the rigid motion of their bodies
+    solid_boundary->compute_extrapolation(list, stress_d2);    // Pi and velocity seen there
   }
-  comm_stage = STAGE_RIGID_SUMS;
-  if (newton_pair) comm->reverse_comm(this, RIGID_SUMS);
-  for (int i = 0; i < nlocal; i++) {
-    for (int k = 0; k < 9; k++) rigid_gradient[i][k] = 0.0;
-    if (!is_solid(type[i])) continue;
-    const double *sum = rigid_sums[i];
-    // L = A B^-1 over the D x D block (B symmetric positive definite unless the solid
-    // neighbours lie on a line or plane: then no rotation is extrapolated)
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Identity();
-    for (int m = 0; m < dimension; m++)
-      for (int n = 0; n < dimension; n++) {
-        A(m, n) = sum[3 * m + n];
-        B(m, n) = sum[9 + 3 * m + n];
-      }
-    Eigen::LDLT<Eigen::Matrix3d> ldlt(B);
-    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * B.trace())) continue;
-    const Eigen::Matrix3d L = ldlt.solve(A.transpose()).transpose();    // A B^-1, B symmetric
-    for (int m = 0; m < 3; m++)
-      for (int n = 0; n < 3; n++) rigid_gradient[i][3 * m + n] = L(m, n);
-  }
-  comm_stage = STAGE_RIGID;
-  comm->forward_comm(this, RIGID_FORWARD);
-}
-
-/* ----------------------------------------------------------------------
-   stage 2, solid atoms (Howto_sdpd_ve §14): the generalized wall boundary condition of Adami,
-   Hu & Adams (2012). For each solid atom w, over its fluid neighbours f: the Shepard average
-   (weights W(r_wf)) of the fluid's reversible stress, Pi_w = sum Pi_f W / sum W (of its pressure
-   alone with wall_polymer mirror, apply_wall_pair_forces() adds the polymer); and the fluid's
-   velocity relative to the body's rigid motion averaged with the pairs' friction tensors as
-   weights, s_w = Gamma_w^-1 sum A_fw (v_f - v_w - L_w r_fw), Gamma_w = sum A_fw: the viscous
-   terms see the solid at v_w - s_w, which makes the velocity vanish on the surface. With noise,
-   the random velocity y_w that the mirror needs for fluctuation-dissipation (sdpd_ve_wall.h),
-   applied to the friction alone by apply_wall_pair_forces(). The relative velocity is what is
-   summed and communicated, so that Lees-Edwards' velocity shifts of ghost atoms cancel. A solid atom
-   without fluid neighbours keeps Pi = 0 and its own velocity (it interacts with no fluid).
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::compute_wall_extrapolation()
-{
-  if (!any_solid) return;
-  double **v = atom->v;
-  const int *type = atom->type;
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int nclear = force->newton_pair ? nall : nlocal;
-  const int dimension = domain->dimension;
-  const double *density = avec->density;
-  const double *mass = atom->mass;
-  const bool hydrostatic = hydrostatic_term();
-  const int nsums = wall_sum_count();
-  for (int i = 0; i < nclear; i++)
-    if (is_solid(type[i]))    // the sums of solid atoms only (nothing else reads or sends them)
-      for (int k = 0; k < nsums; k++) wall_sums[i][k] = 0.0;
-
-  // the fluid-solid pairs of the neighbour list, collected again in the step of each rebuild
-  // (neighbor->ago == 0; neighbor->ncalls would not do: it restarts at every run's init), grouped
-  // by solid atom in list order within each (a stable sort)
-  if (neighbor->ago == 0 || !wall_candidates_valid_) collect_wall_candidates();
-
-  // per solid atom, its pairs in chunks (SDPDVERows::wall_row)
-  const SDPDVERows::WallRowFn wall_row =
-      SDPDVERows::wall_row_for(kernel_type, !pressure_d2_, hydrostatic);
-  SDPDVERows::WallRowInput in;
-  set_wall_row_common(in);
-  in.p_all = pressure_d2_ ? pressure_d2_ : stress_d2[0];
-  in.type = type;
-  in.mass = mass;
-  for (const WallSegment &seg : wall_segments_) {
-    const int wall = seg.wall;
-    if (wall >= nclear) continue;    // a ghost's sums, with newton off: its owner forms them
-    set_wall_row_atom(in, wall);
-    for (int k = 0; k < 9; k++)    // (see compute_rigid_gradient)
-      in.L[k] = central_friction ? 0.0 : rigid_gradient[wall][k];
-    SDPDVERows::WallRowSums total = {};
-    for (int start = seg.begin; start < seg.end; start += ROW_CHUNK) {
-      const int n = std::min(ROW_CHUNK, seg.end - start);
-      SDPDVERows::WallRowSums sums;
-      wall_row(in, wall_cand_fluid_.data() + start, wall_cand_tp_.data() + start, n, sums);
-      total.w += sums.w;
-      for (int c = 0; c < 6; c++) total.p[c] += sums.p[c];
-      for (int c = 0; c < 3; c++) {
-        total.moment[c] += sums.moment[c];
-        total.flux[c] += sums.flux[c];
-      }
-      for (int c = 0; c < 6; c++) total.gamma[c] += sums.gamma[c];
-    }
-    double *sum = wall_sums[wall];
-    sum[0] += total.w;
-    // wall_polymer mirror: the solid atom carries the pressure only
-    for (int c = 0; c < 6; c++)
-      sum[1 + c] += pressure_d2_ ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
-    for (int c = 0; c < 3; c++) sum[7 + c] += total.flux[c];
-    for (int c = 0; c < 6; c++) sum[10 + c] += total.gamma[c];
-    if (hydrostatic)    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
-      for (int c = 0; c < 3; c++) sum[WALL_MOMENT + c] += total.moment[c];
-  }
-  comm_stage = STAGE_WALL_SUMS;
-  if (force->newton_pair) comm->reverse_comm(this, nsums);
-
-  const double two_kT_over_dt = 2.0 * kT / update->dt;
-  const std::uint64_t step = update->ntimestep;
-  double **accel_state = wall_acceleration_store ? wall_acceleration_store->astore : nullptr;
-  // the slip and noise velocities of LANES solid atoms at a time (sdpd_ve_wall.h)
-  int batch[SDPDVE::LANES], nbatch = 0;
-  double xi[SDPDVE::LANES][3];
-  auto slip_and_noise = [&]() {
-    const double *gamma[SDPDVE::LANES], *flux[SDPDVE::LANES], *numbers[SDPDVE::LANES];
-    double *slip[SDPDVE::LANES], *noise[SDPDVE::LANES];
-    for (int l = 0; l < nbatch; l++) {
-      const int i = batch[l];
-      gamma[l] = wall_sums[i] + 10;
-      flux[l] = wall_sums[i] + 7;
-      numbers[l] = xi[l];
-      slip[l] = wall_slip[i];
-      noise[l] = wall_noise[i];
-    }
-    SDPDVE::wall_slip_and_noise(nbatch, gamma, flux, two_kT_over_dt, noise_flag ? numbers : nullptr,
-                                slip, noise);
-    nbatch = 0;
-  };
-  for (int i = 0; i < nlocal; i++) {
-    for (int c = 0; c < 3; c++) wall_slip[i][c] = wall_noise[i][c] = 0.0;
-    if (!is_solid(type[i])) continue;
-    const double *sum = wall_sums[i];
-    const double inv = sum[0] > 0.0 ? 1.0 / sum[0] : 0.0;
-    const double inv_d2 = 1.0 / (density[i] * density[i]);
-    // Adami's hydrostatic term, -(g - a_w) . sum W rho_f r_fw (Howto_sdpd_ve §14)
-    double p_hydrostatic = 0.0;
-    if (hydrostatic) {
-      double g_rel[3] = {gravity[0], gravity[1], gravity[2]};
-      if (accel_state) {
-        SDPDVE::update_wall_acceleration(accel_state[i], v[i], static_cast<double>(step),
-                                         static_cast<double>(tag[i]), update->dt);
-        for (int c = 0; c < 3; c++) g_rel[c] -= accel_state[i][3 + c];
-      }
-      p_hydrostatic = SDPDVE::hydrostatic_offset(g_rel, sum + WALL_MOMENT, 1.0);
-    }
-    for (int c = 0; c < 6; c++)
-      stress_d2[i][c] = (sum[1 + c] + (c < dimension ? p_hydrostatic : 0.0)) * inv * inv_d2;
-    if (noise_flag) {
-      SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::WALL, step, tag[i], 0);
-      for (int c = 0; c < 3; c++)
-        xi[nbatch][c] = gaussian_noise ? rng.gaussian() : rng.uniform_unit();
-    }
-    batch[nbatch++] = i;
-    if (nbatch == SDPDVE::LANES) slip_and_noise();
-  }
-  if (nbatch) slip_and_noise();
-  comm_stage = STAGE_WALL;
-  comm->forward_comm(this, WALL_FORWARD);
-  for (int i = 0; i < nall; i++)
-    for (int c = 0; c < 3; c++) v_eff[i][c] = v[i][c] + (is_solid(type[i]) ? wall_slip[i][c] : 0.0);
-}
-
-// the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
-// on j (sdpd_ve_virial.h)
-void PairSDPDVE::tally_wall_pair_virial(int i, int j, const double *fi)
-{
-  double **x = atom->x;
-  const double zero[3] = {0.0, 0.0, 0.0};
-  const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
-      ? SDPDVE::pair_momentum_flux(r, fi)
-      : SDPDVE::pair_virial(
-            domain->dimension, r, zero, fi,
-            rows().virial_weight[(size_t) atom->type[i] * rows().stride + atom->type[j]]);
-  v_tally_tensor(i, j, atom->nlocal, force->newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz,
-                 vir.yz);
-}
-
-// what both wall rows read (SDPDVERows::WallRowCommon): the per-atom arrays and type pair rows,
-// then per solid atom its own values
-void PairSDPDVE::set_wall_row_common(SDPDVERows::WallRowCommon &in) const
-{
-  in.z_factor = domain->dimension == 3 ? 1.0 : 0.0;
-  in.x_all = atom->x[0];
-  in.v_all = atom->v[0];
-  in.d_all = avec->density;
-  in.inv_h = rows().inv_h.data();
-  in.w0 = rows().w0.data();
-  in.a = rows().friction_a.data();
-  in.b = rows().friction_b.data();
-  in.force_cutsq = rows().force_cutsq.data();
-}
-
-void PairSDPDVE::set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const
-{
-  for (int c = 0; c < 3; c++) {
-    in.x[c] = atom->x[wall][c];
-    in.v[c] = atom->v[wall][c];
-  }
-  in.d = avec->density[wall];
-}
-
-// the fluid-solid pairs of the neighbour list, grouped by solid atom (wall_segments_)
-void PairSDPDVE::collect_wall_candidates()
-{
-  const int *type = atom->type;
-  const int stride = rows().stride;
-  struct Candidate {
-    int i, j, wall, fluid;
-  };
-  std::vector<Candidate> found;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (is_solid(type[i]) == is_solid(type[j])) continue;
-      const int wall = is_solid(type[i]) ? i : j;
-      found.push_back({i, j, wall, wall == i ? j : i});
-    }
-  }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const Candidate &a, const Candidate &b) { return a.wall < b.wall; });
-  wall_segments_.clear();
-  wall_cand_i_.resize(found.size());
-  wall_cand_j_.resize(found.size());
-  wall_cand_fluid_.resize(found.size());
-  wall_cand_tp_.resize(found.size());
-  for (size_t k = 0; k < found.size(); k++) {
-    const Candidate &c = found[k];
-    wall_cand_i_[k] = c.i;
-    wall_cand_j_[k] = c.j;
-    wall_cand_fluid_[k] = c.fluid;
-    wall_cand_tp_[k] = type[c.wall] * stride + type[c.fluid];
-    if (wall_segments_.empty() || wall_segments_.back().wall != c.wall)
-      wall_segments_.push_back({c.wall, static_cast<int>(k), static_cast<int>(k)});
-    wall_segments_.back().end = static_cast<int>(k) + 1;
-  }
-  wall_candidates_valid_ = true;
-}
-
-/* ----------------------------------------------------------------------
-   stage 3, the fluid-solid pairs in range, per solid atom (wall_segments_, a row of
-   SDPDVERows::wall_force_row each, r and A_fw formed again), in one pass for what each needs
-   beyond compute_forces' friction and pressure:
-
-   With noise (Howto_sdpd_ve §14, sdpd_ve_wall.h): the mirror's noise velocity y_w acts through
-   the pair's friction alone, A_fw y_w on the fluid atom and -A_fw y_w on the solid one (not
-   through the velocity gradient, which must not see a white noise); tallied in the virial as the
-   pair noise is.
-
-   wall_polymer mirror (Howto_sdpd_ve §14, "The polymer at walls"): in each fluid-solid pair f-w
-   the solid atom carries the fluid atom's own polymer stress, so the pair's reversible force is
-   (Pi_f/d_f^2 + P_w/d_w^2 + Pi^p_f/d_w^2) . omega_fw (compute_forces applied the first two: the
-   wall sums carry the pressure only), and kappa_f counts the pair as
-   (1 + d_f^2/d_w^2) (v_f - v_w) (x) omega_fw with the solid atom's own velocity (compute_forces
-   summed (v_f - v_w - slip_w) (x) omega_fw). The polymer's power in the pair,
-   (1/d_f^2 + 1/d_w^2) Pi^p_f : (v_f - v_w) (x) omega_fw, is then V_f Pi^p_f contracted with the
-   pair's part of kappa_f, the rate of the polymer free energy through the conformation (§4): the
-   reversible coupling conserves energy at walls as in the bulk. Before kappa's reverse comm.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::apply_wall_pair_forces()
-{
-  const bool noise = any_solid && noise_flag;
-  const bool mirror = pressure_d2_ && kappa_flag;
-  if (!noise && !mirror) return;
-  double **f = atom->f;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int nlimit = newton_pair ? nlocal + atom->nghost : nlocal;    // whose sums this rank adds
-  double *columns = columns_.data();
-  const double *in_range = columns + SDPDVERows::COL_IN * ROW_CHUNK;
-  const SDPDVERows::WallForceRowFn wall_force_row =
-      SDPDVERows::wall_force_row_for(kernel_type, noise, mirror);
-  const ScatterRowFn scatter = scatter_row_for(mirror, false, domain->dimension);
-  SDPDVERows::WallForceInput in;
-  set_wall_row_common(in);
-  in.s_all = stress_d2[0];
-  in.p_all = pressure_d2_;
-  for (const WallSegment &seg : wall_segments_) {
-    const int wall = seg.wall;
-    set_wall_row_atom(in, wall);
-    for (int c = 0; c < 3; c++) {
-      in.slip[c] = wall_slip[wall][c];
-      in.noise[c] = wall_noise[wall][c];
-    }
-    for (int start = seg.begin; start < seg.end; start += ROW_CHUNK) {
-      const int n = std::min(ROW_CHUNK, seg.end - start);
-      const int *fluid = wall_cand_fluid_.data() + start;
-      double on_wall[3];
-      wall_force_row(in, fluid, wall_cand_tp_.data() + start, n, columns, on_wall);
-      scatter(fluid, n, nlimit, columns, f[0], mirror ? avec->kappa[0] : nullptr, nullptr,
-              nullptr);
-      if (wall < nlimit)
-        for (int c = 0; c < 3; c++) f[wall][c] += on_wall[c];
-      if (!vflag_either) continue;
-      for (int k = 0; k < n; k++) {    // the virial of each pair in range
-        if (in_range[k] == 0.0) continue;
-        const int i = wall_cand_i_[start + k], j = wall_cand_j_[start + k];
-        const double sign = fluid[k] == i ? -1.0 : 1.0;    // the force on i
-        const double fi[3] = {sign * columns[SDPDVERows::COL_FX * ROW_CHUNK + k],
-                              sign * columns[SDPDVERows::COL_FY * ROW_CHUNK + k],
-                              sign * columns[SDPDVERows::COL_FZ * ROW_CHUNK + k]};
-        tally_wall_pair_virial(i, j, fi);
-      }
-    }
-  }
+  compute_forces();    // 3: forces, kappa and thermal sums, virial
+  if (any_solid)       //    fluid-solid pairs: the mirror's noise and polymer
+    solid_boundary->apply_pair_forces(stress_d2, kappa_flag, vflag_either);
+  finish_pair_sums();    //    reverse comm, kappa_i /= d_i, reversible work
 }
 
 /* ----------------------------------------------------------------------
@@ -1027,8 +619,8 @@ void PairSDPDVE::compute_forces()
 
   ForceRowInput in;
   in.x_all = x[0];
-  // the velocities the pair forces see: v_eff = v + (v - v_extrapolated) for solid atoms
-  double **v = any_solid ? v_eff : atom->v;
+  // the velocities the pair forces see: v + (v - v_extrapolated) for solid atoms
+  double **v = any_solid ? solid_boundary->velocities_seen() : atom->v;
   in.v_all = v[0];
   in.s_all = stress_d2[0];
   in.d_all = density;
@@ -1078,8 +670,8 @@ void PairSDPDVE::compute_forces()
       const int n = std::min(ROW_CHUNK, nrow - start);
 
       // the pair's noise numbers, keyed on its two tags (i-j and j-i draw the same)
-      if (noise_flag && !gaussian_noise) uniform_noise_row(seed, step, tag[i], tag, jc, n, columns);
-      if (noise_flag && gaussian_noise)
+      if (noise_flag && !gaussian_flag) uniform_noise_row(seed, step, tag[i], tag, jc, n, columns);
+      if (noise_flag && gaussian_flag)
         gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
@@ -1160,28 +752,9 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
 
 int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
-  // the solid stages send the values of solid atoms only (a ghost has its owner's type; a
-  // fluid ghost has its S_i from the density stage and no slip or mirror noise): about a tenth
-  // of the volume in a suspension
-  const int *type = atom->type;
-  if (comm_stage == STAGE_RIGID) {
-    int m = 0;
-    for (int k = 0; k < n; k++)
-      if (is_solid(type[list[k]]))
-        for (int c = 0; c < RIGID_FORWARD; c++) buf[m++] = rigid_gradient[list[k]][c];
-    return m;
-  }
-  if (comm_stage == STAGE_WALL) {
-    int m = 0;
-    for (int k = 0; k < n; k++) {
-      const int i = list[k];
-      if (!is_solid(type[i])) continue;
-      for (int c = 0; c < 6; c++) buf[m++] = stress_d2[i][c];
-      for (int c = 0; c < 3; c++) buf[m++] = wall_slip[i][c];
-      for (int c = 0; c < 3; c++) buf[m++] = wall_noise[i][c];
-    }
-    return m;
-  }
+  if (comm_stage >= 0)
+    return solid_boundary->pack_forward(static_cast<SDPDVESolidBoundary::Stage>(comm_stage), n,
+                                        list, buf, stress_d2);
   const double *density = avec->density;
   if (!any_polymer) {
     for (int k = 0; k < n; k++) buf[k] = density[list[k]];
@@ -1198,22 +771,9 @@ int PairSDPDVE::pack_forward_comm(int n, int *list, double *buf, int, int *)
 
 void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
 {
-  const int *type = atom->type;    // the solid stages: solid atoms only (pack_forward_comm)
-  if (comm_stage == STAGE_RIGID) {
-    int m = 0;
-    for (int i = first; i < first + n; i++)
-      if (is_solid(type[i]))
-        for (int c = 0; c < RIGID_FORWARD; c++) rigid_gradient[i][c] = buf[m++];
-    return;
-  }
-  if (comm_stage == STAGE_WALL) {
-    int m = 0;
-    for (int i = first; i < first + n; i++) {
-      if (!is_solid(type[i])) continue;
-      for (int c = 0; c < 6; c++) stress_d2[i][c] = buf[m++];
-      for (int c = 0; c < 3; c++) wall_slip[i][c] = buf[m++];
-      for (int c = 0; c < 3; c++) wall_noise[i][c] = buf[m++];
-    }
+  if (comm_stage >= 0) {
+    solid_boundary->unpack_forward(static_cast<SDPDVESolidBoundary::Stage>(comm_stage), n, first,
+                                   buf, stress_d2);
     return;
   }
   double *density = avec->density;
@@ -1228,37 +788,22 @@ void PairSDPDVE::unpack_forward_comm(int n, int first, double *buf)
   }
 }
 
-int PairSDPDVE::wall_sum_count() const
-{
-  return hydrostatic_term() ? WALL_SUMS : WALL_SUMS_BASE;
-}
-
-// the per-atom sums of solid atoms that the reverse stage in progress moves, and their width
-double **PairSDPDVE::solid_sums(int &ncol) const
-{
-  ncol = comm_stage == STAGE_WALL_SUMS ? wall_sum_count() : RIGID_SUMS;
-  return comm_stage == STAGE_WALL_SUMS ? wall_sums : rigid_sums;
-}
-
 int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
 {
+  if (comm_stage >= 0)
+    return solid_boundary->pack_reverse(static_cast<SDPDVESolidBoundary::Stage>(comm_stage), n,
+                                        first, buf);
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int i = first; i < first + n; i++) buf[m++] = avec->density[i];
-  } else if (comm_stage == STAGE_WALL_SUMS || comm_stage == STAGE_RIGID_SUMS) {
-    int ncol;    // solid atoms only, as in pack_forward_comm
-    double **sums = solid_sums(ncol);
-    for (int i = first; i < first + n; i++)
-      if (is_solid(atom->type[i]))
-        for (int c = 0; c < ncol; c++) buf[m++] = sums[i][c];
-  } else {
-    for (int i = first; i < first + n; i++) {
-      if (kappa_flag)
-        for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
-      if (thermal_flag) {
-        buf[m++] = energy_rate_[i];
-        buf[m++] = entropy_rate_[i];
-      }
+    return m;
+  }
+  for (int i = first; i < first + n; i++) {
+    if (kappa_flag)
+      for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
+    if (thermal_flag) {
+      buf[m++] = energy_rate_[i];
+      buf[m++] = entropy_rate_[i];
     }
   }
   return m;
@@ -1266,60 +811,80 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
 
 void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
 {
+  if (comm_stage >= 0) {
+    solid_boundary->unpack_reverse(static_cast<SDPDVESolidBoundary::Stage>(comm_stage), n, list,
+                                   buf);
+    return;
+  }
   int m = 0;
   if (comm_stage == STAGE_DENSITY) {
     for (int k = 0; k < n; k++) avec->density[list[k]] += buf[m++];
-  } else if (comm_stage == STAGE_WALL_SUMS || comm_stage == STAGE_RIGID_SUMS) {
-    int ncol;
-    double **sums = solid_sums(ncol);
-    for (int k = 0; k < n; k++)
-      if (is_solid(atom->type[list[k]]))
-        for (int c = 0; c < ncol; c++) sums[list[k]][c] += buf[m++];
-  } else {
-    for (int k = 0; k < n; k++) {
-      if (kappa_flag)
-        for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
-      if (thermal_flag) {
-        energy_rate_[list[k]] += buf[m++];
-        entropy_rate_[list[k]] += buf[m++];
-      }
+    return;
+  }
+  for (int k = 0; k < n; k++) {
+    if (kappa_flag)
+      for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
+    if (thermal_flag) {
+      energy_rate_[list[k]] += buf[m++];
+      entropy_rate_[list[k]] += buf[m++];
     }
   }
+}
+
+// the solid boundary's stages (SDPDVESolidBoundary::Stage): the pair style is the object that
+// LAMMPS' comm calls back
+void PairSDPDVE::communicate_forward(int solid_stage, int size)
+{
+  comm_stage = solid_stage;
+  comm->forward_comm(this, size);
+}
+
+void PairSDPDVE::communicate_reverse(int solid_stage, int size)
+{
+  comm_stage = solid_stage;
+  comm->reverse_comm(this, size);
+}
+
+void PairSDPDVE::tally_virial(int i, int j, const SDPDVE::SymmetricMatrix &v)
+{
+  v_tally_tensor(i, j, atom->nlocal, force->newton_pair, v.xx, v.yy, v.zz, v.xy, v.xz, v.yz);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
+  const SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
   const int ints[RESTART_INTS] = {
       static_cast<int>(kernel_type), noise_flag ? 1 : 0,        seed,
-      gaussian_noise ? 1 : 0,        thermal_flag ? 1 : 0,      central_friction ? 1 : 0,
-      momentum_flux_virial ? 1 : 0,  wall_acceleration ? 1 : 0, wall_polymer_mirror ? 1 : 0};
+      gaussian_flag ? 1 : 0,         thermal_flag ? 1 : 0,      central_flag ? 1 : 0,
+      momentum_flux_virial ? 1 : 0,  solid.wall_acceleration ? 1 : 0, solid.polymer_mirror ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), RESTART_INTS, fp);
-  fwrite(gravity, sizeof(double), 3, fp);
+  fwrite(solid.gravity, sizeof(double), 3, fp);
 }
 
 void PairSDPDVE::read_restart_settings(FILE *fp)
 {
+  SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
   int ints[RESTART_INTS] = {};
   if (comm->me == 0) {
     utils::sfread(FLERR, &kT, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, ints, sizeof(int), RESTART_INTS, fp, nullptr, error);
-    utils::sfread(FLERR, gravity, sizeof(double), 3, fp, nullptr, error);
+    utils::sfread(FLERR, solid.gravity, sizeof(double), 3, fp, nullptr, error);
   }
   MPI_Bcast(&kT, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(ints, RESTART_INTS, MPI_INT, 0, world);
-  MPI_Bcast(gravity, 3, MPI_DOUBLE, 0, world);
+  MPI_Bcast(solid.gravity, 3, MPI_DOUBLE, 0, world);
   kernel_type = static_cast<SDPDVE::KernelType>(ints[0]);
   noise_flag = ints[1] != 0;
   seed = ints[2];
-  gaussian_noise = ints[3] != 0;
+  gaussian_flag = ints[3] != 0;
   thermal_flag = ints[4] != 0;
-  central_friction = ints[5] != 0;
+  central_flag = ints[5] != 0;
   momentum_flux_virial = ints[6] != 0;
-  wall_acceleration = ints[7] != 0;
-  wall_polymer_mirror = ints[8] != 0;
+  solid.wall_acceleration = ints[7] != 0;
+  solid.polymer_mirror = ints[8] != 0;
 }
 
 void PairSDPDVE::write_restart(FILE *fp)
@@ -1362,13 +927,11 @@ void *PairSDPDVE::extract(const char *str, int &dim)
 
 double PairSDPDVE::memory_usage()
 {
-  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); with solid types the wall sums, slip,
-  // mirror noise and velocities seen, the rigid sums and gradient (as allocated in
-  // compute_stress_over_density); the in-range bits; the row scratch
-  const int solid_columns = WALL_SUMS + 3 + 3 + 3 + RIGID_SUMS + 9;
-  const int columns =
-      6 + (thermal_flag ? 3 : 0) + (any_solid ? solid_columns : 0) + (pressure_d2_ ? 1 : 0);
-  return Pair::memory_usage() + material_table->memory_usage() + (double) columns * nmax * sizeof(double) +
+  // per atom: Pi/d^2 (6); T, dE/dt, dS/dt (thermal yes); the in-range bits; the row scratch;
+  // the material table and the solid boundary's own
+  const int columns = 6 + (thermal_flag ? 3 : 0);
+  return Pair::memory_usage() + material_table->memory_usage() +
+      (any_solid ? solid_boundary->memory_usage() : 0.0) + (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) columns_.capacity() * sizeof(double);

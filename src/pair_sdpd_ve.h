@@ -15,15 +15,13 @@ PairStyle(sdpd/ve,PairSDPDVE);
 
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_material.h"
+#include "sdpd_ve_virial.h"
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
-namespace SDPDVERows {
-  struct WallRowCommon;    // pair_sdpd_ve_rows.h
-}
 
 // Viscoelastic SDPD forces (Howto_sdpd_ve §1-§4): summation density, reversible stress
 // Pi = P 1 - n kB T (f c - 1), dimension-general viscous friction, velocity gradient per particle.
@@ -35,9 +33,11 @@ namespace SDPDVERows {
 //   3. pair forces (with the momentum noise, Howto_sdpd_ve §5.1, when on), the sum for kappa_i
 //      and, for the thermal model, dE_i/dt and dS_i/dt -> reverse comm (newton on);
 //      kappa_i /= d_i, then the reversible work -d_i (Pi_i/d_i^2) : kappa_i
-// With solid types, stage 2 adds the wall extrapolation (sums over the fluid-solid pairs per
-// solid atom -> reverse comm; slip and noise velocity -> forward comm) and stage 3 a pass over
-// the same pairs for the mirror's noise and polymer (before kappa's reverse comm).
+// With solid types, the solid boundary (SDPDVESolidBoundary) adds its stages: in stage 2 the
+// rigid velocity gradient of the bodies and the wall extrapolation (sums over the fluid-solid
+// pairs per solid atom -> reverse comm; stress, slip and noise velocity -> forward comm), in
+// stage 3 a pass over the same pairs for the mirror's noise and polymer (before kappa's reverse
+// comm).
 class PairSDPDVE : public Pair {
  public:
   PairSDPDVE(class LAMMPS *);
@@ -72,61 +72,39 @@ class PairSDPDVE : public Pair {
   const double *energy_rate() const { return energy_rate_; }
   const double *entropy_rate() const { return entropy_rate_; }
 
+ public:
+  // what the solid boundary (sdpd_ve_solid_boundary.h) reads of the pair style's settings, and
+  // the pair's communication and virial it uses
+  SDPDVE::KernelType kernel() const { return kernel_type; }
+  bool central_friction() const { return central_flag; }
+  bool flux_stress() const { return momentum_flux_virial; }
+  bool gaussian_noise() const { return gaussian_flag; }
+  int noise_seed() const { return seed; }
+  void communicate_forward(int solid_stage, int size);
+  void communicate_reverse(int solid_stage, int size);
+  void tally_virial(int i, int j, const SDPDVE::SymmetricMatrix &v);
+
  protected:
   double kT;    // kB T, energy units (isothermal)
   SDPDVE::KernelType kernel_type;
-  class SDPDVEMaterial *material_table;    // per type and type pair: pair_coeff's values
-  double **cut;                            // per type pair cutoff = kernel support
-  bool noise_flag;                       // momentum noise on
-  bool gaussian_noise;                   // normal rather than variance-matched uniform numbers
-  bool thermal_flag;                     // energies evolve (non-isothermal model)
-  bool kappa_flag;                       // compute the velocity gradient (init_style decides)
-  bool any_polymer;                      // a type has a polymer (init_style)
-  bool central_friction;                 // friction central: b e (e . v_ij) only
-  bool momentum_flux_virial;             // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
-  int seed;                              // of the counter-based generator (sdpd_ve_noise.h)
-  // pair_style ... gravity: the fluid's body-force acceleration, for the wall pressure
-  double gravity[3] = {0.0, 0.0, 0.0};
-  // pair_style ... wall_acceleration yes: the solid atoms' own acceleration in that term, from
-  // their velocities at successive force evaluations, kept by a fix STORE/ATOM
-  bool wall_acceleration = false;
-  class FixStoreAtom *wall_acceleration_store = nullptr;
-  // pair_style ... wall_polymer mirror (default): the polymer stress of each fluid atom mirrored
-  // onto its solid neighbours pair by pair, and kappa counting those pairs accordingly, so that
-  // the reversible polymer coupling conserves energy (apply_wall_pair_forces); extrapolate:
-  // Adami's Shepard average of the polymer stress on the solid atom, the mirror velocity in kappa
-  bool wall_polymer_mirror = true;
-  double *pressure_d2_ = nullptr;    // P_i / d_i^2 (wall_polymer mirror with solid types)
-  bool hydrostatic_term() const
-  {
-    return wall_acceleration || gravity[0] != 0.0 || gravity[1] != 0.0 || gravity[2] != 0.0;
-  }
-  // the per-atom wall sums a step forms and communicates (the hydrostatic moment only with it)
-  int wall_sum_count() const;
+  class SDPDVEMaterial *material_table;           // per type and type pair: pair_coeff's values
+  class SDPDVESolidBoundary *solid_boundary;      // walls and bodies (pair_coeff I I h solid)
+  double **cut;                                   // per type pair cutoff = kernel support
+  bool noise_flag;              // momentum noise on
+  bool gaussian_flag;           // normal rather than variance-matched uniform numbers
+  bool thermal_flag;            // energies evolve (non-isothermal model)
+  bool kappa_flag;              // compute the velocity gradient (init_style decides)
+  bool any_polymer;             // a type has a polymer (init_style)
+  bool any_solid;               // a type is solid (init_style)
+  bool central_flag;            // friction central: b e (e . v_ij) only
+  bool momentum_flux_virial;    // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
+  int seed;                     // of the counter-based generator (sdpd_ve_noise.h)
 
-  int comm_stage;    // which array the comm calls pack
+  int comm_stage;    // which array the comm calls pack: STAGE_DENSITY, STAGE_FORCE or a solid one
   int nmax;
   double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
   double *temperature_;                    // T_i, owned and ghost (thermal yes; else null)
   double *energy_rate_, *entropy_rate_;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
-  // solid atoms (compute_wall_extrapolation, sdpd_ve_wall.h): the sums over fluid neighbours,
-  // v - v_mirror, the noise velocity of the mirror, and the velocities the pair forces see (v,
-  // plus v - v_mirror for solid atoms)
-  double **wall_sums, **wall_slip, **wall_noise, **v_eff;
-  // the fluid-solid pairs of the neighbour list (skin included), collected when it is built and
-  // grouped by solid atom (a segment of each; compute_wall_extrapolation): the wall stage visits
-  // these instead of every pair. Per pair: i and j as in the neighbour list, the fluid atom and
-  // the type pair row (type of the solid atom, type of the fluid one)
-  struct WallSegment {
-    int wall, begin, end;
-  };
-  std::vector<WallSegment> wall_segments_;
-  std::vector<int> wall_cand_i_, wall_cand_j_, wall_cand_fluid_, wall_cand_tp_;
-  bool wall_candidates_valid_ = false;
-  // solid atoms: the sums A = sum (v_s - v_w) (x) r_sw W, B = sum r_sw (x) r_sw W over solid
-  // neighbours, and the rigid velocity gradient L = A B^-1 of the body at each solid atom
-  double **rigid_sums, **rigid_gradient;
-  bool any_solid;
   class AtomVecSDPDVE *avec;
   bool is_solid(int type) const { return material_table->solid(type); }
   const SDPDVEMaterial::Rows &rows() const { return material_table->rows(); }
@@ -146,14 +124,6 @@ class PairSDPDVE : public Pair {
   void compute_ghost_stress_over_density();
   // values per ghost of the density stage: the density, and S = Pi/d^2 of a polymer fluid
   int density_forward_size() const { return any_polymer ? 7 : 1; }
-  void compute_rigid_gradient();
-  double **solid_sums(int &ncol) const;
-  void compute_wall_extrapolation();
-  void collect_wall_candidates();
-  void set_wall_row_common(SDPDVERows::WallRowCommon &in) const;
-  void set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const;
-  void apply_wall_pair_forces();
-  void tally_wall_pair_virial(int i, int j, const double *fi);
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

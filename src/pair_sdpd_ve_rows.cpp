@@ -104,7 +104,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   const int jt_uniform = in.uniform_type;
 
   // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
-  // with AVX2, two vectors for every double, and spills twice the registers (-20% force row)
+  // with AVX2, two vectors for every double, and spills twice the registers
   std::int64_t jw[ROW_CHUNK];
   for (int k = 0; k < n; k++) jw[k] = jc[k];
   double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;

@@ -80,8 +80,8 @@ inline Mat3 gradient_in_eigenbasis(const double *evec, const double *kappa)
 // the compiler turns into SIMD code. The lanes never mix: each lane gets bit for bit the result
 // it would get alone (a single particle is one lane, the others idle). Sixteen lanes are four
 // AVX2 vectors (two AVX-512) per operation: the Jacobi rotations below are chains of dependent
-// square roots and divisions, and independent vectors keep the divider busy (with AVX2 the
-// deterministic step 35% faster than with four lanes, the noisy one 25%; the same results).
+// square roots and divisions, and independent vectors keep the divider busy (the results do not
+// depend on the number of lanes).
 constexpr int LANES = 16;
 // per-lane flags as wide as a double, so that flags and values share the vector lanes
 using LaneFlag = std::int64_t;

@@ -5,9 +5,8 @@
 // The tensor model's noise matrices (sdpd_ve_conformation_noise.h) for LANES particles at once,
 // as fix sdpd/ve draws them. The law is the same exact non-central Wishart transition,
 //   M = (diag(lambda)^(1/2) + s B)(diag(lambda)^(1/2) + s B)^T + s^2 L L^T,
-// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1) (drawn one
-// particle at a time from 64-bit Philox blocks it cost 400 ns per particle, the tensor noise's
-// main cost). Here:
+// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1) (the tensor
+// noise's main cost when drawn one particle at a time). Here:
 //  - the words come from Philox4x32-10 under the key (seed, stream 3) with the counter
 //    (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + block), blocks 0, 1, ...
 //    of each particle: eight lanes (four particles, two blocks) per AVX2 instruction, the same

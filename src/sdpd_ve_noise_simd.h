@@ -24,7 +24,7 @@ namespace SDPDVE {
 // Eight pairs at once: 32-bit lanes, _mm256_mul_epu32 multiplies the even lanes, and the odd
 // lanes after a shift; the high and low words are blended back into lane order. N independent
 // states (words c[4s] .. c[4s + 3]) go round by round together: one state's ten rounds are a chain
-// of multiply latencies, and two (the pair's two blocks) keep the multiplier busy (-20% per pair).
+// of multiply latencies, and two (the pair's two blocks) keep the multiplier busy.
 template <int N>
 __attribute__((target("avx2"))) inline void philox4x32_10_avx2(__m256i *c, std::uint32_t k0,
                                                                std::uint32_t k1)
@@ -120,7 +120,7 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
                        const std::uint32_t *hi, int n, int stride, double *out)
 {
   int k = 0;
-  // four states in flight where the row has 32 pairs left (-8% per pair against two)
+  // four states in flight where the row has 32 pairs left
   for (; k + 32 <= n; k += 32)
     pair_uniforms_avx2<4>(seed, timestep, lo + k, hi + k, out + k, stride);
   for (; k + 16 <= n; k += 16)
@@ -136,8 +136,8 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
                  });
 }
 // The same with AVX-512F: sixteen pairs per instruction, 32 per call (CPUs with full-width
-// 512-bit units take a 16-lane instruction in the time of an 8-lane one: -42% per pair on the
-// AVX-512 machine of tools/benchmark/README.md). Bit-identical to the AVX2 and scalar paths.
+// 512-bit units take a 16-lane instruction in the time of an 8-lane one; tools/benchmark/README.md).
+// Bit-identical to the AVX2 and scalar paths.
 template <int N>
 __attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
                                                                    std::uint32_t k1)

@@ -3,7 +3,7 @@
 // resolution: steady profiles, start-up at the paper's three Weissenberg numbers, Newtonian
 // flow in 3D.
 //
-// Where the errors come from (doc/validation.md): (1) resolution. On the lattice, the SPH velocity
+// Where the errors come from (doc/Howto_sdpd_ve_validation.rst): (1) resolution. On the lattice, the SPH velocity
 // gradient of sin(ky) is q k cos(ky) and the SPH viscous term is p times the continuum one, with
 // lattice sums q, p < 1 that approach 1 as (kh)^2 (lattice_factors below); (2) the background
 // pressure of the paper's ideal-gas solvent, P = cs^2 rho = 1, acting on the lattice as its rows
@@ -265,7 +265,7 @@ TEST_F(KolmogorovTest, SteadyProfilesElastic2D)
 // ---- start-up from rest at the paper's three Weissenberg numbers (Eqs. 67-68; Figs. 7-9) ------
 // nu = 0.02, v0 = 2e-4, G = n kB T = 0.01 for every tau (the paper does not give it; this one
 // gives its regimes: overdamped at tau = 0.02, underdamped at 2 and 200). h = 1.5 dr (at h = dr
-// the square lattice under the ideal-gas background pressure is unstable, doc/validation.md).
+// the square lattice under the ideal-gas background pressure is unstable, doc/Howto_sdpd_ve_validation.rst).
 // Windows: tau = 0.02: t <= 4 (five viscous times 1/(nu k^2) = 1.27: U at 96% of v0), dt = tau/4
 // (the trapezoidal relaxation step; measured change against dt = tau/10: 3e-4 in U, 6e-4 in C);
 // tau = 2: t <= 10 (oscillation decays at 0.65); tau = 200: t <= 20 (decay rate 0.40; U peaks at
