@@ -50,6 +50,12 @@ done
 
 if (test $mode = 1) then
 
+  # fix rigid/small/le derives from RIGID's fix rigid/small: it is compiled only where RIGID is
+  if (test ! -e ../fix_rigid_small.h) then
+    echo "  SDPD-VE: NOTE: the RIGID package is not installed, so fix rigid/small/le (colloids of" \
+         "solid particles, also under Lees-Edwards shear) is not built: make yes-rigid to have it"
+  fi
+
   eigen=""
   for dir in "$EIGEN3_INCLUDE_DIR" \
              "$(pkg-config --cflags-only-I eigen3 2>/dev/null | sed -e 's/^ *-I//' -e 's/ .*//')" \

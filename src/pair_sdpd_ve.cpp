@@ -21,6 +21,7 @@
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_setup_checks.h"
 #include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_keywords.h"
@@ -251,132 +252,16 @@ void PairSDPDVE::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   The noise of a pair is keyed on its two atom IDs, so no pair may interact through two
-   periodic images (nor an atom with its own image): every periodic width of the box, between
-   opposite faces for a triclinic one, must exceed twice the largest cutoff.
+   the checks of the run's set-up (sdpd_ve_setup_checks.h)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::setup()
 {
-  check_noise_images();
-  check_unique_ids();
-  check_conformation_integrated();
-  // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
-  if (noise_flag && sizeof(tagint) > 4) {
-    tagint local = 0, largest = 0;
-    for (int i = 0; i < atom->nlocal; i++) local = std::max(local, atom->tag[i]);
-    MPI_Allreduce(&local, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-    if (largest > (tagint) 0xffffffffu)
-      error->all(FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})",
-                 largest);
-  }
-  // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all:
-  // AtomVec::pack_comm_vel() and pack_border_vel() test mask[i] of the loop counter i instead of
-  // mask[j] of the atom j being packed when they add the box-rate shift, so with any other group
-  // a ghost gets the shift or not according to an unrelated atom; the velocity gradient and
-  // friction across the sheared boundary would be wrong otherwise
-  // fix rigid and rigid/small of LAMMPS 4Feb2025 give bodies that cross or straddle the sheared
-  // boundary the wrong velocity (fix_rigid_small_le.h); fix rigid/small/le corrects it
-  if (domain->deform_vremap && any_solid)
-    for (const auto &fix : modify->get_fix_list())
-      if (utils::strmatch(fix->style, "^rigid") && strcmp(fix->style, "rigid/small/le") != 0)
-        error->all(FLERR,
-                   "Pair style sdpd/ve: fix {} ({}) is not correct under fix deform remap "
-                   "v (bodies crossing the sheared boundary keep the wrong velocity): use fix "
-                   "rigid/small/le, which takes the same arguments",
-                   fix->id, fix->style);
-  if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
-    error->all(FLERR,
-               "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
-               "shifts ghost velocities correctly only then)");
-}
-
-/* ----------------------------------------------------------------------
-   Atoms of a polymer type that no fix sdpd/ve integrates keep their conformation: fix nve
-   instead of fix sdpd/ve makes a Newtonian fluid with a frozen polymer stress, silently. Warn.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::check_conformation_integrated()
-{
-  int groupbits = 0;
-  for (const auto &fix : modify->get_fix_list())
-    if (strcmp(fix->style, "sdpd/ve") == 0) groupbits |= fix->groupbit;
-  bigint local = 0, count = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (material_table->polymer(atom->type[i]).active() && !(atom->mask[i] & groupbits)) local++;
-  MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (count && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
-                   "group: their conformation does not evolve (fix nve moves them as a "
-                   "Newtonian fluid with a frozen polymer stress); integrate them with fix "
-                   "sdpd/ve",
-                   count);
-}
-
-/* ----------------------------------------------------------------------
-   The noise is keyed on atom IDs (and a duplicated ID is a broken data file anyway): refuse
-   duplicates, naming one. Counts per ID in chunks of the ID range, summed over the ranks.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::check_unique_ids()
-{
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  tagint local_max = 0, max_tag = 0;
-  for (int i = 0; i < nlocal; i++) local_max = std::max(local_max, tag[i]);
-  MPI_Allreduce(&local_max, &max_tag, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  constexpr tagint CHUNK = 1 << 22;
-  std::vector<unsigned char> mine, all;
-  for (tagint lo = 1; lo <= max_tag; lo += CHUNK) {
-    const int n = (int) std::min(CHUNK, max_tag - lo + 1);
-    mine.assign(n, 0);
-    all.assign(n, 0);
-    for (int i = 0; i < nlocal; i++)
-      if (tag[i] >= lo && tag[i] < lo + n && mine[tag[i] - lo] < 2) mine[tag[i] - lo]++;
-    MPI_Allreduce(mine.data(), all.data(), n, MPI_UNSIGNED_CHAR, MPI_SUM, world);
-    for (int k = 0; k < n; k++)
-      if (all[k] > 1)
-        error->all(FLERR,
-                   "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
-                   "noise and the reproducibility are keyed on unique IDs)",
-                   lo + k);
-  }
-}
-
-void PairSDPDVE::check_noise_images()
-{
-  if (!noise_flag) return;
-  // A pair sees j through two images T1, T2 only if |T1 - T2| < 2 rc: the shortest periodic
-  // lattice vector decides, not the face-to-face widths (which are shorter in a tilted box:
-  // 0.894 L at xy = L/2, where the shortest vector is still L). The combinations n_a a + n_b b +
-  // n_c c of the periodic edge vectors with |n| <= 3 contain the shortest vector of any box whose
-  // tilts are at most the edge they lean on (LAMMPS warns beyond half of it; flips keep them
-  // there).
-  const double *h = domain->h;    // xx yy zz yz xz xy
-  const double edge[3][3] = {{h[0], 0.0, 0.0}, {h[5], h[1], 0.0}, {h[4], h[3], h[2]}};
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic,
-                           domain->dimension == 3 ? domain->zperiodic : 0};
-  const int range[3] = {periodic[0] ? 3 : 0, periodic[1] ? 3 : 0, periodic[2] ? 3 : 0};
-  double shortest = -1.0, vec[3] = {0.0, 0.0, 0.0};
-  for (int na = -range[0]; na <= range[0]; na++)
-    for (int nb = -range[1]; nb <= range[1]; nb++)
-      for (int nc = -range[2]; nc <= range[2]; nc++) {
-        if (na == 0 && nb == 0 && nc == 0) continue;
-        double t[3];
-        for (int k = 0; k < 3; k++) t[k] = na * edge[0][k] + nb * edge[1][k] + nc * edge[2][k];
-        const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-        if (shortest < 0.0 || len < shortest) {
-          shortest = len;
-          for (int k = 0; k < 3; k++) vec[k] = t[k];
-        }
-      }
-  if (shortest >= 0.0 && !(shortest > 2.0 * cutforce))
-    error->all(FLERR,
-               "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
-               "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
-               "keyed on its atom IDs, so a pair must not interact through two images",
-               vec[0], vec[1], vec[2], shortest, 2.0 * cutforce);
+  if (noise_flag) SDPDVE::check_noise_images(lmp, cutforce);
+  SDPDVE::check_unique_ids(lmp, noise_flag);
+  SDPDVE::check_conformation_integrated(lmp, *material_table);
+  SDPDVE::check_integrators(lmp, *material_table, any_solid);
+  density_checked = false;    // after the first force computation of the run
 }
 
 /* ---------------------------------------------------------------------- */
@@ -568,9 +453,11 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
 void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (domain->box_change) check_noise_images();
+  if (domain->box_change && noise_flag) SDPDVE::check_noise_images(lmp, cutforce);
   grow_per_atom_arrays();
   compute_density();    // 1: d_i (reverse comm), S_i = Pi_i / d_i^2 of owned atoms, forward comm
+  if (!density_checked) SDPDVE::check_mass_density(lmp, *material_table, avec->density);
+  density_checked = true;
   compute_ghost_stress_over_density();    // 2: S_i (Newtonian) or T_i, P_i / d_i^2 of ghosts
   if (any_solid) {
     solid_boundary->compute_rigid_gradient(list);    // the rigid motion of their bodies

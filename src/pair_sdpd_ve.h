@@ -100,6 +100,7 @@ class PairSDPDVE : public Pair {
   bool momentum_flux_virial;    // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
   int seed;                     // of the counter-based generator (sdpd_ve_noise.h)
 
+  bool density_checked = false;    // the mass density against the equation of state's (setup)
   int comm_stage;    // which array the comm calls pack: STAGE_DENSITY, STAGE_FORCE or a solid one
   int nmax;
   double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
@@ -126,9 +127,6 @@ class PairSDPDVE : public Pair {
   int density_forward_size() const { return any_polymer ? 7 : 1; }
   void compute_forces();
   void finish_pair_sums();
-  void check_noise_images();
-  void check_unique_ids();
-  void check_conformation_integrated();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };
 

@@ -90,5 +90,10 @@ if(_sdpd_ve_props)
       COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
   endif()
 endif()
+# fix rigid/small/le derives from RIGID's fix rigid/small and is compiled only with that package
+if(DEFINED PKG_RIGID AND NOT PKG_RIGID)
+  message(WARNING "SDPD-VE: the RIGID package is off, so fix rigid/small/le (colloids of solid "
+                  "particles, also under Lees-Edwards shear) is not built: add -D PKG_RIGID=on")
+endif()
 message(STATUS "SDPD-VE: Eigen3 ${_sdpd_ve_eigen}, Random123 in ${RANDOM123_INCLUDE_DIR}, "
                "fluid files last in ${SDPD_VE_POTENTIALS_DIR}")
