@@ -12,6 +12,17 @@
 #   $SDPD_VE_PKG_MAKE=1 then also the traditional make build in the same copy: make yes-sdpd-ve,
 #                       make mpi, the same checks of lmp_mpi, then make no-sdpd-ve must leave
 #                       src/ and src/Makefile.package* as before
+#   $SDPD_VE_PKG_YAML   which checks run: 0 (default) the ones above; 1 LAMMPS' own force-style
+#                       tests alone; both: the ones above, then those tests in the same build.
+#                       The tests: unittest/lammps-yaml/*.yaml (README.md there) copied into the
+#                       copy's unittest/force-styles/tests/, LAMMPS configured with
+#                       -D ENABLE_TESTING=on and googletest from a tarball of Debian's
+#                       /usr/src/googletest made in the scratch folder (GTEST_URL=file://...,
+#                       nothing is downloaded: the configure log is checked), the targets
+#                       test_pair_style and test_fix_timestep built, and each YAML run through
+#                       its harness in run-yaml/; every test must pass and PairStyle.plain and
+#                       PairStyle.extract must have run (not been skipped)
+#   SDPD_VE_PKG_YAML=1 tools/test-lammps-package.sh     # the YAML tests alone
 # Uses ccache where present (paths hashed relative to the scratch folder).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,14 +30,17 @@ scratch=${SDPD_VE_PKG_BUILD:-${TMPDIR:-/tmp}/sdpd-ve-pkg}
 jobs=${SDPD_VE_PKG_JOBS:-$(nproc)}
 say() { echo "test-lammps-package: $*"; }
 fail() { echo "test-lammps-package: FAILED: $*" >&2; exit 1; }
+yaml=${SDPD_VE_PKG_YAML:-0}
+[[ $yaml == 0 || $yaml == 1 || $yaml == both ]] || fail "SDPD_VE_PKG_YAML must be 0, 1 or both (got $yaml)"
+yaml_dir=$top/unittest/lammps-yaml
 
 "$top/tools/setup.sh"
 pinned=$("$top/tools/fetch-lammps.sh" "${SDPD_VE_CACHE_DIR:-$HOME/.cache/sdpd-ve}")
 mkdir -p "$scratch"
 scratch=$(cd "$scratch" && pwd -P)
 [[ $scratch != "$(cd "$pinned" && pwd -P)"* ]] || fail "the scratch folder may not be inside $pinned"
-lmp=$scratch/lammps build=$scratch/build run=$scratch/run
-rm -rf "$lmp" "$build" "$run"
+lmp=$scratch/lammps build=$scratch/build run=$scratch/run run_yaml=$scratch/run-yaml
+rm -rf "$lmp" "$build" "$run" "$run_yaml"
 
 say "copying $pinned to $lmp"
 cp -a "$pinned" "$lmp"
@@ -38,6 +52,26 @@ echo "$second"
 
 cmake_args=(-D CMAKE_BUILD_TYPE=Release -D BUILD_MPI=on -D PKG_SDPD-VE=on
             -D WITH_JPEG=off -D WITH_PNG=off -D WITH_FFMPEG=off)
+targets=()
+[[ $yaml == 1 ]] || targets+=(lmp)
+if [[ $yaml != 0 ]]; then
+  # LAMMPS' force-style test harness: our YAML files, input template and data files go where
+  # its CMake looks for them (and where TEST_INPUT_FOLDER points the harness)
+  tests=$lmp/unittest/force-styles/tests
+  for f in "$yaml_dir"/*.yaml "$yaml_dir"/in.* "$yaml_dir"/data.*; do
+    [[ ! -e $tests/$(basename "$f") ]] || fail "$tests already has a file $(basename "$f")"
+    cp "$f" "$tests/"
+  done
+  # googletest: Debian's sources as the tarball that LAMMPS' unittest CMake unpacks
+  [[ -f /usr/src/googletest/CMakeLists.txt ]] \
+    || fail "no /usr/src/googletest (Debian package googletest, tools/debian-packages.txt)"
+  gtest_tar=$scratch/googletest-debian.tar.gz
+  tar -C /usr/src --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner -cf - googletest \
+    | gzip -n > "$gtest_tar"
+  cmake_args+=(-D ENABLE_TESTING=on -D "GTEST_URL=file://$gtest_tar"
+               -D "GTEST_MD5=$(md5sum < "$gtest_tar" | cut -d' ' -f1)")
+  targets+=(test_pair_style test_fix_timestep)
+fi
 command -v ninja > /dev/null && cmake_args+=(-G Ninja)
 if command -v ccache > /dev/null; then
   cmake_args+=(-D CMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -47,10 +81,16 @@ say "configuring: cmake -S $lmp/cmake -B $build ${cmake_args[*]} $*"
 cmake -S "$lmp/cmake" -B "$build" "${cmake_args[@]}" "$@" > "$scratch/configure.log" 2>&1 \
   || { tail -40 "$scratch/configure.log"; fail "cmake configure (log: $scratch/configure.log)"; }
 grep -E "SDPD-VE|Enabled packages" "$scratch/configure.log" || true
+if [[ $yaml != 0 ]]; then
+  ! grep -E "Downloading|Trying fallback" "$scratch/configure.log" \
+    || fail "the configure step downloaded something (log: $scratch/configure.log)"
+  grep -q "Found YAML" "$scratch/configure.log" \
+    || fail "libyaml not found (Debian: libyaml-dev); LAMMPS would download it (log: $scratch/configure.log)"
+fi
 start=$(date +%s)
-cmake --build "$build" -j"$jobs" --target lmp > "$scratch/build.log" 2>&1 \
+cmake --build "$build" -j"$jobs" --target "${targets[@]}" > "$scratch/build.log" 2>&1 \
   || { tail -40 "$scratch/build.log"; fail "build (log: $scratch/build.log)"; }
-say "built $build/lmp in $(( $(date +%s) - start )) s"
+say "built ${targets[*]} in $build in $(( $(date +%s) - start )) s"
 
 # check_lmp LMP: lmp -h lists SDPD-VE among the installed packages and sdpd/ve among the atom
 # styles; and 10 steps of a 2D 10x10 lattice of the shear fluid finish, its coefficients read by
@@ -98,8 +138,42 @@ IN
   grep -A3 "^ *Step" "$run/log.package"
 }
 
-check_lmp "$build/lmp"
-say "OK: SDPD-VE built as a LAMMPS package by LAMMPS' CMake ($build/lmp); the 10-step run finished (2 MPI ranks)"
+# run_yaml_tests: each YAML of unittest/lammps-yaml through LAMMPS' harness (test_pair_style for
+# *-pair-*.yaml, test_fix_timestep for fix-timestep-*.yaml), one process, in run-yaml/ (where the
+# harness writes its restart and data files); its log in run-yaml/NAME.log. Fails unless every
+# test passes and the harness's main tests ran (a missing prerequisite style makes GoogleTest
+# skip them, which would count as passed)
+run_yaml_tests() {
+  local f name exe log summary t start=$(date +%s) count=0
+  local -a must
+  mkdir -p "$run_yaml"
+  for f in "$yaml_dir"/*.yaml; do
+    name=$(basename "$f")
+    case $name in
+      *-pair-*.yaml) exe=$build/test_pair_style must=(PairStyle.plain PairStyle.extract) ;;
+      fix-timestep-*.yaml) exe=$build/test_fix_timestep must=(FixTimestep.plain) ;;
+      *) fail "$name: neither a *-pair-*.yaml nor a fix-timestep-*.yaml test" ;;
+    esac
+    log=$run_yaml/${name%.yaml}.log
+    (cd "$run_yaml" && env -u LAMMPS_POTENTIALS "$exe" "$tests/$name") > "$log" 2>&1 \
+      || { tail -60 "$log"; fail "$(basename "$exe") $name (log: $log)"; }
+    for t in "${must[@]}"; do
+      grep -q "^\[       OK \] $t " "$log" || { tail -40 "$log"; fail "$name: $t did not run (log: $log)"; }
+    done
+    summary=$(grep -E "^\[  (PASSED|SKIPPED) \]" "$log" | tr -s ' ' | paste -sd ';' -)
+    say "$(basename "$exe") $name: $summary"
+    count=$((count + 1))
+  done
+  (( count > 0 )) || fail "no YAML files in $yaml_dir"
+  say "OK: $count YAML files passed LAMMPS' force-style harness in $(( $(date +%s) - start )) s" \
+      "(logs: $run_yaml; in $build, ctest -R sdpd_ve runs them too)"
+}
+
+if [[ $yaml != 1 ]]; then
+  check_lmp "$build/lmp"
+  say "OK: SDPD-VE built as a LAMMPS package by LAMMPS' CMake ($build/lmp); the 10-step run finished (2 MPI ranks)"
+fi
+[[ $yaml == 0 ]] || run_yaml_tests
 
 [[ ${SDPD_VE_PKG_MAKE:-0} == 1 ]] || exit 0
 src=$lmp/src

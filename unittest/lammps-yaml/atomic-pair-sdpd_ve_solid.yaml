@@ -1,0 +1,25 @@
+---
+lammps_version: 4 Feb 2025
+tags: sdpd-ve
+date_generated: skeleton
+epsilon: 5e-13
+skip_tests: single
+prerequisites: ! |
+  atom sdpd/ve
+  pair sdpd/ve
+pre_commands: ! |
+  variable sdpd_ve_dim index 2
+  variable sdpd_ve_data index ${input_dir}/data.sdpd_ve_solid
+post_commands: ! ""
+input_file: in.sdpd_ve
+pair_style: sdpd/ve temperature 0.01 noise yes seed 77 gravity 0.0 -0.1 0.0 wall_acceleration yes
+pair_coeff: ! |
+  1 1 0.8 viscosity 0.5 eos tait 1.0 2.0 7.0 polymer hookean 20 1.0
+  2 2 0.8 solid
+extract: ! |
+  viscosity 2
+  bulk 2
+  conductivity 2
+  temperature 0
+natoms: 36
+...
