@@ -58,10 +58,16 @@ if [[ $yaml != 0 ]]; then
   # LAMMPS' force-style test harness: our YAML files, input template and data files go where
   # its CMake looks for them (and where TEST_INPUT_FOLDER points the harness)
   tests=$lmp/unittest/force-styles/tests
-  for f in "$yaml_dir"/*.yaml "$yaml_dir"/in.* "$yaml_dir"/data.*; do
+  for f in "$yaml_dir"/*.yaml "$yaml_dir"/in.* "$yaml_dir"/data.*; do   # not the patch
     [[ ! -e $tests/$(basename "$f") ]] || fail "$tests already has a file $(basename "$f")"
     cp "$f" "$tests/"
   done
+  # the one change to the harness (README.md there): test_fix_timestep of LAMMPS 4Feb2025 sets up
+  # a fixed molecular force field (MOLECULE, bonds and angles), which atom style sdpd/ve cannot
+  # hold; the patch lets a YAML file name its own pair style instead, and skip the per-atom mass
+  # and r-RESPA variants of the run by skip_tests rmass / respa
+  patch -s -d "$lmp" -p1 < "$yaml_dir/test_fix_timestep.patch" \
+    || fail "unittest/lammps-yaml/test_fix_timestep.patch does not apply to $lmp"
   # googletest: Debian's sources as the tarball that LAMMPS' unittest CMake unpacks
   [[ -f /usr/src/googletest/CMakeLists.txt ]] \
     || fail "no /usr/src/googletest (Debian package googletest, tools/debian-packages.txt)"
@@ -82,7 +88,7 @@ cmake -S "$lmp/cmake" -B "$build" "${cmake_args[@]}" "$@" > "$scratch/configure.
   || { tail -40 "$scratch/configure.log"; fail "cmake configure (log: $scratch/configure.log)"; }
 grep -E "SDPD-VE|Enabled packages" "$scratch/configure.log" || true
 if [[ $yaml != 0 ]]; then
-  ! grep -E "Downloading|Trying fallback" "$scratch/configure.log" \
+  ! grep -E "Downloading [a-z]+://|Trying fallback" "$scratch/configure.log" | grep -v "Downloading file://" \
     || fail "the configure step downloaded something (log: $scratch/configure.log)"
   grep -q "Found YAML" "$scratch/configure.log" \
     || fail "libyaml not found (Debian: libyaml-dev); LAMMPS would download it (log: $scratch/configure.log)"
