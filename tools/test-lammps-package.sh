@@ -20,8 +20,9 @@
 #                       /usr/src/googletest made in the scratch folder (GTEST_URL=file://...,
 #                       nothing is downloaded: the configure log is checked), the targets
 #                       test_pair_style and test_fix_timestep built, and each YAML run through
-#                       its harness in run-yaml/; every test must pass and PairStyle.plain and
-#                       PairStyle.extract must have run (not been skipped)
+#                       its harness in run-yaml/; every test must pass, and PairStyle.plain and
+#                       PairStyle.extract (FixTimestep.plain) must have run, not been skipped.
+#                       test_fix_timestep is patched first (unittest/lammps-yaml/README.md)
 #   SDPD_VE_PKG_YAML=1 tools/test-lammps-package.sh     # the YAML tests alone
 # Uses ccache where present (paths hashed relative to the scratch folder).
 set -euo pipefail
@@ -64,8 +65,8 @@ if [[ $yaml != 0 ]]; then
   done
   # the one change to the harness (README.md there): test_fix_timestep of LAMMPS 4Feb2025 sets up
   # a fixed molecular force field (MOLECULE, bonds and angles), which atom style sdpd/ve cannot
-  # hold; the patch lets a YAML file name its own pair style instead, and skip the per-atom mass
-  # and r-RESPA variants of the run by skip_tests rmass / respa
+  # hold; the patch lets a YAML file name its own pair style instead, skip the r-RESPA variant
+  # of the run by skip_tests respa, and writes round-off global values of a fix as 0
   patch -s -d "$lmp" -p1 < "$yaml_dir/test_fix_timestep.patch" \
     || fail "unittest/lammps-yaml/test_fix_timestep.patch does not apply to $lmp"
   # googletest: Debian's sources as the tarball that LAMMPS' unittest CMake unpacks
@@ -150,7 +151,7 @@ IN
 # test passes and the harness's main tests ran (a missing prerequisite style makes GoogleTest
 # skip them, which would count as passed)
 run_yaml_tests() {
-  local f name exe log summary t start=$(date +%s) count=0
+  local f name exe log passed skipped t start=$(date +%s) count=0
   local -a must
   mkdir -p "$run_yaml"
   for f in "$yaml_dir"/*.yaml; do
@@ -166,8 +167,9 @@ run_yaml_tests() {
     for t in "${must[@]}"; do
       grep -q "^\[       OK \] $t " "$log" || { tail -40 "$log"; fail "$name: $t did not run (log: $log)"; }
     done
-    summary=$(grep -E "^\[  (PASSED|SKIPPED) \]" "$log" | tr -s ' ' | paste -sd ';' -)
-    say "$(basename "$exe") $name: $summary"
+    passed=$(sed -n 's/^\[       OK \] \([^ ]*\) .*/\1/p' "$log" | paste -sd ' ' -)
+    skipped=$(sed -n 's/^\[  SKIPPED \] [^.]*\.\([^ ]*\) (.*/\1/p' "$log" | paste -sd ' ' -)
+    say "$(basename "$exe") $name: passed $passed; skipped ${skipped:-none}"
     count=$((count + 1))
   done
   (( count > 0 )) || fail "no YAML files in $yaml_dir"
