@@ -7,7 +7,7 @@
 # packages and sdpd/ve among the atom styles, and runs a 10-step input.
 #   tools/test-lammps-package.sh [extra cmake -D options]
 #   $SDPD_VE_PKG_BUILD  scratch folder (default ${TMPDIR:-/tmp}/sdpd-ve-pkg): lammps/ (the copy),
-#                       build/, run/; emptied first
+#                       build/, run/, run-yaml/; emptied first
 #   $SDPD_VE_PKG_JOBS   parallel build jobs (default: nproc)
 #   $SDPD_VE_PKG_MAKE=1 then also the traditional make build in the same copy: make yes-sdpd-ve,
 #                       make mpi, the same checks of lmp_mpi, then make no-sdpd-ve must leave
