@@ -144,6 +144,9 @@ void FixSDPDVE::init()
   if (!avec) error->all(FLERR, "Fix sdpd/ve requires atom style sdpd/ve");
   pair = find_pair_sdpd_ve(lmp);
   if (!pair) error->all(FLERR, "Fix sdpd/ve requires pair style sdpd/ve");
+  // the fix has no r-RESPA levels: under run_style respa it would integrate nothing
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix sdpd/ve does not support run_style respa: use run_style verlet");
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
   max_step.assign(atom->ntypes + 1, 0.0);

@@ -214,6 +214,11 @@ void PairSDPDVE::init_style()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
+  // the density rho = m d and the fix's integration take the per-type mass
+  if (atom->rmass_flag)
+    error->all(FLERR,
+               "Pair style sdpd/ve: per-atom masses (fix property/atom rmass) are not supported: "
+               "sdpd/ve uses the per-type mass of the mass command");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
