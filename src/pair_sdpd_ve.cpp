@@ -110,77 +110,47 @@ void PairSDPDVE::allocate()
 void PairSDPDVE::settings(int narg, char **arg)
 {
   bool have_temperature = false, have_seed = false;
-  noise_flag = false;
-  gaussian_flag = false;
-  thermal_flag = false;
-  central_flag = false;
-  momentum_flux_virial = false;
+  noise_flag = gaussian_flag = thermal_flag = central_flag = momentum_flux_virial = false;
   SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
   solid = SDPDVESolidBoundary::Settings();
-  for (int iarg = 0; iarg < narg;) {
+  for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
+    const char *value = arg[iarg + 1];
+    auto yes_no = [&]() { return SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, value); };
+    auto choice = [&](std::initializer_list<const char *> words) {
+      return SDPDVE::keyword_choice(FLERR, lmp, STYLE, key, value, words);
+    };
     if (key == "temperature") {
-      kT = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      kT = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, value);
       if (!(kT > 0.0))
         error->all(FLERR, "Pair style sdpd/ve: temperature must be > 0 (got {})", kT);
       have_temperature = true;
     } else if (key == "kernel") {
-      const std::string k = arg[iarg + 1];
-      if (k == "quintic")
-        kernel_type = SDPDVE::KernelType::QUINTIC;
-      else if (k == "wendland")
-        kernel_type = SDPDVE::KernelType::WENDLAND_C2;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
+      kernel_type = choice({"quintic", "wendland"}) == 0 ? SDPDVE::KernelType::QUINTIC
+                                                         : SDPDVE::KernelType::WENDLAND_C2;
     } else if (key == "noise") {
-      noise_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      noise_flag = yes_no();
     } else if (key == "friction") {
-      const std::string fr = arg[iarg + 1];
-      if (fr == "full")
-        central_flag = false;
-      else if (fr == "central")
-        central_flag = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
+      central_flag = choice({"full", "central"}) == 1;
     } else if (key == "stress") {
-      const std::string st = arg[iarg + 1];
-      if (st == "symmetric")
-        momentum_flux_virial = false;
-      else if (st == "flux")
-        momentum_flux_virial = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
+      momentum_flux_virial = choice({"symmetric", "flux"}) == 1;
     } else if (key == "thermal") {
-      thermal_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      thermal_flag = yes_no();
     } else if (key == "distribution") {
-      const std::string d = arg[iarg + 1];
-      if (d == "uniform")
-        gaussian_flag = false;
-      else if (d == "gaussian")
-        gaussian_flag = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})",
-                   d);
+      gaussian_flag = choice({"uniform", "gaussian"}) == 1;
     } else if (key == "gravity") {
       if (iarg + 4 > narg)
         error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
       for (int c = 0; c < 3; c++)
         solid.gravity[c] = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1 + c]);
-      iarg += 2;    // + 2 below
+      iarg += 2;    // + 2 in the loop
     } else if (key == "wall_acceleration") {
-      solid.wall_acceleration = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      solid.wall_acceleration = yes_no();
     } else if (key == "wall_polymer") {
-      const std::string wp = arg[iarg + 1];
-      if (wp == "mirror")
-        solid.polymer_mirror = true;
-      else if (wp == "extrapolate")
-        solid.polymer_mirror = false;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: wall_polymer must be mirror or extrapolate (got {})",
-                   wp);
+      solid.polymer_mirror = choice({"mirror", "extrapolate"}) == 0;
     } else if (key == "seed") {
-      seed = SDPDVE::keyword_integer(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      seed = SDPDVE::keyword_integer(FLERR, lmp, STYLE, key, value);
       if (seed <= 0)
         error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
       have_seed = true;
@@ -190,7 +160,6 @@ void PairSDPDVE::settings(int narg, char **arg)
                  "noise, seed, distribution, thermal, friction, stress, gravity, "
                  "wall_acceleration, wall_polymer)",
                  key);
-    iarg += 2;
   }
   if (!have_temperature)
     error->all(FLERR, "Pair style sdpd/ve: keyword temperature (kB T > 0) is required");
@@ -479,84 +448,83 @@ void PairSDPDVE::compute(int eflag, int vflag)
    the virial, row by row (pair_sdpd_ve_rows.h)
 ------------------------------------------------------------------------- */
 
+// the row input of every atom: the per-atom arrays and the run's constants
+ForceRowInput PairSDPDVE::force_row_common() const
+{
+  ForceRowInput in;
+  in.x_all = atom->x[0];
+  // the velocities the pair forces see: v + (v - v_extrapolated) for solid atoms
+  in.v_all = (any_solid ? solid_boundary->velocities_seen() : atom->v)[0];
+  in.s_all = stress_d2[0];
+  in.d_all = avec->density;
+  in.t_all = temperature_;
+  in.cv_type = rows().heat_capacity.data();
+  in.type = atom->type;
+  in.tag_all = atom->tag;
+  in.kT = kT;
+  in.inv_dt = 1.0 / update->dt;
+  return in;
+}
+
+// the row input of atom i: its own values and its type's rows of the material table
+void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
+{
+  const int itype = atom->type[i];
+  const size_t row_offset = (size_t) itype * rows().stride;
+  for (int c = 0; c < 3; c++) {
+    in.x[c] = in.x_all[3 * i + c];
+    in.v[c] = in.v_all[3 * i + c];
+  }
+  for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
+  in.d = avec->density[i];
+  in.t = thermal_flag ? temperature_[i] : kT;
+  in.cv = rows().heat_capacity[itype];
+  in.tag = atom->tag[i];
+  in.inv_h = rows().inv_h.data() + row_offset;
+  in.w0_over_h = rows().w0_over_h.data() + row_offset;
+  in.a = rows().friction_a.data() + row_offset;
+  in.b = rows().friction_b.data() + row_offset;
+  in.amp_a = rows().noise_a.data() + row_offset;
+  in.amp_b = rows().noise_b.data() + row_offset;
+  in.conductivity = rows().conductivity.data() + row_offset;
+  in.uniform_type = rows().force_type[itype];
+}
+
 void PairSDPDVE::compute_forces()
 {
-  double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int nall = nlocal + atom->nghost;
-  const double *density = avec->density;
-  double **kappa = avec->kappa;
   const tagint *tag = atom->tag;
   const int dimension = domain->dimension;
   const int ndraws = SDPDVE::pair_noise_draws(dimension) + (thermal_flag ? 1 : 0);
   const std::uint64_t step = update->ntimestep;
+  double **kappa = avec->kappa;
 
   // the atoms whose sums this rank accumulates: with newton on the ghosts too (reverse comm)
-  const int nclear = newton_pair ? nall : nlocal;
+  const int nclear = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   if (kappa_flag)
     for (int i = 0; i < nclear; i++)
       for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
   if (thermal_flag)
     for (int i = 0; i < nclear; i++) energy_rate_[i] = entropy_rate_[i] = 0.0;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
   double *columns = columns_.data();
-  double *fp = f[0], *kp = kappa[0];
-
-  ForceRowInput in;
-  in.x_all = x[0];
-  // the velocities the pair forces see: v + (v - v_extrapolated) for solid atoms
-  double **v = any_solid ? solid_boundary->velocities_seen() : atom->v;
-  in.v_all = v[0];
-  in.s_all = stress_d2[0];
-  in.d_all = density;
-  in.t_all = temperature_;
-  in.cv_type = rows().heat_capacity.data();
-  in.type = type;
-  in.tag_all = tag;
-  in.kT = kT;
-  in.inv_dt = 1.0 / update->dt;
+  ForceRowInput in = force_row_common();
+  const bool virial = vflag_either != 0;
   const ForceRowFn force_rows[2] = {
-      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
-                    vflag_either != 0, false),
-      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
-                    vflag_either != 0, true)};
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag, virial, false),
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag, virial, true)};
   const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
     const int itype = type[i];
-    const size_t row_offset = (size_t) itype * rows().stride;
-    for (int c = 0; c < 3; c++) {
-      in.x[c] = x[i][c];
-      in.v[c] = v[i][c];
-    }
-    for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
-    in.d = density[i];
-    in.t = thermal_flag ? temperature_[i] : kT;
-    in.cv = rows().heat_capacity[itype];
-    in.tag = tag[i];
-    in.inv_h = rows().inv_h.data() + row_offset;
-    in.w0_over_h = rows().w0_over_h.data() + row_offset;
-    in.a = rows().friction_a.data() + row_offset;
-    in.b = rows().friction_b.data() + row_offset;
-    in.amp_a = rows().noise_a.data() + row_offset;
-    in.amp_b = rows().noise_b.data() + row_offset;
-    in.conductivity = rows().conductivity.data() + row_offset;
-    in.uniform_type = rows().force_type[itype];
-
+    set_force_row_atom(in, i);
     // the in-range neighbours, from the density pass's bits
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const uint64_t *bits = in_range_bits.data() + in_range_first[ii];
     int *row_j = in_range_row.data();
-    const int nrow = SDPDVE::expand_in_range(jlist, jnum, bits, NEIGHMASK, row_j);
+    const int nrow = SDPDVE::expand_in_range(list->firstneigh[i], list->numneigh[i],
+                                             in_range_bits.data() + in_range_first[ii], NEIGHMASK,
+                                             row_j);
     for (int start = 0; start < nrow; start += ROW_CHUNK) {
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
@@ -570,8 +538,9 @@ void PairSDPDVE::compute_forces()
       force_rows[rows().force_same[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
-      scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);
-      if (vflag_either) tally_row_virial(i, jc, n, rows().virial_weight.data() + row_offset);
+      scatter(jc, n, nclear, columns, f[0], kappa[0], energy_rate_, entropy_rate_);
+      if (virial)
+        tally_row_virial(i, jc, n, rows().virial_weight.data() + (size_t) itype * rows().stride);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];

@@ -12,6 +12,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #define LMP_PAIR_SDPD_VE_H
 
 #include "pair.h"
+#include "pair_sdpd_ve_rows.h"
 
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_material.h"
@@ -125,6 +126,8 @@ class PairSDPDVE : public Pair {
   void compute_ghost_stress_over_density();
   // values per ghost of the density stage: the density, and S = Pi/d^2 of a polymer fluid
   int density_forward_size() const { return any_polymer ? 7 : 1; }
+  SDPDVERows::ForceRowInput force_row_common() const;
+  void set_force_row_atom(SDPDVERows::ForceRowInput &in, int i) const;
   void compute_forces();
   void finish_pair_sums();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);

@@ -14,6 +14,7 @@
 #include "lammps.h"
 #include "utils.h"
 
+#include <initializer_list>
 #include <string>
 
 namespace SDPDVE {
@@ -47,6 +48,22 @@ inline bool keyword_yes_no(const std::string &file, int line, LAMMPS_NS::LAMMPS 
   if (text == "no" || text == "off" || text == "false" || text == "0") return false;
   lmp->error->all(file, line, "{}: {} must be yes or no (got '{}')", command, what, text);
   return false;
+}
+
+// the index of text among the allowed words ("kernel must be quintic or wendland (got x)")
+inline int keyword_choice(const std::string &file, int line, LAMMPS_NS::LAMMPS *lmp,
+                          const std::string &command, const std::string &what,
+                          const std::string &text, std::initializer_list<const char *> allowed)
+{
+  int k = 0;
+  std::string words;
+  for (const char *word : allowed) {
+    if (text == word) return k;
+    words += (k == 0 ? "" : (k + 1 == (int) allowed.size() ? " or " : ", ")) + std::string(word);
+    k++;
+  }
+  lmp->error->all(file, line, "{}: {} must be {} (got {})", command, what, words, text);
+  return -1;
 }
 
 }    // namespace SDPDVE

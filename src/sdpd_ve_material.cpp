@@ -47,88 +47,115 @@ struct CoeffLine {
   bool per_type() const { return solvent.set || have_polymer || heat_capacity > 0.0; }
 };
 
+// the values after keyword arg[iarg] of a pair_coeff line, checked
+struct CoeffValues {
+  LAMMPS *lmp;
+  int narg, iarg;
+  char **arg;
+  void need(int n) const
+  {
+    if (iarg + n >= narg)
+      lmp->error->all(FLERR, "Pair_coeff sdpd/ve: keyword {} needs {} value(s)", arg[iarg], n);
+  }
+  double number(const char *what, int k) const
+  {
+    need(k);
+    return SDPDVE::keyword_number(FLERR, lmp, COEFF, what, arg[iarg + k]);
+  }
+  double positive(const char *what, int k) const
+  {
+    const double v = number(what, k);
+    if (!(v > 0.0)) lmp->error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
+    return v;
+  }
+  double non_negative(const char *what, int k) const
+  {
+    const double v = number(what, k);
+    if (!(v >= 0.0))
+      lmp->error->all(FLERR, "Pair_coeff sdpd/ve: {} must be >= 0 (got {})", what, v);
+    return v;
+  }
+  std::string word(int k) const
+  {
+    need(k);
+    return arg[iarg + k];
+  }
+};
+
+// eos ideal cs | eos tait rho0 cs gamma: the number of words used
+int parse_eos(const CoeffValues &v, SDPDVE::Solvent &solvent)
+{
+  const std::string e = v.word(1);
+  solvent.set = true;
+  if (e == "ideal") {
+    solvent.eos = SDPDVE::EOS::IDEAL;
+    solvent.sound_speed = v.positive("eos ideal sound speed", 2);
+    return 3;
+  }
+  if (e == "tait") {
+    v.need(4);
+    solvent.eos = SDPDVE::EOS::TAIT;
+    solvent.rho0 = v.positive("eos tait rho0", 2);
+    solvent.sound_speed = v.positive("eos tait sound speed", 3);
+    solvent.gamma = v.positive("eos tait gamma", 4);
+    return 5;
+  }
+  v.lmp->error->all(FLERR, "Pair_coeff sdpd/ve: eos must be ideal or tait (got {})", e);
+  return 0;
+}
+
+// polymer none | polymer hookean Np tau | polymer fenep Np tau b: the number of words used
+int parse_polymer(const CoeffValues &v, SDPDVE::PolymerParams &polymer)
+{
+  const std::string m = v.word(1);
+  if (m == "none") {
+    polymer = SDPDVE::PolymerParams();
+    return 2;
+  }
+  if (m != "hookean" && m != "fenep")
+    v.lmp->error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})",
+                      m);
+  const bool fene = (m == "fenep");
+  v.need(fene ? 4 : 3);
+  polymer.model = fene ? SDPDVE::PolymerModel::FENE_P : SDPDVE::PolymerModel::HOOKEAN;
+  polymer.n_polymers = v.positive("polymer N_p", 2);
+  polymer.tau = v.positive("polymer relaxation time tau", 3);
+  if (fene) polymer.b = v.positive("polymer fenep extensibility b", 4);
+  return fene ? 5 : 4;
+}
+
 CoeffLine parse_coeff_line(LAMMPS *lmp, int narg, char **arg)
 {
-  Error *error = lmp->error;
   CoeffLine line;
   for (int iarg = 3; iarg < narg;) {
     const std::string key = arg[iarg];
-    auto need = [&](int n) {
-      if (iarg + n >= narg)
-        error->all(FLERR, "Pair_coeff sdpd/ve: keyword {} needs {} value(s)", key, n);
-    };
-    auto number = [&](const char *what, int k) {
-      return SDPDVE::keyword_number(FLERR, lmp, COEFF, what, arg[iarg + k]);
-    };
-    auto positive = [&](const char *what, int k) {
-      const double v = number(what, k);
-      if (!(v > 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be > 0 (got {})", what, v);
-      return v;
-    };
-    auto non_negative = [&](const char *what, int k) {
-      const double v = number(what, k);
-      if (!(v >= 0.0)) error->all(FLERR, "Pair_coeff sdpd/ve: {} must be >= 0 (got {})", what, v);
-      return v;
-    };
+    const CoeffValues v{lmp, narg, iarg, arg};
     int used = 2;
     if (key == "solid") {
       line.solid = true;
       used = 1;
     } else if (key == "viscosity") {
-      need(1);
-      line.viscosity = positive("viscosity", 1);
+      line.viscosity = v.positive("viscosity", 1);
     } else if (key == "conductivity") {
-      need(1);
-      line.conductivity = non_negative("conductivity", 1);
+      line.conductivity = v.non_negative("conductivity", 1);
     } else if (key == "heat_capacity") {
-      need(1);
-      line.heat_capacity = positive("heat_capacity", 1);
+      line.heat_capacity = v.positive("heat_capacity", 1);
     } else if (key == "bulk") {
-      need(1);
-      line.bulk = non_negative("bulk viscosity", 1);
+      line.bulk = v.non_negative("bulk viscosity", 1);
     } else if (key == "eos") {
-      need(1);
-      const std::string e = arg[iarg + 1];
-      if (e == "ideal") {
-        need(2);
-        line.solvent.eos = SDPDVE::EOS::IDEAL;
-        line.solvent.sound_speed = positive("eos ideal sound speed", 2);
-        used = 3;
-      } else if (e == "tait") {
-        need(4);
-        line.solvent.eos = SDPDVE::EOS::TAIT;
-        line.solvent.rho0 = positive("eos tait rho0", 2);
-        line.solvent.sound_speed = positive("eos tait sound speed", 3);
-        line.solvent.gamma = positive("eos tait gamma", 4);
-        used = 5;
-      } else
-        error->all(FLERR, "Pair_coeff sdpd/ve: eos must be ideal or tait (got {})", e);
-      line.solvent.set = true;
+      used = parse_eos(v, line.solvent);
     } else if (key == "polymer") {
-      need(1);
-      const std::string m = arg[iarg + 1];
       line.have_polymer = true;
-      if (m == "none") {
-        line.polymer = SDPDVE::PolymerParams();
-      } else if (m == "hookean" || m == "fenep") {
-        const bool fene = (m == "fenep");
-        need(fene ? 4 : 3);
-        line.polymer.model = fene ? SDPDVE::PolymerModel::FENE_P : SDPDVE::PolymerModel::HOOKEAN;
-        line.polymer.n_polymers = positive("polymer N_p", 2);
-        line.polymer.tau = positive("polymer relaxation time tau", 3);
-        if (fene) line.polymer.b = positive("polymer fenep extensibility b", 4);
-        used = fene ? 5 : 4;
-      } else
-        error->all(FLERR, "Pair_coeff sdpd/ve: polymer must be none, hookean or fenep (got {})", m);
+      used = parse_polymer(v, line.polymer);
     } else if (key == "file")
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
-                 "appear in a fluid entry)");
+      lmp->error->all(FLERR,
+                      "Pair_coeff sdpd/ve: keyword file must directly follow h (and may not "
+                      "appear in a fluid entry)");
     else
-      error->all(FLERR,
-                 "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
-                 "polymer, heat_capacity, conductivity, solid, file)",
-                 key);
+      lmp->error->all(FLERR,
+                      "Pair_coeff sdpd/ve: unknown keyword {} (allowed: viscosity, bulk, eos, "
+                      "polymer, heat_capacity, conductivity, solid, file)",
+                      key);
     iarg += used;
   }
   return line;
