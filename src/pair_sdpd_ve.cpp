@@ -56,7 +56,7 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     cut(nullptr), noise_flag(false), gaussian_flag(false),
     thermal_flag(false), kappa_flag(true), any_polymer(false), any_solid(false),
     central_flag(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
-    stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
+    stress_d2(nullptr), temperatures(nullptr), energy_rates(nullptr), entropy_rates(nullptr),
     avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
@@ -75,9 +75,9 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
 PairSDPDVE::~PairSDPDVE()
 {
   memory->destroy(stress_d2);
-  memory->destroy(temperature_);
-  memory->destroy(energy_rate_);
-  memory->destroy(entropy_rate_);
+  memory->destroy(temperatures);
+  memory->destroy(energy_rates);
+  memory->destroy(entropy_rates);
   delete solid_boundary;
   delete material_table;
   if (allocated) {
@@ -284,8 +284,8 @@ void PairSDPDVE::compute_density()
   in_range_bits.resize(words);
   in_range_first.resize(inum + 1);
   in_range_row.resize(longest + SDPDVE::IN_RANGE_SLACK);
-  columns_.resize((size_t) NCOL * ROW_CHUNK);
-  double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
+  row_columns.resize((size_t) NCOL * ROW_CHUNK);
+  double *w = row_columns.data() + COL_W * ROW_CHUNK, *rsq = row_columns.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows().stride;
   const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
                                          density_row_for(kernel_type, true)};
@@ -349,19 +349,19 @@ void PairSDPDVE::grow_per_atom_arrays()
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
   // the arrays of solid atoms only where there are solid types
   if (any_solid) solid_boundary->grow(atom->nmax);
-  if (nall > nmax || !stress_d2 || (thermal_flag != !!energy_rate_)) {
+  if (nall > nmax || !stress_d2 || (thermal_flag != !!energy_rates)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
-    memory->destroy(temperature_);
-    memory->destroy(energy_rate_);
-    memory->destroy(entropy_rate_);
+    memory->destroy(temperatures);
+    memory->destroy(energy_rates);
+    memory->destroy(entropy_rates);
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     // the thermal model's temperatures and rates only where it is on (isothermal: T = kT;
     // compute sdpd/ve/thermo then counts no solvent entropy production)
     if (thermal_flag) {
-      memory->create(temperature_, nmax, "pair:temperature");
-      memory->create(energy_rate_, nmax, "pair:energy_rate");
-      memory->create(entropy_rate_, nmax, "pair:entropy_rate");
+      memory->create(temperatures, nmax, "pair:temperature");
+      memory->create(energy_rates, nmax, "pair:energy_rate");
+      memory->create(entropy_rates, nmax, "pair:entropy_rate");
     }
   }
 }
@@ -397,7 +397,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
                    "temperature must stay > 0 (timestep too large for the heating rate?)",
                    atom->tag[i], energy[i], update->ntimestep);
     }
-    if (thermal_flag) temperature_[i] = t;
+    if (thermal_flag) temperatures[i] = t;
     double p_over_d2 = material_table->pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
     if (pressure_d2) pressure_d2[i] = p_over_d2;
@@ -457,7 +457,7 @@ ForceRowInput PairSDPDVE::force_row_common() const
   in.v_all = (any_solid ? solid_boundary->velocities_seen() : atom->v)[0];
   in.s_all = stress_d2[0];
   in.d_all = avec->density;
-  in.t_all = temperature_;
+  in.t_all = temperatures;
   in.cv_type = rows().heat_capacity.data();
   in.type = atom->type;
   in.tag_all = atom->tag;
@@ -477,7 +477,7 @@ void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
   }
   for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
   in.d = avec->density[i];
-  in.t = thermal_flag ? temperature_[i] : kT;
+  in.t = thermal_flag ? temperatures[i] : kT;
   in.cv = rows().heat_capacity[itype];
   in.tag = atom->tag[i];
   in.inv_h = rows().inv_h.data() + row_offset;
@@ -506,9 +506,9 @@ void PairSDPDVE::compute_forces()
     for (int i = 0; i < nclear; i++)
       for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
   if (thermal_flag)
-    for (int i = 0; i < nclear; i++) energy_rate_[i] = entropy_rate_[i] = 0.0;
+    for (int i = 0; i < nclear; i++) energy_rates[i] = entropy_rates[i] = 0.0;
 
-  double *columns = columns_.data();
+  double *columns = row_columns.data();
   ForceRowInput in = force_row_common();
   const bool virial = vflag_either != 0;
   const ForceRowFn force_rows[2] = {
@@ -538,15 +538,15 @@ void PairSDPDVE::compute_forces()
       force_rows[rows().force_same[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
-      scatter(jc, n, nclear, columns, f[0], kappa[0], energy_rate_, entropy_rate_);
+      scatter(jc, n, nclear, columns, f[0], kappa[0], energy_rates, entropy_rates);
       if (virial)
         tally_row_virial(i, jc, n, rows().virial_weight.data() + (size_t) itype * rows().stride);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
       if (thermal_flag) {
-        energy_rate_[i] += sums.de;
-        entropy_rate_[i] += sums.ds;
+        energy_rates[i] += sums.de;
+        entropy_rates[i] += sums.ds;
       }
     }
   }
@@ -577,7 +577,7 @@ void PairSDPDVE::finish_pair_sums()
       const double *k = kappa[i];
       const double contraction = s[0] * k[0] + s[1] * k[4] + s[2] * k[8] + s[3] * (k[1] + k[3]) +
           s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
-      energy_rate_[i] -= density[i] * contraction;
+      energy_rates[i] -= density[i] * contraction;
     }
 }
 
@@ -593,7 +593,7 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int dimension = domain->dimension;
-  const double *columns = columns_.data();
+  const double *columns = row_columns.data();
   const double *fx = columns + COL_FX * ROW_CHUNK, *fy = columns + COL_FY * ROW_CHUNK;
   const double *fz = columns + COL_FZ * ROW_CHUNK, *rev = columns + COL_REV * ROW_CHUNK;
   for (int k = 0; k < n; k++) {
@@ -663,8 +663,8 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
     if (kappa_flag)
       for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
     if (thermal_flag) {
-      buf[m++] = energy_rate_[i];
-      buf[m++] = entropy_rate_[i];
+      buf[m++] = energy_rates[i];
+      buf[m++] = entropy_rates[i];
     }
   }
   return m;
@@ -686,8 +686,8 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
     if (kappa_flag)
       for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
     if (thermal_flag) {
-      energy_rate_[list[k]] += buf[m++];
-      entropy_rate_[list[k]] += buf[m++];
+      energy_rates[list[k]] += buf[m++];
+      entropy_rates[list[k]] += buf[m++];
     }
   }
 }
@@ -795,5 +795,5 @@ double PairSDPDVE::memory_usage()
       (any_solid ? solid_boundary->memory_usage() : 0.0) + (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
-      (double) columns_.capacity() * sizeof(double);
+      (double) row_columns.capacity() * sizeof(double);
 }

@@ -70,8 +70,8 @@ class PairSDPDVE : public Pair {
   // non-isothermal model (sdpd_ve_thermal.h): energies evolve, T_i = E_i / C_v
   bool thermal() const { return thermal_flag; }
   // dE_i/dt of the last force computation, and its irreversible part over T_i (owned atoms)
-  const double *energy_rate() const { return energy_rate_; }
-  const double *entropy_rate() const { return entropy_rate_; }
+  const double *energy_rate() const { return energy_rates; }
+  const double *entropy_rate() const { return entropy_rates; }
 
  public:
   // what the solid boundary (sdpd_ve_solid_boundary.h) reads of the pair style's settings, and
@@ -105,8 +105,8 @@ class PairSDPDVE : public Pair {
   int comm_stage;    // which array the comm calls pack: STAGE_DENSITY, STAGE_FORCE or a solid one
   int nmax;
   double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
-  double *temperature_;                    // T_i, owned and ghost (thermal yes; else null)
-  double *energy_rate_, *entropy_rate_;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
+  double *temperatures;                    // T_i, owned and ghost (thermal yes; else null)
+  double *energy_rates, *entropy_rates;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
   class AtomVecSDPDVE *avec;
   bool is_solid(int type) const { return material_table->solid(type); }
   const SDPDVEMaterial::Rows &rows() const { return material_table->rows(); }
@@ -117,7 +117,7 @@ class PairSDPDVE : public Pair {
   std::vector<uint64_t> in_range_bits;
   std::vector<int> in_range_first;
   std::vector<int> in_range_row;
-  std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
+  std::vector<double> row_columns;    // per-neighbour scratch of one chunk of a row
 
   void allocate();
   void compute_density();

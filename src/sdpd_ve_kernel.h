@@ -64,75 +64,70 @@ template <KernelType K> inline double kernel_minus_slope(double s)
 class Kernel {
  public:
   Kernel() = default;
-  Kernel(KernelType type, int dimension, double h) : type_(type), h_(h), inv_h_(1.0 / h)
+  Kernel(KernelType kind_in, int dimension, double h_in) : kind(kind_in), h(h_in), inv_h(1.0 / h_in)
   {
     constexpr double pi = 3.14159265358979323846;
-    if (type == KernelType::QUINTIC) {
+    if (kind == KernelType::QUINTIC) {
       // Eq. (13) with the normalisation of Howto_sdpd_ve §1 (checked by quadrature in tests):
       // 1D 1/(120 h), 2D 7/(478 pi h^2), 3D 1/(120 pi h^3)
       if (dimension == 1)
-        w0_ = 1.0 / (120.0 * h);
+        w0 = 1.0 / (120.0 * h);
       else if (dimension == 2)
-        w0_ = 7.0 / (478.0 * pi * h * h);
+        w0 = 7.0 / (478.0 * pi * h * h);
       else
-        w0_ = 1.0 / (120.0 * pi * h * h * h);
+        w0 = 1.0 / (120.0 * pi * h * h * h);
     } else {
       // Wendland C2 on support 2h, W = w0 (1 - q/2)^4 (1 + 2q), q = r/h (the 2D/3D form; in 1D
       // the same polynomial is normalised but is not positive definite, which SDPD does not need)
       if (dimension == 1)
-        w0_ = 3.0 / (4.0 * h);
+        w0 = 3.0 / (4.0 * h);
       else if (dimension == 2)
-        w0_ = 7.0 / (4.0 * pi * h * h);
+        w0 = 7.0 / (4.0 * pi * h * h);
       else
-        w0_ = 21.0 / (16.0 * pi * h * h * h);
+        w0 = 21.0 / (16.0 * pi * h * h * h);
     }
   }
 
-  double h() const { return h_; }
-  double cutoff() const { return kernel_support(type_) * h_; }
+  double cutoff() const { return kernel_support(kind) * h; }
 
   // W(r); zero beyond the support
   double value(double r) const
   {
-    const double s = r * inv_h_;
-    return w0_ *
-        (type_ == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
+    const double s = r * inv_h;
+    return w0 *
+        (kind == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
                                       : kernel_shape<KernelType::WENDLAND_C2>(s));
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
   double gradient_factor(double r) const
   {
-    const double s = r * inv_h_;
-    if (type_ == KernelType::QUINTIC) {
+    const double s = r * inv_h;
+    if (kind == KernelType::QUINTIC) {
       // the bracket of -W' (minus_derivative) vanishes at s = 0 with slope 24, so
       // F(0) = 120 w0 / h^2; below s = 1e-8 that limit replaces 0/0.
       if (s >= 3.0) return 0.0;
-      if (s < 1.0e-8) return 120.0 * w0_ * inv_h_ * inv_h_;
+      if (s < 1.0e-8) return 120.0 * w0 * inv_h * inv_h;
       return minus_derivative(r) / r;
     }
     // Wendland C2: -W'(r) = w0 (5/h) s (1 - s/2)^3, so F = 5 w0 (1 - s/2)^3 / h^2
     if (s >= 2.0) return 0.0;
     const double t = 1.0 - 0.5 * s;
-    return 5.0 * w0_ * inv_h_ * inv_h_ * t * t * t;
+    return 5.0 * w0 * inv_h * inv_h * t * t * t;
   }
 
   // -W'(r) >= 0, zero beyond the support: F(r) r without the division
   double minus_derivative(double r) const
   {
-    const double s = r * inv_h_;
-    return w0_ * inv_h_ *
-        (type_ == KernelType::QUINTIC ? kernel_minus_slope<KernelType::QUINTIC>(s)
+    const double s = r * inv_h;
+    return w0 * inv_h *
+        (kind == KernelType::QUINTIC ? kernel_minus_slope<KernelType::QUINTIC>(s)
                                       : kernel_minus_slope<KernelType::WENDLAND_C2>(s));
   }
 
-  // the normalisation and 1/h, for the pair loops (W = w0 shape(r/h))
-  double w0() const { return w0_; }
-  double inv_h() const { return inv_h_; }
-
- private:
-  KernelType type_ = KernelType::QUINTIC;
-  double h_ = 1.0, inv_h_ = 1.0, w0_ = 0.0;
+  // the shape, h, 1/h and the normalisation w0 (W = w0 shape(r/h)), which the pair loops read
+  KernelType kind = KernelType::QUINTIC;
+  double h = 1.0, inv_h = 1.0, w0 = 0.0;
 };
 
 }    // namespace SDPDVE

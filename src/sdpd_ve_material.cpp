@@ -454,9 +454,9 @@ double SDPDVEMaterial::init_pair(int i, int j, int **setflag, const Settings &se
   const double cut = w.cutoff();
   Rows &r = pair_rows;
   for (const size_t k : {(size_t) i * r.stride + j, (size_t) j * r.stride + i}) {
-    r.inv_h[k] = w.inv_h();
-    r.w0[k] = w.w0();
-    r.w0_over_h[k] = w.w0() * w.inv_h();
+    r.inv_h[k] = w.inv_h;
+    r.w0[k] = w.w0;
+    r.w0_over_h[k] = w.w0 * w.inv_h;
     r.friction_a[k] = fr.a;
     r.friction_b[k] = fr.b;
     r.noise_a[k] = amp.a;

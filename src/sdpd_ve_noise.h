@@ -38,8 +38,8 @@ class CounterRandom {
  public:
   CounterRandom(std::uint64_t seed, NoiseStream stream, std::uint64_t timestep, std::uint64_t id1,
                 std::uint64_t id2) :
-      key_{{seed, static_cast<std::uint64_t>(stream)}},
-      ctr_{{timestep, id1, id2, 0}}, next_(0), count_(0), uniform_buffered_(false)
+      key{{seed, static_cast<std::uint64_t>(stream)}},
+      counter{{timestep, id1, id2, 0}}, next(0), count(0), holds_uniforms(false)
   {
   }
 
@@ -54,8 +54,8 @@ class CounterRandom {
   // standard normal; on average pi per Philox block (polar method, refill below)
   double gaussian()
   {
-    if (next_ == count_ || uniform_buffered_) refill();
-    return buffer_[next_++];
+    if (next == count || holds_uniforms) refill();
+    return buffer[next++];
   }
 
   // uniform in (0, 1]; one fresh block per call (the gamma sampler takes one per attempt)
@@ -71,8 +71,8 @@ class CounterRandom {
   // about 0.
   double uniform_unit()
   {
-    if (next_ == count_ || !uniform_buffered_) refill_uniform();
-    return buffer_[next_++];
+    if (next == count || !holds_uniforms) refill_uniform();
+    return buffer[next++];
   }
 
   // Gamma(shape, 1) by Marsaglia and Tsang (2000); shape < 1 through Gamma(shape + 1) U^(1/shape).
@@ -98,16 +98,16 @@ class CounterRandom {
   double chi_squared(double k) { return 2.0 * gamma(0.5 * k); }
 
  private:
-  r123::Philox4x64::key_type key_;
-  r123::Philox4x64::ctr_type ctr_;
-  double buffer_[8];
-  int next_, count_;         // the next number of the buffer to hand out, and how many it holds
-  bool uniform_buffered_;    // which kind the buffer holds: a switch of kind draws a fresh block
+  r123::Philox4x64::key_type key;
+  r123::Philox4x64::ctr_type counter;
+  double buffer[8];
+  int next, count;         // the next number of the buffer to hand out, and how many it holds
+  bool holds_uniforms;    // which kind the buffer holds: a switch of kind draws a fresh block
 
   r123::Philox4x64::ctr_type next_block()
   {
-    const r123::Philox4x64::ctr_type r = r123::Philox4x64()(ctr_, key_);
-    ctr_[3] += 1;
+    const r123::Philox4x64::ctr_type r = r123::Philox4x64()(counter, key);
+    counter[3] += 1;
     return r;
   }
   // the eight 32-bit halves of a block as uniforms on [-sqrt 3, sqrt 3]
@@ -121,10 +121,10 @@ class CounterRandom {
   }
   void refill_uniform()
   {
-    unit_uniforms(next_block(), buffer_);
-    next_ = 0;
-    count_ = 8;
-    uniform_buffered_ = true;
+    unit_uniforms(next_block(), buffer);
+    next = 0;
+    count = 8;
+    holds_uniforms = true;
   }
   // Marsaglia's polar method: each half of a block is a point (u, v) uniform in [-1, 1]^2, kept
   // if inside the unit disc (probability pi/4), and gives the two independent normals
@@ -133,21 +133,21 @@ class CounterRandom {
   // the next block is drawn.
   void refill()
   {
-    count_ = 0;
-    while (count_ == 0) {
+    count = 0;
+    while (count == 0) {
       const r123::Philox4x64::ctr_type r = next_block();
       for (int k = 0; k < 2; ++k) {
         const double u = r123::uneg11<double>(r[2 * k]), v = r123::uneg11<double>(r[2 * k + 1]);
         const double s = u * u + v * v;
         if (s < 1.0) {    // s > 0: uneg11 is never 0
           const double scale = std::sqrt(-2.0 * std::log(s) / s);
-          buffer_[count_++] = u * scale;
-          buffer_[count_++] = v * scale;
+          buffer[count++] = u * scale;
+          buffer[count++] = v * scale;
         }
       }
     }
-    next_ = 0;
-    uniform_buffered_ = false;
+    next = 0;
+    holds_uniforms = false;
   }
 };
 
