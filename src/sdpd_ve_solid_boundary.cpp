@@ -62,6 +62,11 @@ SDPDVESolidBoundary::SDPDVESolidBoundary(LAMMPS *lmp, PairSDPDVE *pair_in) :
 
 SDPDVESolidBoundary::~SDPDVESolidBoundary()
 {
+  destroy_arrays();
+}
+
+void SDPDVESolidBoundary::destroy_arrays()
+{
   memory->destroy(pressure_d2);
   memory->destroy(wall_sums);
   memory->destroy(slip);
@@ -120,13 +125,7 @@ void SDPDVESolidBoundary::grow(int nmax_new)
   const bool want_pressure = settings.polymer_mirror;
   if (nmax_new <= nmax && wall_sums && want_pressure == (pressure_d2 != nullptr)) return;
   nmax = std::max(nmax_new, 1);
-  memory->destroy(pressure_d2);
-  memory->destroy(wall_sums);
-  memory->destroy(slip);
-  memory->destroy(mirror_noise);
-  memory->destroy(v_seen);
-  memory->destroy(rigid_sums);
-  memory->destroy(rigid_gradient);
+  destroy_arrays();
   if (want_pressure) memory->create(pressure_d2, nmax, "pair:pressure_d2");
   memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
   memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");

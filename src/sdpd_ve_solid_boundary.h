@@ -96,6 +96,7 @@ class SDPDVESolidBoundary : protected Pointers {
   std::vector<double> columns;    // the scratch of one chunk of a row
 
   int wall_sum_count() const;
+  void destroy_arrays();
   void collect_pairs(class NeighList *list);
   void sum_wall_rows(double **stress_d2);
   void slip_and_noise(double **stress_d2);
