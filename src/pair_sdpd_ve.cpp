@@ -1229,16 +1229,17 @@ void PairSDPDVE::compute_wall_extrapolation()
 }
 
 // the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
-// on j (sdpd_ve_virial.h)
-void PairSDPDVE::tally_wall_pair_virial(int i, int j, const double *fi)
+// on j, fi_rev its reversible part (wall_polymer mirror's polymer force; the rest, the mirror's
+// noise, is dissipative) (sdpd_ve_virial.h)
+void PairSDPDVE::tally_wall_pair_virial(int i, int j, const double *fi, const double *fi_rev)
 {
   double **x = atom->x;
-  const double zero[3] = {0.0, 0.0, 0.0};
   const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double f_diss[3] = {fi[0] - fi_rev[0], fi[1] - fi_rev[1], fi[2] - fi_rev[2]};
   const SDPDVE::SymmetricMatrix vir = momentum_flux_virial
       ? SDPDVE::pair_momentum_flux(r, fi)
       : SDPDVE::pair_virial(
-            domain->dimension, r, zero, fi,
+            domain->dimension, r, fi_rev, f_diss,
             rows_.virial_weight[(size_t) atom->type[i] * rows_.stride + atom->type[j]]);
   v_tally_tensor(i, j, atom->nlocal, force->newton_pair, vir.xx, vir.yy, vir.zz, vir.xy, vir.xz,
                  vir.yz);
@@ -1370,7 +1371,9 @@ void PairSDPDVE::apply_wall_pair_forces()
         const double fi[3] = {sign * columns[SDPDVERows::COL_FX * ROW_CHUNK + k],
                               sign * columns[SDPDVERows::COL_FY * ROW_CHUNK + k],
                               sign * columns[SDPDVERows::COL_FZ * ROW_CHUNK + k]};
-        tally_wall_pair_virial(i, j, fi);
+        const double *rev = columns + SDPDVERows::COL_REV * ROW_CHUNK + k;
+        const double fi_rev[3] = {sign * rev[0], sign * rev[ROW_CHUNK], sign * rev[2 * ROW_CHUNK]};
+        tally_wall_pair_virial(i, j, fi, fi_rev);
       }
     }
   }

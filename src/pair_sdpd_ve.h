@@ -192,7 +192,7 @@ class PairSDPDVE : public Pair {
   void set_wall_row_common(SDPDVERows::WallRowCommon &in) const;
   void set_wall_row_atom(SDPDVERows::WallRowCommon &in, int wall) const;
   void apply_wall_pair_forces();
-  void tally_wall_pair_virial(int i, int j, const double *fi);
+  void tally_wall_pair_virial(int i, int j, const double *fi, const double *fi_rev);
   void compute_forces();
   void finish_pair_sums();
   void check_noise_images();

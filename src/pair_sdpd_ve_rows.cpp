@@ -419,6 +419,7 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
   double *__restrict fz = columns + COL_FZ * stride;
   double *__restrict vw = columns + COL_VW * stride;
   double *__restrict in_range = columns + COL_IN * stride;
+  double *__restrict rev = columns + COL_REV * stride;    // the reversible part, for the virial
   const double xw[3] = {in.x[0], in.x[1], in.x[2]};
   const double vxw = in.v[0], vyw = in.v[1], vzw = in.v[2];
   const double sx = in.slip[0], sy = in.slip[1], sz = in.slip[2];
@@ -433,6 +434,7 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
     const WallPairGeometry g = wall_pair_geometry<K>(x, f, xw, cutsq[t], inv_h[t], w0[t]);
     const double df = d[f];
     double ox = 0.0, oy = 0.0, oz = 0.0;    // the force on the fluid atom
+    double rx = 0.0, ry = 0.0, rz = 0.0;    // its reversible part (the mirrored polymer)
     if constexpr (NOISE) {    // A_fw y_w
       double fa, fb;
       g.friction(df, inv_dw, ca[t], cb[t], fa, fb);
@@ -449,9 +451,12 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
       const double s0 = ratio * (sd[6 * f] - pf), s1 = ratio * (sd[6 * f + 1] - pf),
                    s2 = ratio * (sd[6 * f + 2] - pf), s3 = ratio * sd[6 * f + 3],
                    s4 = ratio * sd[6 * f + 4], s5 = ratio * sd[6 * f + 5];
-      ox += s0 * omx + s3 * omy + s4 * omz;
-      oy += s3 * omx + s1 * omy + s5 * omz;
-      oz += s4 * omx + s5 * omy + s2 * omz;
+      rx = s0 * omx + s3 * omy + s4 * omz;
+      ry = s3 * omx + s1 * omy + s5 * omz;
+      rz = s4 * omx + s5 * omy + s2 * omz;
+      ox += rx;
+      oy += ry;
+      oz += rz;
       // kappa_f: (d_f^2/d_w^2)(v_f - v_w) + slip_w on omega_fw
       const double dvx = ratio * (v[3 * f] - vxw) + sx, dvy = ratio * (v[3 * f + 1] - vyw) + sy,
                    dvz = ratio * (v[3 * f + 2] - vzw) + sz;
@@ -468,6 +473,9 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
     fx[k] = -ox;
     fy[k] = -oy;
     fz[k] = -oz;
+    rev[k] = -rx;
+    rev[stride + k] = -ry;
+    rev[2 * stride + k] = -rz;
     in_range[k] = g.inside;
     wx += ox;
     wy += oy;

@@ -53,6 +53,27 @@ inline std::pair<double, double> lattice_factors(int n, double hfac, int dim)
   return {sq / (k * d), sp / (k * k * d)};
 }
 
+// The lattice sums behind the reversible stress on the undistorted square (simple-cubic) lattice
+// of spacing dr = 1/n, h = hfac dr: d = sum_j W (self included) and mu = sum_j F x_j^2 (F = -W'/r).
+// A uniform reversible stress Pi gives each atom with a full neighbourhood the virial mu Pi/d^2
+// (sum_j F r (x) r = mu 1 by the lattice's symmetry), i.e. Pi mu / (d^2 dr^D) per volume (1 in
+// the continuum).
+inline std::pair<double, double> lattice_density_and_moment(int n, double hfac, int dim)
+{
+  const double dr = 1.0 / n, h = hfac * dr;
+  const int m = static_cast<int>(std::ceil(3.0 * hfac));
+  double d = 0.0, mu = 0.0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int l = (dim == 3 ? -m : 0); l <= (dim == 3 ? m : 0); ++l) {
+        const double x = i * dr, y = j * dr, z = l * dr, r = std::sqrt(x * x + y * y + z * z);
+        if (r >= 3.0 * h) continue;
+        d += quintic_w(r, h, dim);
+        if (r > 0.0) mu += -quintic_dw(r, h, dim) / r * x * x;
+      }
+  return {d, mu};
+}
+
 // FENE-P steady simple shear at Wi = tau gamma_dot (Howto_sdpd_ve §6.3): c_yy = c_zz = 1/f,
 // c_xy = Wi/f^2, c_xx = 1/f + 2 Wi^2/f^3, with f = 1/(1 - (tr c - D)/b). Written as
 // g(f) = f (1 + D/b) - 2 Wi^2/(b f^2) - (1 + D/b) = 0, g increases with f and g(1) < 0: bisection.

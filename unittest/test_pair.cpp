@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 using namespace SDPDVE;
@@ -182,6 +183,180 @@ TEST(PairVirial, FrictionTallyIsItsTwoParts)
   }
   // a central b-force is symmetric: r fb = fb r
   EXPECT_NEAR(r[0] * fb[1], r[1] * fb[0], 1e-16);
+}
+
+// ---- issue 30: terms that the LAMMPS-level tests could not tell apart --------------------------
+
+TEST(PairInteraction, ReversibleForceIgnoresTheNoiseNumbers)
+{
+  // Catches: the pair noise added to f_rev too (sdpd_ve_pair.h), which the virial then tallies by
+  // the reversible map sym(r (x) f) instead of the dissipative one (Howto_sdpd_ve §12): at rest in
+  // 2D the lag-0 variance of p_xy drops by 4 (test_stress NoiseVirialVariance). Exact: f_rev is
+  // (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij and must be bit-identical for any noise numbers, in 2D
+  // and 3D, isothermal and thermal; the noise itself must reach f.
+  PairInput p = sample_pair();
+  PairInput q = p;
+  for (int c = 0; c < 7; c++) q.xi[c] = -2.0 * p.xi[c] + 0.37;
+  auto check = [&](auto fn, const char *what) {
+    const PairOutput a = fn(p), b = fn(q);
+    double noise = 0.0;
+    for (int m = 0; m < 3; m++) {
+      EXPECT_EQ(a.f_rev[m], b.f_rev[m]) << what << " component " << m;
+      noise += std::fabs(a.f[m] - b.f[m]);
+    }
+    EXPECT_GT(noise, 1e-3) << what << ": the noise numbers must change the force";
+  };
+  check([](const PairInput &in) { return pair_interaction<3, false, true, false>(in, V[0], V[1], V[2]); },
+        "3D");
+  check([](const PairInput &in) { return pair_interaction<3, false, true, true>(in, V[0], V[1], V[2]); },
+        "3D thermal");
+  check([](const PairInput &in) { return pair_interaction<3, true, true, false>(in, V[0], V[1], V[2]); },
+        "3D isotropic");
+  PairInput p2 = p, q2 = q;
+  p2.dz = q2.dz = 0.0;
+  p2.r = q2.r = std::sqrt(p.dx * p.dx + p.dy * p.dy);
+  p = p2, q = q2;
+  check([](const PairInput &in) { return pair_interaction<2, false, true, false>(in, V[0], V[1], 0.0); },
+        "2D");
+  check([](const PairInput &in) { return pair_interaction<2, false, true, true>(in, V[0], V[1], 0.0); },
+        "2D thermal");
+  // and f_rev is the noiseless reversible force
+  const PairOutput with = pair_interaction<2, false, true, false>(p, V[0], V[1], 0.0);
+  const PairOutput without = pair_interaction<2, false, false, false>(p, V[0], V[1], 0.0);
+  for (int m = 0; m < 3; m++) EXPECT_EQ(with.f_rev[m], without.f_rev[m]);
+}
+
+TEST(PairVirial, TwoDimensionalHasNoZz)
+{
+  // Catches: the isotropic part -w (r.f_d) 1 of the dissipative map applied to zz in 2D too
+  // (sdpd_ve_virial.h), which reports a pzz of a 2D fluid. In 2D r and f have no z component, so
+  // every zz, xz, yz entry is exactly 0; xx and yy are the map of Howto_sdpd_ve §12 with the
+  // D x D identity. In 3D the zz entry carries -w (r.f_d) (checked with the 3D map).
+  const double r[3] = {0.3, -0.2, 0.0}, frev[3] = {0.4, -0.3, 0.0}, fd[3] = {-0.7, 0.25, 0.0};
+  const Friction fr = friction_coefficients(2, 0.7, 0.3);    // b > 0 in 2D with bulk viscosity
+  const double w = dissipative_virial_weight(fr);
+  ASSERT_GT(w, 0.0);
+  ASSERT_LT(w, 1.0);
+  const SymmetricMatrix v = pair_virial(2, r, frev, fd, w);
+  EXPECT_EQ(v.zz, 0.0);
+  EXPECT_EQ(v.xz, 0.0);
+  EXPECT_EQ(v.yz, 0.0);
+  const double rsq = r[0] * r[0] + r[1] * r[1], rf = r[0] * fd[0] + r[1] * fd[1];
+  for (int m = 0; m < 2; m++) {
+    const double expected =
+        r[m] * frev[m] + 2.0 * r[m] * fd[m] + rf * ((w - 1.0) * r[m] * r[m] / rsq - w);
+    EXPECT_NEAR(m == 0 ? v.xx : v.yy, expected, 1e-15) << "component " << m;
+  }
+  const double r3[3] = {0.3, -0.2, 0.15}, f3[3] = {-0.7, 0.25, 0.4};
+  const SymmetricMatrix u = pair_virial(3, r3, frev, f3, w);
+  const double rsq3 = r3[0] * r3[0] + r3[1] * r3[1] + r3[2] * r3[2];
+  const double rf3 = r3[0] * f3[0] + r3[1] * f3[1] + r3[2] * f3[2];
+  EXPECT_NEAR(u.zz, 2.0 * r3[2] * f3[2] + rf3 * ((w - 1.0) * r3[2] * r3[2] / rsq3 - w), 1e-15);
+}
+
+TEST(PairVirial, MomentumFluxComponentOrder)
+{
+  // Catches: stress flux storing r_x f_y (or r_x f_z, r_y f_z) in the xy (xz, yz) slot
+  // (sdpd_ve_virial.h). The flux of a-momentum across planes normal to b, sum r_b f_a, is stored
+  // as (a, b) = xy, xz, yz: r_y f_x, r_z f_x, r_z f_y (Howto_sdpd_ve §12); distinct numbers make
+  // each slot unique.
+  const double r[3] = {0.3, -0.2, 0.15}, f[3] = {-0.7, 0.25, 0.4};
+  const SymmetricMatrix m = pair_momentum_flux(r, f);
+  EXPECT_EQ(m.xx, r[0] * f[0]);
+  EXPECT_EQ(m.yy, r[1] * f[1]);
+  EXPECT_EQ(m.zz, r[2] * f[2]);
+  EXPECT_EQ(m.xy, r[1] * f[0]);
+  EXPECT_EQ(m.xz, r[2] * f[0]);
+  EXPECT_EQ(m.yz, r[2] * f[1]);
+}
+
+namespace {
+// one pair's thermal terms at energies E_i, E_j (T = E / C_v), at rest (v_ij = 0: no heating, no
+// work of the noise), with the heat-noise number xi_heat and the others 0
+template <int D> PairOutput thermal_pair(double ei, double ej, double xi_heat, bool noise)
+{
+  PairInput p = sample_pair();
+  p.cvi = 12.0;
+  p.cvj = 31.0;    // unequal heat capacities
+  p.ti = ei / p.cvi;
+  p.tj = ej / p.cvj;
+  for (double &x : p.xi) x = 0.0;
+  p.xi[pair_noise_draws(D)] = xi_heat;
+  return noise ? pair_interaction<D, false, true, true>(p, 0.0, 0.0, 0.0)
+               : pair_interaction<D, false, false, true>(p, 0.0, 0.0, 0.0);
+}
+}    // namespace
+
+TEST(PairThermal, ConductionDriftIsTheDivergenceOfTheMobility)
+{
+  // Catches: the sign of the conduction Ito drift flipped (sdpd_ve_thermal.h), or T_i / C_j and
+  // T_j / C_i swapped (invisible at equal heat capacities). GENERIC (Howto_sdpd_ve §5.2-5.3): the
+  // heat noise +-C_ij dV_ij of a pair has the energy mobility M = (C_ij^2/2)[[1, -1], [-1, 1]]
+  // (kB = 1, noise variance 2 M dt), and the drift it needs is d/dE_i M_ii + d/dE_j M_ij. Here M_ii
+  // is read off the pair itself (the heat-noise term per unit number, squared, times dt/2) and
+  // differentiated by central differences (relative step 1e-4: error 1e-8 of the drift), with
+  // C_i = 12, C_j = 31 (the drift is O(1/C_v), so large C_v or equal ones hide it); the drift is
+  // the pair's dE_i with noise minus without, at zero noise numbers and v_ij = 0.
+  const double dt = 1.0 / sample_pair().inv_dt;
+  auto mobility = [&](double ei, double ej) {
+    const double amp = thermal_pair<3>(ei, ej, 1.0, true).de_i - thermal_pair<3>(ei, ej, 0.0, true).de_i;
+    return 0.5 * amp * amp * dt;
+  };
+  for (const auto &[ei, ej] : {std::pair{0.13, 0.28}, std::pair{0.2, 0.1}, std::pair{0.05, 0.6}}) {
+    const double hi = 1e-4 * ei, hj = 1e-4 * ej;
+    const double divergence = (mobility(ei + hi, ej) - mobility(ei - hi, ej)) / (2.0 * hi) -
+        (mobility(ei, ej + hj) - mobility(ei, ej - hj)) / (2.0 * hj);
+    const PairOutput with = thermal_pair<3>(ei, ej, 0.0, true);
+    const PairOutput without = thermal_pair<3>(ei, ej, 0.0, false);
+    const double drift_i = with.de_i - without.de_i, drift_j = with.de_j - without.de_j;
+    EXPECT_NEAR(drift_i, divergence, 1e-6 * std::fabs(divergence)) << ei << " " << ej;
+    EXPECT_NEAR(drift_j, -divergence, 1e-6 * std::fabs(divergence)) << ei << " " << ej;
+    EXPECT_GT(std::fabs(divergence), 1e-3 * std::fabs(without.de_i));
+  }
+}
+
+TEST(PairThermal, FrictionItoFactorIsTheTemperatureDerivative)
+{
+  // Catches: a wrong Ito factor 1 + c_ij of the friction with thermal noise, or a wrong pair
+  // temperature (sdpd_ve_thermal.h). The momentum noise variance is 2 kB T_ij Gamma_ij, and the
+  // noise work -1/2 dP . v_ij goes to each of E_i and E_j, so the drift kB d/dE . M adds
+  // -(1/2)(dT_ij/dE_i + dT_ij/dE_j) Gamma_ij v_ij to the friction -Gamma_ij v_ij: the factor is
+  // 1 + c_ij with c_ij = (1/2)(dT_ij/dE_i + dT_ij/dE_j) (Howto_sdpd_ve §5.3). T_ij is read off the
+  // pair's noise force (|f_noise|^2 is proportional to T_ij, T_ij = T at T_i = T_j = T),
+  // differentiated by central differences; the factor is the friction with noise (numbers 0)
+  // over the friction without.
+  PairInput base = sample_pair();
+  base.cvi = 12.0;
+  base.cvj = 31.0;
+  auto noise_force2 = [&](double ti, double tj) {
+    PairInput p = base;
+    p.ti = ti;
+    p.tj = tj;
+    const PairOutput a = pair_interaction<3, false, true, true>(p, 0.0, 0.0, 0.0);
+    for (double &x : p.xi) x = 0.0;
+    const PairOutput b = pair_interaction<3, false, true, true>(p, 0.0, 0.0, 0.0);
+    double s = 0.0;
+    for (int m = 0; m < 3; m++) s += (a.f[m] - b.f[m]) * (a.f[m] - b.f[m]);
+    return s;
+  };
+  const double t_ref = 0.02, ref = noise_force2(t_ref, t_ref);
+  auto tij = [&](double ei, double ej) { return t_ref * noise_force2(ei / base.cvi, ej / base.cvj) / ref; };
+  for (const auto &[ti, tj] : {std::pair{0.011, 0.009}, std::pair{0.02, 0.005}}) {
+    const double ei = ti * base.cvi, ej = tj * base.cvj, hi = 1e-4 * ei, hj = 1e-4 * ej;
+    const double c = 0.5 * ((tij(ei + hi, ej) - tij(ei - hi, ej)) / (2.0 * hi) +
+                            (tij(ei, ej + hj) - tij(ei, ej - hj)) / (2.0 * hj));
+    PairInput p = base;
+    p.ti = ti;
+    p.tj = tj;
+    for (double &x : p.xi) x = 0.0;
+    const PairOutput with = pair_interaction<3, false, true, true>(p, V[0], V[1], V[2]);
+    const PairOutput without = pair_interaction<3, false, false, true>(p, V[0], V[1], V[2]);
+    for (int m = 0; m < 3; m++) {
+      const double ratio = (with.f[m] - with.f_rev[m]) / (without.f[m] - without.f_rev[m]);
+      EXPECT_NEAR(ratio, 1.0 + c, 1e-7) << ti << " " << tj << " component " << m;
+    }
+    EXPECT_GT(c, 1e-3);
+  }
 }
 
 // The in-range bits of a neighbour list expand to the listed entries whose bits are set, in list

@@ -206,7 +206,7 @@ class SteadyShearStress : public LammpsTest, public ::testing::WithParamInterfac
  protected:
   // returns -p_shear / gamma_dot with p from `compute pressure NULL virial`
   double shear_viscosity(const std::string &tilt, const std::string &polymer, double wi,
-                         const std::array<double, 6> &c)
+                         const std::array<double, 6> &c, const std::string &style = "")
   {
     const int dim = GetParam(), n = 10;
     const double dr = 1.0 / n, h = 1.5 * dr, dt = 0.01;
@@ -215,7 +215,7 @@ class SteadyShearStress : public LammpsTest, public ::testing::WithParamInterfac
     const double kT = kG / (10.0 * std::pow(n, dim));    // G = Np d kT, Np = 10
     // v_first(second): first = tilt[0], second = tilt[1]
     const char first = tilt[0], second = tilt[1];
-    cmds({fmt::format("pair_style sdpd/ve temperature {}", kT),
+    cmds({fmt::format("pair_style sdpd/ve temperature {}{}", kT, style),
           fmt::format("pair_coeff * * {} viscosity {} eos ideal 1.0 polymer {}", h, kEta, polymer),
           fmt::format("velocity all ramp v{} 0.0 {} {} 0.0 1.0 units box", first, wi, second),
           fmt::format("fix shear all deform 1 {} erate {} remap v flip yes", tilt, wi),
@@ -268,6 +268,34 @@ TEST_P(SteadyShearStress, OldroydBAndFeneP)
       RecordProperty(fmt::format("{}_Wi{}_fenep_rel_err", tilt, wi),
                      fmt::format("{:.2e}", eta_f / expected - 1.0));
     }
+  }
+}
+
+TEST_P(SteadyShearStress, StressFluxEveryTilt)
+{
+  // Catches: stress flux storing r_x f_y instead of r_y f_x in the xy slot (or the transposed
+  // xz, yz ones; sdpd_ve_virial.h): in LAMMPS' Lees-Edwards shears v_x(y), v_x(z), v_y(z) the
+  // flux sum r_b f_a of the (a, b) slot is the shear stress, the transposed one is not (2D,
+  // v_x(y): 1e-15 instead of 0.1). The same flows and bound as OldroydBAndFeneP (run 20 steps),
+  // Newtonian and Oldroyd-B at Wi = 0.1, with pair_style ... stress flux: -p_ab/gamma_dot =
+  // eta (+ eta_p), to 1%.
+  const int dim = GetParam();
+  std::vector<std::string> tilts = {"xy"};
+  if (dim == 3) tilts.insert(tilts.end(), {"xz", "yz"});
+  for (const std::string &tilt : tilts) {
+    const int shear = tilt == "xy" ? 3 : tilt == "xz" ? 4 : 5, flow = tilt[0] - 'x';
+    const double wi = 0.1;
+    const double newtonian = shear_viscosity(tilt, "none", wi, {1, 1, 1, 0, 0, 0}, " stress flux");
+    EXPECT_NEAR(newtonian / kEta, 1.0, 0.01) << "dim " << dim << " tilt " << tilt;
+    std::array<double, 6> c = {1, 1, 1, 0, 0, 0};
+    c[flow] = 1.0 + 2.0 * wi * wi;
+    c[shear] = wi;
+    const double eta = shear_viscosity(tilt, "hookean 10 1.0", wi, c, " stress flux");
+    EXPECT_NEAR(eta / (kEta + kG), 1.0, 0.01) << "dim " << dim << " tilt " << tilt;
+    RecordProperty(fmt::format("{}_flux_newtonian_rel_err", tilt),
+                   fmt::format("{:.2e}", newtonian / kEta - 1.0));
+    RecordProperty(fmt::format("{}_flux_oldroydb_rel_err", tilt),
+                   fmt::format("{:.2e}", eta / (kEta + kG) - 1.0));
   }
 }
 
@@ -332,6 +360,64 @@ TEST_P(PolymerStressAtRest, StressTensorOfTheConformation)
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, PolymerStressAtRest, ::testing::Values(2, 3));
+
+// ---------------------------------------------------------------------------------------------
+// The noise part of the symmetric virial (Howto_sdpd_ve §12): positions and velocities frozen on
+// the periodic lattice (no integrator), so that p_xy fluctuates by the momentum noise alone. The
+// noise on a pair is linear in its numbers with covariance (2 kB T / dt) (F/d^2)(a 1 + b e e),
+// and the dissipative map is linear in the force, so the pair's xy tally u . f has the variance
+// (2 kB T F / (d^2 dt)) (a |u|^2 + b (e.u)^2), u = (r_y, r_x, 0) + (w - 1)(r_x r_y / r^2) r;
+// pairs are independent, and Var p_xy = sum over pairs / V^2, a lattice sum. Catches the noise
+// tallied by the reversible map (the noise in f_rev: sym(r (x) f) is half of r (x) f + f (x) r
+// for xy, a quarter of the variance: 0.0047 instead of 0.019 in the 2D case).
+class NoiseVirialVariance : public LammpsTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(NoiseVirialVariance, LagZeroVarianceOfPxyAtRest)
+{
+  // Exact apart from sampling: blocks of 500 steps, the variance of each about its own mean,
+  // their spread the standard error (2D 8 blocks: about 2%); bound 4 of them. zeta = 0.2 eta so
+  // that b > 0 in 2D too (the (w - 1) term of the map).
+  const int dim = GetParam(), n = dim == 2 ? 20 : 10, blocks = dim == 2 ? 8 : 4, steps = 500;
+  const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, zeta = 0.02, kT = 1e-4, dt = 1e-3;
+  cmds(lattice_box(dim, n, false));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 3311", kT),
+        fmt::format("pair_coeff * * {} viscosity {} bulk {} eos ideal 1.0", h, eta, zeta),
+        fmt::format("timestep {}", dt), "compute pv all pressure NULL virial",
+        "variable pxy equal c_pv[4]", "variable pxy2 equal c_pv[4]^2",
+        fmt::format("fix moments all ave/time 1 {0} {0} v_pxy v_pxy2", steps),
+        "thermo_style custom step v_pxy", "thermo 0", "run 0"});
+  // the lattice sum over the neighbours of one atom, times N/2 pairs; V = 1
+  const double a = (dim + 2.0) * eta / dim - zeta, b = zeta + (dim - 2.0) * eta / dim;
+  const double w = a / (a + b);
+  const auto [d, mu] = lattice_density_and_moment(n, 1.5, dim);
+  const int m = 5;
+  double sum = 0.0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int l = (dim == 3 ? -m : 0); l <= (dim == 3 ? m : 0); ++l) {
+        const double r[3] = {i * dr, j * dr, l * dr};
+        const double rr = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+        if (rr == 0.0 || rr >= 3.0 * h) continue;
+        const double q = (w - 1.0) * r[0] * r[1] / (rr * rr);
+        const double u[3] = {r[1] + q * r[0], r[0] + q * r[1], q * r[2]};
+        const double eu = (r[0] * u[0] + r[1] * u[1] + r[2] * u[2]) / rr;
+        const double f = -quintic_dw(rr, h, dim) / rr;
+        sum += 2.0 * kT * f / (d * d * dt) * (a * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) + b * eu * eu);
+      }
+  const double atoms = std::pow(n, dim), expected = 0.5 * atoms * sum;
+  std::vector<double> ratio;
+  for (int k = 0; k < blocks; k++) {
+    cmd(fmt::format("run {} pre no post no", steps));
+    const double mean = value("f_moments[1]"), mean2 = value("f_moments[2]");
+    ratio.push_back((mean2 - mean * mean) * (steps / (steps - 1.0)) / expected);
+  }
+  const Sample r = mean_and_error(ratio);
+  RecordProperty("var_pxy_over_lattice_sum", fmt::format("{:.4f} +- {:.4f}", r.mean, r.error));
+  EXPECT_LT(r.error, 0.05);
+  EXPECT_NEAR(r.mean, 1.0, 4.0 * r.error) << "D " << dim;
+}
+
+INSTANTIATE_TEST_SUITE_P(Dimensions, NoiseVirialVariance, ::testing::Values(2, 3));
 
 // ---------------------------------------------------------------------------------------------
 // Steady Kolmogorov flow of a Newtonian fluid (Howto_sdpd_ve §6.4): the momentum balance

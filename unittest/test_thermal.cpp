@@ -345,3 +345,59 @@ TEST_P(Thermal, TemperatureFluctuationsAndEquipartition)
   EXPECT_NEAR(var.mean, 1.0, 4.0 * var.error + 0.005) << "D " << dim;
   EXPECT_NEAR(equi.mean, 1.0, 4.0 * equi.error + 0.005) << "D " << dim;
 }
+
+TEST_P(Thermal, FluctuationsAtSmallAndUnequalHeatCapacities)
+{
+  // Catches: the conduction Ito drift's sign flipped, or T_j/C_i and T_i/C_j swapped
+  // (sdpd_ve_thermal.h), which C_v = 100 and one heat capacity hide (the drift is O(kB/C_v) and
+  // its asymmetric part vanishes at C_i = C_j). Half the particles C_v = 10, half C_v = 20 (type 2,
+  // at random), otherwise TemperatureFluctuationsAndEquipartition: at equilibrium each energy is
+  // Gamma(C_v + 1, T) with one T (Howto_sdpd_ve §10), so per type Var E / <E>^2 (C_v + 1) = 1 and
+  // the two temperatures <E>/(C_v + 1) agree. With the flipped sign the variance ratio is 1.13 at
+  // C_v = 20 (issue 30). Standard errors from the snapshot spread; bounds 4 of them plus the
+  // 0.5% time-step bias of TemperatureFluctuationsAndEquipartition (checked below at C_v = 10,
+  // 20 against it).
+  const int dim = GetParam();
+  const int n = dim == 2 ? 20 : 7;
+  const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, t0 = 1e-5, eta = 0.1;
+  const double cv[2] = {10.0, 20.0};
+  const double d = std::pow(n, dim), kappa_t = eta * d * 15.0;
+  const double dt = std::fmin(0.1 * h * h / eta, 0.1 * h);
+  cmds(lattice_box(dim, n, false));
+  cmds({"set group all type/fraction 2 0.5 771", "group one type 1", "group two type 2",
+        fmt::format("pair_style sdpd/ve temperature {} thermal yes noise yes seed 9183", t0)});
+  for (int t = 0; t < 2; t++)
+    cmd(fmt::format("pair_coeff {0} {0} {1} viscosity {2} eos ideal 1.0 heat_capacity {3} "
+                    "conductivity {4}",
+                    t + 1, h, eta, cv[t], kappa_t));
+  cmds({fmt::format("sdpd/ve/set one energy {}", (cv[0] + 1.0) * t0),
+        fmt::format("sdpd/ve/set two energy {}", (cv[1] + 1.0) * t0), "fix integrate all sdpd/ve",
+        fmt::format("timestep {}", dt), "compute e all property/atom energy"});
+  for (const char *g : {"one", "two"})
+    cmds({fmt::format("compute emean_{0} {0} reduce ave c_e", g),
+          fmt::format("variable emean_{0} equal c_emean_{0}", g),
+          fmt::format("variable dev2_{0} atom (c_e-v_emean_{0})^2", g),
+          fmt::format("compute evar_{0} {0} reduce ave v_dev2_{0}", g)});
+  cmd("run 1000");
+  std::vector<double> rel_var[2], temperature_ratio;
+  for (int s = 0; s < 20; ++s) {
+    cmd("run 100 pre no post no");
+    double t[2];
+    for (int k = 0; k < 2; k++) {
+      const std::string g = k == 0 ? "one" : "two";
+      const double emean = equal(lmp, "c_emean_" + g), evar = equal(lmp, "c_evar_" + g);
+      rel_var[k].push_back(evar / (emean * emean) * (cv[k] + 1.0));
+      t[k] = emean / (cv[k] + 1.0);
+    }
+    temperature_ratio.push_back(t[1] / t[0]);
+  }
+  for (int k = 0; k < 2; k++) {
+    const Sample var = mean_and_error(rel_var[k]);
+    RecordProperty(fmt::format("var_T_times_Cv_plus_1_Cv{}", cv[k]),
+                   fmt::format("{:.4f} +- {:.4f}", var.mean, var.error));
+    EXPECT_NEAR(var.mean, 1.0, 4.0 * var.error + 0.005) << "D " << dim << " C_v " << cv[k];
+  }
+  const Sample ratio = mean_and_error(temperature_ratio);
+  RecordProperty("temperature_ratio", fmt::format("{:.4f} +- {:.4f}", ratio.mean, ratio.error));
+  EXPECT_NEAR(ratio.mean, 1.0, 4.0 * ratio.error + 0.005) << "D " << dim;
+}

@@ -5,6 +5,7 @@
 // with a wall moved by fix move (§6.9), in 2D at reduced resolution (the examples/walls runs
 // are the finer ones). Frozen wall particles without the boundary condition gave a slip of
 // 0.5-0.7 dr and a first-row velocity 2.3 times the exact one.
+#include "closed_forms.h"
 #include "lammps_fixture.h"
 
 #include "atom.h"
@@ -12,6 +13,7 @@
 #include "domain.h"
 #include "variable.h"
 
+#include <array>
 #include <complex>
 
 using namespace SDPDVETest;
@@ -538,6 +540,207 @@ TEST_F(WallTest, PolymerPowerBalance)
   EXPECT_GT(std::fabs(extrapolate), 1e-4);
   RecordProperty("imbalance_mirror", fmt::format("{:.3e}", mirror));
   RecordProperty("imbalance_extrapolate", fmt::format("{:.3e}", extrapolate));
+}
+
+// ---- issue 30 ------------------------------------------------------------------------------
+
+TEST_F(WallTest, MirrorPolymerStressAtRestIsTheConformationStress)
+{
+  // Catches: the fluid-solid pair's reversible polymer force of wall_polymer mirror tallied by the
+  // dissipative virial map (tally_wall_pair_virial with f_rev = 0) instead of sym(r (x) f_rev)
+  // (Howto_sdpd_ve §12, §14). The channel of wall_channel at rest on its lattice with a uniform
+  // c != 1 (run 0): with the mirror every fluid atom's neighbourhood is complete (the solid atoms
+  // carry the fluid's polymer stress, and all densities are the lattice's), so each fluid atom's
+  // per-atom virial is the bulk one exactly: its polymer part per volume is tau_p mu/(d^2 dr^2)
+  // with the lattice sums d and mu (closed_forms.h; mu/(d^2 dr^2) = 1 - 2e-4 here) and tau_p =
+  // n kB T (f c - 1) from compute sdpd/ve/conformation. The polymer part is the difference of
+  // the runs at c and at c = 1 (the pressure cancels). Exact up to round-off: checked to 1e-9 of
+  // |tau_p|. Before the fix the xy component was 13% high and xx, yy 7% and 17% off (the
+  // near-wall pairs' polymer force counted twice, minus its trace).
+  const int n = 10;
+  const double dr = 1.0 / n, lx = 0.5;
+  channel(n, "pair_style sdpd/ve temperature 1.0e-3",
+          "viscosity 0.1 eos ideal 1.0 polymer hookean 10 1.0", lx);
+  cmds({"compute s fluid stress/atom NULL virial",
+        "compute ss fluid reduce sum c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6]",
+        "compute conf fluid sdpd/ve/conformation",
+        "thermo_style custom step c_ss[1] c_ss[2] c_ss[4] c_conf[8] c_conf[9] c_conf[11]"});
+  auto sums = [&](const std::string &c) {
+    cmds({"sdpd/ve/set fluid conformation " + c, "run 0"});
+    auto *ss = lmp->modify->get_compute_by_id("ss");
+    ss->compute_vector();
+    auto *conf = lmp->modify->get_compute_by_id("conf");
+    conf->compute_vector();
+    std::array<double, 4> out = {ss->vector[0], ss->vector[1], ss->vector[3], 0.0};
+    std::array<double, 3> tau = {conf->vector[7], conf->vector[8], conf->vector[10]};
+    return std::make_pair(out, tau);
+  };
+  const auto [rest, tau0] = sums("1.0 1.0 0.0");
+  const auto [polymer, tau] = sums("1.5 0.8 0.3");
+  const auto [d, mu] = lattice_density_and_moment(n, 1.5, 2);
+  const double factor = mu / (d * d * dr * dr), volume = lx * 1.0;
+  const char *name[3] = {"xx", "yy", "xy"};
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(tau0[k], 0.0);
+    const double measured = (polymer[k] - rest[k]) / volume, expected = tau[k] * factor;
+    EXPECT_NEAR(measured, expected, 1e-9 * std::fabs(tau[0])) << name[k];
+    RecordProperty(fmt::format("polymer_stress_{}_over_closed_form", name[k]),
+                   fmt::format("{:.6f}", measured / expected));
+  }
+}
+
+// Hydrostatic rest between walls under gravity: the fluid settles at the density profile of
+// dP/dy = -rho g. A fluid-solid force that is not Adami's wall pressure with its hydrostatic
+// term (pair_style ... gravity) leaves a wrong profile. Damped by fix viscous on the fluid (a
+// drag on the absolute velocity changes the path to rest, not the rest state) so that it
+// settles in 1000 steps.
+class HydrostaticRest : public WallTest {
+ protected:
+  struct Rest {
+    double height;    // the fluid's mean height
+    double slope;     // least-squares slope of phi(rho) against y over the interior atoms
+    double change;    // of the mean height over the last 20 n steps
+  };
+  // phi: ln rho (ideal gas) or rho^(gamma-1) (Tait), both linear in y at rest; the interior is
+  // y in [0.3, 0.7], beyond the support (4.5 dr at 20 across) from both walls
+  Rest settle(int n, double g, const std::string &eos, double gamma)
+  {
+    const double dr = 1.0 / n, dt = 0.1 / n;
+    channel(n, fmt::format("pair_style sdpd/ve temperature 1e-3 gravity 0 {} 0", -g),
+            "viscosity 0.1 " + eos, 0.5);
+    cmds({fmt::format("variable gy atom -mass*{}", g), "fix body fluid addforce 0 v_gy 0",
+          // damping rate 2 pi c k at k = pi: about critical for the slowest sound mode
+          fmt::format("fix damp fluid viscous {}", 6.0 * dr * dr), fmt::format("timestep {}", dt),
+          "compute ym fluid reduce ave y", "thermo_style custom step c_ym",
+          fmt::format("run {}", 100 * n)});
+    const double settled = value("c_ym");
+    cmd(fmt::format("run {}", 20 * n));
+    Rest out;
+    out.change = std::fabs(value("c_ym") - settled);
+    out.height = value("c_ym");
+    const double mass = dr * dr;
+    auto rows = gather_by_tag(lmp, 3, [&](int i, double *row) {
+      row[0] = lmp->atom->x[i][1];
+      row[1] = mass * avec()->density[i];
+      row[2] = lmp->atom->type[i];
+    });
+    double sy = 0, sf = 0, syy = 0, syf = 0, count = 0;
+    for (const auto &[id, r] : rows) {
+      if (r[2] != 1 || r[0] < 0.3 || r[0] > 0.7) continue;
+      const double phi = gamma > 1.0 ? std::pow(r[1], gamma - 1.0) : std::log(r[1]);
+      sy += r[0], sf += phi, syy += r[0] * r[0], syf += r[0] * phi, count += 1;
+    }
+    out.slope = (count * syf - sy * sf) / (count * syy - sy * sy);
+    return out;
+  }
+};
+
+// Tait's rest state (rho0 = 1): rho^(gamma-1) = A - (gamma - 1) g y / cs^2, A fixed by the mean
+// density 1 (bisection; Simpson, 2000 intervals); returns the mean height
+double tait_mean_height(double g, double cs, double gamma, double rho0)
+{
+  const double k = (gamma - 1.0) * g * std::pow(rho0, gamma - 1.0) / (cs * cs);
+  auto rho = [&](double a, double y) { return std::pow(a - k * y, 1.0 / (gamma - 1.0)); };
+  auto integrate = [&](auto fn) {
+    const int m = 2000;
+    double s = fn(0.0) + fn(1.0);
+    for (int i = 1; i < m; i++) s += (i % 2 ? 4.0 : 2.0) * fn(double(i) / m);
+    return s / (3.0 * m);
+  };
+  double lo = k, hi = k + 10.0;
+  for (int i = 0; i < 200; i++) {
+    const double mid = 0.5 * (lo + hi);
+    (integrate([&](double y) { return rho(mid, y); }) < 1.0 ? lo : hi) = mid;
+  }
+  const double a = 0.5 * (lo + hi);
+  return integrate([&](double y) { return y * rho(a, y); });
+}
+
+TEST_F(HydrostaticRest, IdealGasAndTait2D)
+{
+  // Catches: the wall's hydrostatic term summing W d_f instead of W m d_f (pair_sdpd_ve_rows.cpp
+  // wall_row: rho_f = m d_f), its sign, or a wrong component of its moment. 2D, 20 across,
+  // g = 0.2, cs = 1. Ideal gas: ln rho = const - g y / cs^2, mean height
+  // 1/g - e^{-g}/(1 - e^{-g}) = 0.48334. Tait (rho0 = 0.9 so that P > 0 throughout: SPH is
+  // unstable under tension; gamma = 7): rho^6 = A - 6 g rho0^6 y / cs^2, mean height
+  // tait_mean_height. The slope of ln rho (rho^6) over the interior is set by the bulk's momentum
+  // balance; the mean height by the walls' pressure. Resolution: the walls leave an O(dr)
+  // boundary layer in the density (the fluid rows sit half a spacing from the no-slip planes):
+  // the mean height is low by 0.051 dr, 0.057 dr (ideal, Tait) at 10 across and 0.053 dr,
+  // 0.054 dr at 20 across; bound 0.1 dr (the buggy term is a whole dr off: 0.583 instead of
+  // 0.483 at 10 across). The interior slope carries the density's lattice error over a band of
+  // a few rows: -1.8% / +1.4% (ideal, 10 / 20 across), -0.3% / +0.05% (Tait); bound 3%.
+  // Settled: the mean height changes by less than 1e-3 dr over the last 400 steps (measured
+  // 2e-4 dr).
+  const int n = 20;
+  const double dr = 1.0 / n, g = 0.2;
+  const double ideal_height = 1.0 / g - std::exp(-g) / (1.0 - std::exp(-g));
+  const Rest ideal = settle(n, g, "eos ideal 1.0", 0.0);
+  EXPECT_LT(ideal.change, 1e-3 * dr);
+  EXPECT_NEAR(ideal.height, ideal_height, 0.1 * dr);
+  EXPECT_NEAR(ideal.slope / (-g), 1.0, 0.03);
+  RecordProperty("ideal_mean_height", fmt::format("{:.5f} (exact {:.5f})", ideal.height, ideal_height));
+  RecordProperty("ideal_slope_ratio", fmt::format("{:.5f}", ideal.slope / (-g)));
+
+  restart_instance();
+  const double rho0 = 0.9, tait_height = tait_mean_height(g, 1.0, 7.0, rho0);
+  const double tait_slope = -6.0 * g * std::pow(rho0, 6.0);
+  const Rest tait = settle(n, g, fmt::format("eos tait {} 1.0 7", rho0), 7.0);
+  EXPECT_LT(tait.change, 1e-3 * dr);
+  EXPECT_NEAR(tait.height, tait_height, 0.1 * dr);
+  EXPECT_NEAR(tait.slope / tait_slope, 1.0, 0.03);
+  RecordProperty("tait_mean_height", fmt::format("{:.5f} (exact {:.5f})", tait.height, tait_height));
+  RecordProperty("tait_slope_ratio", fmt::format("{:.5f}", tait.slope / tait_slope));
+}
+
+TEST_F(WallTest, FrozenWallForceVarianceIsFourKTGammaOverDt)
+{
+  // Catches: the fluid-solid noise variance off by 2% (the mirror's y_w, pair_sdpd_ve.cpp
+  // two_kT_over_dt, or the pair noise, sdpd_ve_friction.h). Positions and velocities frozen (no
+  // integrator: the fluid at rest on the lattice of wall_channel, 20 across), so every force
+  // fluctuation is noise: a solid atom w gets the pair noise of its fluid pairs, covariance
+  // sum_f 2 kB T A_fw / dt = 2 kB T Gamma_w / dt, and the mirror's -Gamma_w y_w with
+  // Cov y_w = (2 kB T / dt) Gamma_w^-1 (sdpd_ve_wall.h), independent of it: Var F_w =
+  // 4 kB T tr Gamma_w / dt, in 2D (zeta = 0, b = 0) Gamma_w = 2 eta sum_f F_fw / d^2 1, summed
+  // here from the lattice (closed_forms.h). Per-atom variances over blocks of 500 steps about
+  // each atom's own mean (the pressure force is constant), summed over the 200 solid atoms; 16
+  // blocks give the standard error (about 0.1%; the spread over seeds of 4000-step runs was
+  // 0.16%): bound 4 of them, under the 1% that x 1.02 on the mirror's variance adds (it carries
+  // half the total).
+  const int n = 20, blocks = 16, steps = 500;
+  const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, kT = 1e-4, dt = 1e-3;
+  cmds(wall_channel(n, 1.0));
+  cmds({fmt::format("pair_style sdpd/ve temperature {} noise yes seed 5813", kT),
+        fmt::format("pair_coeff 1 1 {} viscosity {} eos ideal 1.0", h, eta),
+        fmt::format("pair_coeff 2 2 {} solid", h), fmt::format("neighbor {} bin", 0.3 * dr),
+        "fix plane all enforce2d", fmt::format("timestep {}", dt),
+        "variable fx2 atom fx*fx", "variable fy2 atom fy*fy",
+        fmt::format("fix moments wall ave/atom 1 {0} {0} fx fy v_fx2 v_fy2", steps),
+        "variable var atom f_moments[3]-f_moments[1]^2+f_moments[4]-f_moments[2]^2",
+        "compute varsum wall reduce sum v_var", "thermo_style custom step c_varsum",
+        "thermo 0", "run 0"});
+  const auto [d, mu] = lattice_density_and_moment(n, 1.5, 2);
+  // sum over the solid atoms of tr Gamma_w: each of the n columns of both walls, rows k = 1..5
+  // below the fluid, fluid rows j >= 0 at height (j + k) dr above, columns i
+  double gamma_trace = 0.0;
+  for (int k = 1; k <= 5; k++)
+    for (int j = 0; j < n; j++)
+      for (int i = -5; i <= 5; i++) {
+        const double r = dr * std::sqrt(i * i + (j + k) * (j + k));
+        if (r >= 3.0 * h) continue;
+        gamma_trace += 2.0 * (2.0 * eta) * (-quintic_dw(r, h, 2) / r) / (d * d);    // tr = 2 a F/d^2
+      }
+  gamma_trace *= 2.0 * n;    // both walls, n columns
+  const double expected = 4.0 * kT * gamma_trace / dt;
+  std::vector<double> ratio;
+  for (int b = 0; b < blocks; b++) {
+    cmd(fmt::format("run {} pre no post no", steps));
+    ratio.push_back(value("c_varsum") * (steps / (steps - 1.0)) / expected);
+  }
+  const Sample r = mean_and_error(ratio);
+  RecordProperty("force_variance_over_closed_form", fmt::format("{:.5f} +- {:.5f}", r.mean, r.error));
+  EXPECT_LT(r.error, 0.002);
+  EXPECT_NEAR(r.mean, 1.0, 4.0 * r.error);
 }
 
 TEST_F(WallTest, InputErrors)
