@@ -375,8 +375,9 @@ class NoiseVirialVariance : public LammpsTest, public ::testing::WithParamInterf
 TEST_P(NoiseVirialVariance, LagZeroVarianceOfPxyAtRest)
 {
   // Exact apart from sampling: blocks of 500 steps, the variance of each about its own mean,
-  // their spread the standard error (2D 8 blocks: about 2%); bound 4 of them. zeta = 0.2 eta so
-  // that b > 0 in 2D too (the (w - 1) term of the map).
+  // their spread the standard error (2D, 8 blocks: measured 1.0011 +- 0.026); bound 4 of them
+  // (the bug is a factor 4 off). zeta = 0.2 eta so that b > 0 in 2D too (the (w - 1) term of
+  // the map).
   const int dim = GetParam(), n = dim == 2 ? 20 : 10, blocks = dim == 2 ? 8 : 4, steps = 500;
   const double dr = 1.0 / n, h = 1.5 * dr, eta = 0.1, zeta = 0.02, kT = 1e-4, dt = 1e-3;
   cmds(lattice_box(dim, n, false));
@@ -417,7 +418,9 @@ TEST_P(NoiseVirialVariance, LagZeroVarianceOfPxyAtRest)
   EXPECT_NEAR(r.mean, 1.0, 4.0 * r.error) << "D " << dim;
 }
 
-INSTANTIATE_TEST_SUITE_P(Dimensions, NoiseVirialVariance, ::testing::Values(2, 3));
+// 2D only: in 3D (10^3, 2000 steps) it takes 20 s for a 6% standard error; that f_rev holds no
+// noise in 3D is checked exactly by test_pair ReversibleForceIgnoresTheNoiseNumbers
+INSTANTIATE_TEST_SUITE_P(Dimensions, NoiseVirialVariance, ::testing::Values(2));
 
 // ---------------------------------------------------------------------------------------------
 // Steady Kolmogorov flow of a Newtonian fluid (Howto_sdpd_ve §6.4): the momentum balance

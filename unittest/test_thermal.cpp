@@ -350,20 +350,31 @@ TEST_P(Thermal, FluctuationsAtSmallAndUnequalHeatCapacities)
 {
   // Catches: the conduction Ito drift's sign flipped, or T_j/C_i and T_i/C_j swapped
   // (sdpd_ve_thermal.h), which C_v = 100 and one heat capacity hide (the drift is O(kB/C_v) and
-  // its asymmetric part vanishes at C_i = C_j). Half the particles C_v = 10, half C_v = 20 (type 2,
-  // at random), otherwise TemperatureFluctuationsAndEquipartition: at equilibrium each energy is
-  // Gamma(C_v + 1, T) with one T (Howto_sdpd_ve §10), so per type Var E / <E>^2 (C_v + 1) = 1 and
-  // the two temperatures <E>/(C_v + 1) agree. With the flipped sign the variance ratio is 1.13 at
-  // C_v = 20 (issue 30). Standard errors from the snapshot spread; bounds 4 of them plus the
-  // 0.5% time-step bias of TemperatureFluctuationsAndEquipartition (checked below at C_v = 10,
-  // 20 against it).
+  // its asymmetric part vanishes at C_i = C_j). Half the particles C_v = 20, half C_v = 40 (type
+  // 2, at random), kappa_T = 6 eta d, otherwise TemperatureFluctuationsAndEquipartition: at
+  // equilibrium each energy is Gamma(C_v + 1, T) with one T (Howto_sdpd_ve §10), so per type
+  // Var E / <E>^2 (C_v + 1) = 1, <m v^2> = D <E>/(C_v + 1), and the two temperatures
+  // <E>/(C_v + 1) agree. With the flipped sign the variance ratio is 1.13 at C_v = 20 (issue 30).
+  // Time step: the Ito terms' discretisation error grows as C_v falls: at the dt of
+  // TemperatureFluctuationsAndEquipartition and C_v = 20 the variance ratio is 1.07 in 2D and
+  // 1.21 in 3D (1.08, 1.05 at dt/2, dt/4 in 3D); at dt/2 in 2D 1.004 +- 0.029 (C_v = 20 alone),
+  // here 1.0125 +- 0.016 (C_v = 20), 1.015 +- 0.019 (C_v = 40), equipartition 1.010 +- 0.018,
+  // 1.011 +- 0.015, temperature ratio 0.995 +- 0.004. So 2D at dt/2 (3D would need dt/4 and
+  // 40 s); 20 snapshots 200 steps apart after 2000 steps, standard errors from their spread;
+  // bounds 4 of them plus the 0.5% time-step bias.
   const int dim = GetParam();
+  if (dim == 3) GTEST_SKIP() << "2D only (see the comment)";
   const int n = dim == 2 ? 20 : 7;
   const double dr = 1.0 / n, h = (dim == 2 ? 1.5 : 1.0) * dr, t0 = 1e-5, eta = 0.1;
-  const double cv[2] = {10.0, 20.0};
-  const double d = std::pow(n, dim), kappa_t = eta * d * 15.0;
-  const double dt = std::fmin(0.1 * h * h / eta, 0.1 * h);
-  cmds(lattice_box(dim, n, false));
+  const double cv[2] = {20.0, 40.0};
+  const double d = std::pow(n, dim), kappa_t = eta * d * 6.0;
+  const double dt = 0.5 * std::fmin(0.1 * h * h / eta, 0.1 * h);
+  std::vector<std::string> box = lattice_box(dim, n, false);
+  for (std::string &c : box) {    // two types of the same mass
+    if (c == "create_box 1 box") c = "create_box 2 box";
+    if (c.rfind("mass 1 ", 0) == 0) c.replace(0, 7, "mass * ");
+  }
+  cmds(box);
   cmds({"set group all type/fraction 2 0.5 771", "group one type 1", "group two type 2",
         fmt::format("pair_style sdpd/ve temperature {} thermal yes noise yes seed 9183", t0)});
   for (int t = 0; t < 2; t++)
@@ -372,30 +383,38 @@ TEST_P(Thermal, FluctuationsAtSmallAndUnequalHeatCapacities)
                     t + 1, h, eta, cv[t], kappa_t));
   cmds({fmt::format("sdpd/ve/set one energy {}", (cv[0] + 1.0) * t0),
         fmt::format("sdpd/ve/set two energy {}", (cv[1] + 1.0) * t0), "fix integrate all sdpd/ve",
-        fmt::format("timestep {}", dt), "compute e all property/atom energy"});
+        fmt::format("timestep {}", dt), "compute e all property/atom energy",
+        "variable mv2 atom mass*(vx*vx+vy*vy+vz*vz)"});
   for (const char *g : {"one", "two"})
     cmds({fmt::format("compute emean_{0} {0} reduce ave c_e", g),
           fmt::format("variable emean_{0} equal c_emean_{0}", g),
           fmt::format("variable dev2_{0} atom (c_e-v_emean_{0})^2", g),
-          fmt::format("compute evar_{0} {0} reduce ave v_dev2_{0}", g)});
-  cmd("run 1000");
-  std::vector<double> rel_var[2], temperature_ratio;
-  for (int s = 0; s < 20; ++s) {
-    cmd("run 100 pre no post no");
+          fmt::format("compute evar_{0} {0} reduce ave v_dev2_{0}", g),
+          fmt::format("compute mv2_{0} {0} reduce ave v_mv2", g)});
+  const int snapshots = 20, every = 200;
+  const double bias = 0.005;
+  cmd("run 2000");
+  std::vector<double> rel_var[2], equipartition[2], temperature_ratio;
+  for (int s = 0; s < snapshots; ++s) {
+    cmd(fmt::format("run {} pre no post no", every));
     double t[2];
     for (int k = 0; k < 2; k++) {
       const std::string g = k == 0 ? "one" : "two";
       const double emean = equal(lmp, "c_emean_" + g), evar = equal(lmp, "c_evar_" + g);
       rel_var[k].push_back(evar / (emean * emean) * (cv[k] + 1.0));
       t[k] = emean / (cv[k] + 1.0);
+      equipartition[k].push_back(equal(lmp, "c_mv2_" + g) / (dim * t[k]));
     }
     temperature_ratio.push_back(t[1] / t[0]);
   }
   for (int k = 0; k < 2; k++) {
-    const Sample var = mean_and_error(rel_var[k]);
+    const Sample var = mean_and_error(rel_var[k]), equi = mean_and_error(equipartition[k]);
     RecordProperty(fmt::format("var_T_times_Cv_plus_1_Cv{}", cv[k]),
                    fmt::format("{:.4f} +- {:.4f}", var.mean, var.error));
-    EXPECT_NEAR(var.mean, 1.0, 4.0 * var.error + 0.005) << "D " << dim << " C_v " << cv[k];
+    RecordProperty(fmt::format("equipartition_Cv{}", cv[k]),
+                   fmt::format("{:.4f} +- {:.4f}", equi.mean, equi.error));
+    EXPECT_NEAR(var.mean, 1.0, 4.0 * var.error + bias) << "D " << dim << " C_v " << cv[k];
+    EXPECT_NEAR(equi.mean, 1.0, 4.0 * equi.error + bias) << "D " << dim << " C_v " << cv[k];
   }
   const Sample ratio = mean_and_error(temperature_ratio);
   RecordProperty("temperature_ratio", fmt::format("{:.4f} +- {:.4f}", ratio.mean, ratio.error));
