@@ -73,6 +73,33 @@ TEST_P(Thermal, EnergyConservedEntropyNonDecreasing)
   EXPECT_NEAR(offset[0] / offset[1], 4.0, 0.4) << "D " << dim;
 }
 
+TEST_P(Thermal, EnergyConservedWithNoise)
+{
+  // Catches: the work of the momentum noise, -1/2 dP . v_ij to each of E_i and E_j, with a wrong
+  // factor (sdpd_ve_pair.h), and any noise term that reaches the momenta but not the energies:
+  // with momentum and heat noise the pair terms still balance the power of the pair forces
+  // exactly, the heat noise is +-C dV and fix sdpd/ve books the kinetic energy of its kicks in E
+  // (Howto_sdpd_ve §5.2-5.3, §10), so kinetic + internal energy is conserved to round-off from the
+  // first step on, as without noise (EnergyConservedEntropyNonDecreasing). C_v = 20 and a
+  // thermal Mach number of 0.15, so that the noise work is a sizeable part of the energy flow:
+  // x 0.9 on it leaves 2.5e-4 of the energy after 100 steps (measured 1e-15 without).
+  const int dim = GetParam(), n = 12;
+  const double dr = 1.0 / n, dt = 0.001;
+  cmds(lattice_box(dim, n, false));    // 3D: the cube (noise needs a box over twice the cutoff)
+  cmds({"pair_style sdpd/ve temperature 1.0e-4 thermal yes noise yes seed 4471",
+        fmt::format("pair_coeff * * {} viscosity 0.1 eos ideal 1.0 heat_capacity 20.0 "
+                    "conductivity 0.05",
+                    1.5 * dr),
+        "velocity all create 1.0e-4 87287 loop geom", "sdpd/ve/set all energy 2.1e-3",
+        "fix integrate all sdpd/ve", fmt::format("timestep {}", dt),
+        "compute th all sdpd/ve/thermo", "thermo_modify norm no", "run 1"});
+  const double e1 = equal(lmp, "c_th[3]");
+  cmd("run 100 pre no post no");
+  const double e_end = equal(lmp, "c_th[3]");
+  RecordProperty("relative_energy_change", fmt::format("{:.2e}", (e_end - e1) / e1));
+  EXPECT_NEAR(e_end, e1, 1e-12 * std::fabs(e1)) << "D " << dim;
+}
+
 // ---- 2. heat conduction --------------------------------------------------------------------
 
 TEST_P(Thermal, SinusoidalTemperatureDecaysAtConductionRate)
