@@ -474,23 +474,27 @@ void SDPDVESolidBoundary::apply_pair_forces(double **stress_d2, bool kappa_flag,
         const double fi[3] = {sign * col[COL_FX * ROW_CHUNK + k],
                               sign * col[COL_FY * ROW_CHUNK + k],
                               sign * col[COL_FZ * ROW_CHUNK + k]};
-        tally_pair_virial(i, j, fi);
+        const double *rev = col + COL_REV * ROW_CHUNK + k;
+        const double fi_rev[3] = {sign * rev[0], sign * rev[ROW_CHUNK], sign * rev[2 * ROW_CHUNK]};
+        tally_pair_virial(i, j, fi, fi_rev);
       }
     }
   }
 }
 
 // the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
-// on j (sdpd_ve_virial.h)
-void SDPDVESolidBoundary::tally_pair_virial(int i, int j, const double *fi) const
+// on j, fi_rev its reversible part (wall_polymer mirror's polymer force; the rest, the mirror's
+// noise, is dissipative) (sdpd_ve_virial.h)
+void SDPDVESolidBoundary::tally_pair_virial(int i, int j, const double *fi,
+                                            const double *fi_rev) const
 {
   double **x = atom->x;
-  const double zero[3] = {0.0, 0.0, 0.0};
   const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double f_diss[3] = {fi[0] - fi_rev[0], fi[1] - fi_rev[1], fi[2] - fi_rev[2]};
   const SDPDVEMaterial::Rows &rows = pair->material().rows();
   const SDPDVE::SymmetricMatrix vir = pair->flux_stress()
       ? SDPDVE::pair_momentum_flux(r, fi)
-      : SDPDVE::pair_virial(domain->dimension, r, zero, fi,
+      : SDPDVE::pair_virial(domain->dimension, r, fi_rev, f_diss,
                             rows.virial_weight[(size_t) atom->type[i] * rows.stride + atom->type[j]]);
   pair->tally_virial(i, j, vir);
 }

@@ -103,7 +103,7 @@ class SDPDVESolidBoundary : protected Pointers {
   double hydrostatic_pressure(int i, const double *sums);
   template <class Input> void set_row_common(Input &in) const;
   template <class Input> void set_row_atom(Input &in, int wall) const;
-  void tally_pair_virial(int i, int j, const double *fi) const;
+  void tally_pair_virial(int i, int j, const double *fi, const double *fi_rev) const;
 };
 
 }    // namespace LAMMPS_NS
