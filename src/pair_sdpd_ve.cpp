@@ -21,11 +21,11 @@
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
-#include "sdpd_ve_setup_checks.h"
-#include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_keywords.h"
 #include "sdpd_ve_noise.h"
+#include "sdpd_ve_setup_checks.h"
+#include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_virial.h"
 
 #include "sdpd_ve_citation.h"
@@ -53,11 +53,10 @@ constexpr int RESTART_INTS = 9;    // the integer settings in restart files
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC),
     material_table(new SDPDVEMaterial(lmp)), solid_boundary(new SDPDVESolidBoundary(lmp, this)),
-    cut(nullptr), noise_flag(false), gaussian_flag(false),
-    thermal_flag(false), kappa_flag(true), any_polymer(false), any_solid(false),
-    central_flag(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
-    stress_d2(nullptr), temperatures(nullptr), energy_rates(nullptr), entropy_rates(nullptr),
-    avec(nullptr)
+    cut(nullptr), noise_flag(false), gaussian_flag(false), thermal_flag(false), kappa_flag(true),
+    any_polymer(false), any_solid(false), central_flag(false), momentum_flux_virial(false), seed(0),
+    comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr), temperatures(nullptr),
+    energy_rates(nullptr), entropy_rates(nullptr), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
@@ -117,7 +116,9 @@ void PairSDPDVE::settings(int narg, char **arg)
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
     const char *value = arg[iarg + 1];
-    auto yes_no = [&]() { return SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, value); };
+    auto yes_no = [&]() {
+      return SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, value);
+    };
     auto choice = [&](std::initializer_list<const char *> words) {
       return SDPDVE::keyword_choice(FLERR, lmp, STYLE, key, value, words);
     };
@@ -285,10 +286,11 @@ void PairSDPDVE::compute_density()
   in_range_first.resize(inum + 1);
   in_range_row.resize(longest + SDPDVE::IN_RANGE_SLACK);
   row_columns.resize((size_t) NCOL * ROW_CHUNK);
-  double *w = row_columns.data() + COL_W * ROW_CHUNK, *rsq = row_columns.data() + COL_RSQ * ROW_CHUNK;
+  double *w = row_columns.data() + COL_W * ROW_CHUNK,
+         *rsq = row_columns.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows().stride;
   const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
-                                         density_row_for(kernel_type, true)};
+                                        density_row_for(kernel_type, true)};
   static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
 
   int next = 0;
@@ -434,7 +436,7 @@ void PairSDPDVE::compute(int eflag, int vflag)
   density_checked = true;
   compute_ghost_stress_over_density();    // 2: S_i (Newtonian) or T_i, P_i / d_i^2 of ghosts
   if (any_solid) {
-    solid_boundary->compute_rigid_gradient(list);    // the rigid motion of their bodies
+    solid_boundary->compute_rigid_gradient(list);              // the rigid motion of their bodies
     solid_boundary->compute_extrapolation(list, stress_d2);    // Pi and velocity seen there
   }
   compute_forces();    // 3: forces, kappa and thermal sums, virial
@@ -522,9 +524,9 @@ void PairSDPDVE::compute_forces()
     set_force_row_atom(in, i);
     // the in-range neighbours, from the density pass's bits
     int *row_j = in_range_row.data();
-    const int nrow = SDPDVE::expand_in_range(list->firstneigh[i], list->numneigh[i],
-                                             in_range_bits.data() + in_range_first[ii], NEIGHMASK,
-                                             row_j);
+    const int nrow =
+        SDPDVE::expand_in_range(list->firstneigh[i], list->numneigh[i],
+                                in_range_bits.data() + in_range_first[ii], NEIGHMASK, row_j);
     for (int start = 0; start < nrow; start += ROW_CHUNK) {
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
@@ -716,10 +718,15 @@ void PairSDPDVE::tally_virial(int i, int j, const SDPDVE::SymmetricMatrix &v)
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
   const SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
-  const int ints[RESTART_INTS] = {
-      static_cast<int>(kernel_type), noise_flag ? 1 : 0,        seed,
-      gaussian_flag ? 1 : 0,         thermal_flag ? 1 : 0,      central_flag ? 1 : 0,
-      momentum_flux_virial ? 1 : 0,  solid.wall_acceleration ? 1 : 0, solid.polymer_mirror ? 1 : 0};
+  const int ints[RESTART_INTS] = {static_cast<int>(kernel_type),
+                                  noise_flag ? 1 : 0,
+                                  seed,
+                                  gaussian_flag ? 1 : 0,
+                                  thermal_flag ? 1 : 0,
+                                  central_flag ? 1 : 0,
+                                  momentum_flux_virial ? 1 : 0,
+                                  solid.wall_acceleration ? 1 : 0,
+                                  solid.polymer_mirror ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), RESTART_INTS, fp);
   fwrite(solid.gravity, sizeof(double), 3, fp);
@@ -792,7 +799,8 @@ double PairSDPDVE::memory_usage()
   // the material table and the solid boundary's own
   const int columns = 6 + (thermal_flag ? 3 : 0);
   return Pair::memory_usage() + material_table->memory_usage() +
-      (any_solid ? solid_boundary->memory_usage() : 0.0) + (double) columns * nmax * sizeof(double) +
+      (any_solid ? solid_boundary->memory_usage() : 0.0) +
+      (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
       (double) row_columns.capacity() * sizeof(double);

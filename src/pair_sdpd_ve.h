@@ -88,10 +88,10 @@ class PairSDPDVE : public Pair {
  protected:
   double kT;    // kB T, energy units (isothermal)
   SDPDVE::KernelType kernel_type;
-  class SDPDVEMaterial *material_table;           // per type and type pair: pair_coeff's values
-  class SDPDVESolidBoundary *solid_boundary;      // walls and bodies (pair_coeff I I h solid)
-  double **cut;                                   // per type pair cutoff = kernel support
-  bool noise_flag;              // momentum noise on
+  class SDPDVEMaterial *material_table;         // per type and type pair: pair_coeff's values
+  class SDPDVESolidBoundary *solid_boundary;    // walls and bodies (pair_coeff I I h solid)
+  double **cut;                                 // per type pair cutoff = kernel support
+  bool noise_flag;                              // momentum noise on
   bool gaussian_flag;           // normal rather than variance-matched uniform numbers
   bool thermal_flag;            // energies evolve (non-isothermal model)
   bool kappa_flag;              // compute the velocity gradient (init_style decides)

@@ -96,7 +96,7 @@ class Kernel {
     const double s = r * inv_h;
     return w0 *
         (kind == KernelType::QUINTIC ? kernel_shape<KernelType::QUINTIC>(s)
-                                      : kernel_shape<KernelType::WENDLAND_C2>(s));
+                                     : kernel_shape<KernelType::WENDLAND_C2>(s));
   }
 
   // F(r) = -W'(r)/r >= 0, finite at r = 0 for both kernels
@@ -122,7 +122,7 @@ class Kernel {
     const double s = r * inv_h;
     return w0 * inv_h *
         (kind == KernelType::QUINTIC ? kernel_minus_slope<KernelType::QUINTIC>(s)
-                                      : kernel_minus_slope<KernelType::WENDLAND_C2>(s));
+                                     : kernel_minus_slope<KernelType::WENDLAND_C2>(s));
   }
 
   // the shape, h, 1/h and the normalisation w0 (W = w0 shape(r/h)), which the pair loops read

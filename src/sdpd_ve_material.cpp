@@ -364,7 +364,8 @@ void SDPDVEMaterial::check_types(int **setflag, bool hybrid, bool thermal) const
   for (int i = 1; i <= ntypes; i++) {
     if (solid_types[i] || solvents[i].set) continue;
     bool any_coeff = false;
-    for (int j = 1; j <= ntypes; j++) any_coeff = any_coeff || setflag[std::min(i, j)][std::max(i, j)];
+    for (int j = 1; j <= ntypes; j++)
+      any_coeff = any_coeff || setflag[std::min(i, j)][std::max(i, j)];
     if (!any_coeff && hybrid)
       error->all(FLERR,
                  "Pair style sdpd/ve: atom type {} has no sdpd/ve coefficients. Under "
@@ -398,13 +399,16 @@ void SDPDVEMaterial::check_types(int **setflag, bool hybrid, bool thermal) const
 
 bool SDPDVEMaterial::any_solid() const
 {
-  return std::any_of(solid_types.begin(), solid_types.end(), [](int s) { return s != 0; });
+  return std::any_of(solid_types.begin(), solid_types.end(), [](int s) {
+    return s != 0;
+  });
 }
 
 bool SDPDVEMaterial::any_polymer() const
 {
-  return std::any_of(polymers.begin(), polymers.end(),
-                     [](const SDPDVE::PolymerParams &p) { return p.active(); });
+  return std::any_of(polymers.begin(), polymers.end(), [](const SDPDVE::PolymerParams &p) {
+    return p.active();
+  });
 }
 
 bool SDPDVEMaterial::reference_density(int type, double &rho0) const

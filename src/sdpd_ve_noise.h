@@ -101,7 +101,7 @@ class CounterRandom {
   r123::Philox4x64::key_type key;
   r123::Philox4x64::ctr_type counter;
   double buffer[8];
-  int next, count;         // the next number of the buffer to hand out, and how many it holds
+  int next, count;        // the next number of the buffer to hand out, and how many it holds
   bool holds_uniforms;    // which kind the buffer holds: a switch of kind draws a fresh block
 
   r123::Philox4x64::ctr_type next_block()

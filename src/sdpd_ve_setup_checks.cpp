@@ -69,11 +69,12 @@ void SDPDVE::check_noise_images(LAMMPS *lmp, double cutoff)
         }
       }
   if (shortest >= 0.0 && !(shortest > 2.0 * cutoff))
-    lmp->error->all(FLERR,
-               "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
-               "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
-               "keyed on its atom IDs, so a pair must not interact through two images",
-               vec[0], vec[1], vec[2], shortest, 2.0 * cutoff);
+    lmp->error->all(
+        FLERR,
+        "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
+        "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
+        "keyed on its atom IDs, so a pair must not interact through two images",
+        vec[0], vec[1], vec[2], shortest, 2.0 * cutoff);
 }
 
 /* ----------------------------------------------------------------------
@@ -102,14 +103,14 @@ void SDPDVE::check_unique_ids(LAMMPS *lmp, bool noise)
     for (int k = 0; k < n; k++)
       if (all[k] > 1)
         lmp->error->all(FLERR,
-                   "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
-                   "noise and the reproducibility are keyed on unique IDs)",
-                   lo + k);
+                        "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
+                        "noise and the reproducibility are keyed on unique IDs)",
+                        lo + k);
   }
   // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
   if (noise && sizeof(tagint) > 4 && max_tag > (tagint) 0xffffffffu)
-    lmp->error->all(FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})",
-                    max_tag);
+    lmp->error->all(
+        FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})", max_tag);
 }
 
 /* ----------------------------------------------------------------------
@@ -129,11 +130,11 @@ void SDPDVE::check_conformation_integrated(LAMMPS *lmp, const SDPDVEMaterial &ma
   MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
   if (count && lmp->comm->me == 0)
     lmp->error->warning(FLERR,
-                   "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
-                   "group: their conformation does not evolve (fix nve moves them as a "
-                   "Newtonian fluid with a frozen polymer stress); integrate them with fix "
-                   "sdpd/ve",
-                   count);
+                        "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
+                        "group: their conformation does not evolve (fix nve moves them as a "
+                        "Newtonian fluid with a frozen polymer stress); integrate them with fix "
+                        "sdpd/ve",
+                        count);
 }
 
 /* ----------------------------------------------------------------------
@@ -208,12 +209,14 @@ void SDPDVE::check_mass_density(LAMMPS *lmp, const SDPDVEMaterial &material, con
     const double rho = total[2 * t] / total[2 * t + 1];
     double rho0 = 0.0;
     if (!material.reference_density(t, rho0)) {
-      utils::logmesg(lmp, "Pair style sdpd/ve: type {} mean mass density m d = {:.6g} (eos ideal)\n",
-                     t, rho);
+      utils::logmesg(
+          lmp, "Pair style sdpd/ve: type {} mean mass density m d = {:.6g} (eos ideal)\n", t, rho);
       continue;
     }
-    utils::logmesg(lmp, "Pair style sdpd/ve: type {} mean mass density m d = {:.6g} (eos tait rho0 "
-                   "{:.6g})\n", t, rho, rho0);
+    utils::logmesg(lmp,
+                   "Pair style sdpd/ve: type {} mean mass density m d = {:.6g} (eos tait rho0 "
+                   "{:.6g})\n",
+                   t, rho, rho0);
     if (std::fabs(rho / rho0 - 1.0) > 0.1)
       lmp->error->warning(FLERR,
                           "Pair style sdpd/ve: type {} has mean mass density m d = {:.6g} (mass {} "

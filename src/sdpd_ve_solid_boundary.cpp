@@ -115,9 +115,8 @@ void SDPDVESolidBoundary::init(bool any_solid)
   if (!settings.wall_acceleration || !any_solid) return;
   acceleration_store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(ACCELERATION_STORE_ID));
   if (!acceleration_store)
-    acceleration_store = dynamic_cast<FixStoreAtom *>(
-        modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", ACCELERATION_STORE_ID,
-                                    SDPDVE::WALL_ACCELERATION_COLUMNS)));
+    acceleration_store = dynamic_cast<FixStoreAtom *>(modify->add_fix(fmt::format(
+        "{} all STORE/ATOM {} 0 0 1", ACCELERATION_STORE_ID, SDPDVE::WALL_ACCELERATION_COLUMNS)));
 }
 
 void SDPDVESolidBoundary::grow(int nmax_new)
@@ -242,7 +241,8 @@ void SDPDVESolidBoundary::compute_extrapolation(NeighList *list, double **stress
   const int nall = atom->nlocal + atom->nghost;
   double **v = atom->v;
   for (int i = 0; i < nall; i++)
-    for (int c = 0; c < 3; c++) v_seen[i][c] = v[i][c] + (material.solid(type[i]) ? slip[i][c] : 0.0);
+    for (int c = 0; c < 3; c++)
+      v_seen[i][c] = v[i][c] + (material.solid(type[i]) ? slip[i][c] : 0.0);
 }
 
 // the fluid-solid pairs of the neighbour list, grouped by solid atom in list order within each
@@ -266,8 +266,9 @@ void SDPDVESolidBoundary::collect_pairs(NeighList *list)
       found.push_back({i, j, wall, wall == i ? j : i});
     }
   }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const Candidate &a, const Candidate &b) { return a.wall < b.wall; });
+  std::stable_sort(found.begin(), found.end(), [](const Candidate &a, const Candidate &b) {
+    return a.wall < b.wall;
+  });
   segments.clear();
   pair_i.resize(found.size());
   pair_j.resize(found.size());
@@ -343,7 +344,8 @@ void SDPDVESolidBoundary::sum_wall_rows(double **stress_d2)
     double *sum = wall_sums[wall];
     sum[SUM_W] += total.w;
     // wall_polymer mirror: the solid atom carries the pressure only
-    for (int c = 0; c < 6; c++) sum[SUM_P + c] += pressure_d2 ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
+    for (int c = 0; c < 6; c++)
+      sum[SUM_P + c] += pressure_d2 ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
     for (int c = 0; c < 3; c++) sum[SUM_FLUX + c] += total.flux[c];
     for (int c = 0; c < 6; c++) sum[SUM_GAMMA + c] += total.gamma[c];
     if (moment)    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
@@ -494,8 +496,9 @@ void SDPDVESolidBoundary::tally_pair_virial(int i, int j, const double *fi,
   const SDPDVEMaterial::Rows &rows = pair->material().rows();
   const SDPDVE::SymmetricMatrix vir = pair->flux_stress()
       ? SDPDVE::pair_momentum_flux(r, fi)
-      : SDPDVE::pair_virial(domain->dimension, r, fi_rev, f_diss,
-                            rows.virial_weight[(size_t) atom->type[i] * rows.stride + atom->type[j]]);
+      : SDPDVE::pair_virial(
+            domain->dimension, r, fi_rev, f_diss,
+            rows.virial_weight[(size_t) atom->type[i] * rows.stride + atom->type[j]]);
   pair->tally_virial(i, j, vir);
 }
 
