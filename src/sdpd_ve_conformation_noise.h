@@ -38,6 +38,12 @@ inline double relaxation_source(ConformationNoise model)
   return model == ConformationNoise::TENSOR ? 0.0 : 1.0;
 }
 
+// The noise scale of both models, s = (dt/(tau Np))^(1/2) (Howto_sdpd_ve §5.5, §5.6)
+inline double conformation_noise_scale(double dt, const PolymerParams &p)
+{
+  return std::sqrt(dt / (p.tau * p.n_polymers));
+}
+
 // Why the tensor model cannot run with Np dumbbells in dimension D, or nullptr if it can. A
 // Wishart_D(n, 1) exists for real n > D - 1 and for the integers n = 1 .. D - 1 (singular).
 inline const char *tensor_noise_unsupported(double n_polymers, int dimension)
@@ -48,26 +54,16 @@ inline const char *tensor_noise_unsupported(double n_polymers, int dimension)
   return nullptr;
 }
 
-// Wishart_D(n, 1) in the top-left DxD block (the rest zero): Bartlett's decomposition W = L L^T,
-// L lower triangular with L_aa^2 ~ chi^2(n - a) and L_ab ~ N(0, 1) below the diagonal, for
-// n > D - 1; for the integers n <= D - 1 the sum of n outer products of normal D-vectors.
-inline Mat3 wishart_identity(int dimension, double n, CounterRandom &rng)
+// Wishart_D(count, 1) of an integer count in the top-left DxD block (the rest zero): the sum of
+// count outer products of normal D-vectors. The tensor noise's W for the integers
+// n = Np - D <= D - 1, where Bartlett's decomposition (bartlett_product) does not apply.
+inline Mat3 singular_wishart(int dimension, int count, CounterRandom &rng)
 {
   Mat3 w = Mat3::Zero();
-  if (n > dimension - 1.0) {
-    Mat3 l = Mat3::Zero();
-    for (int a = 0; a < dimension; ++a) {
-      l(a, a) = std::sqrt(rng.chi_squared(n - a));
-      for (int b = 0; b < a; ++b) l(a, b) = rng.gaussian();
-    }
-    w = l * l.transpose();
-  } else {
-    const int count = static_cast<int>(n);
-    for (int k = 0; k < count; ++k) {
-      Vec3 g = Vec3::Zero();
-      for (int a = 0; a < dimension; ++a) g(a) = rng.gaussian();
-      w += g * g.transpose();
-    }
+  for (int k = 0; k < count; ++k) {
+    Vec3 g = Vec3::Zero();
+    for (int a = 0; a < dimension; ++a) g(a) = rng.gaussian();
+    w += g * g.transpose();
   }
   return w;
 }
@@ -76,7 +72,7 @@ inline Mat3 wishart_identity(int dimension, double n, CounterRandom &rng)
 inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParams &p, int dimension,
                                    CounterRandom &rng)
 {
-  const double s = std::sqrt(dt / (p.tau * p.n_polymers));
+  const double s = conformation_noise_scale(dt, p);
   StepStatus status = StepStatus::OK;
   for (int a = 0; a < dimension; ++a) {
     const double r = std::sqrt(lambda[a]) + s * rng.gaussian();
@@ -90,8 +86,39 @@ inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParam
   return check_extension(lambda, p, dimension, status);
 }
 
-// tensor model: the exact Brownian sub-step of the Np dumbbells over dt, drawn LANES particles
-// at a time with the explicit half step (sdpd_ve_conformation_noise_lanes.h)
+// Tensor model: the exact Brownian sub-step of the Np dumbbells over dt (Howto_sdpd_ve §5.6),
+//   M' = (A + s B)(A + s B)^T + s^2 W,
+// over the DxD blocks (row-major D x D arrays) of a square root A of c (A A^T = c), the normals
+// B and a W ~ Wishart_D(Np - D, 1), s of conformation_noise_scale. The upper triangle is formed
+// and mirrored, so M' is exactly symmetric. The draws (sdpd_ve_conformation_noise_lanes.h) take
+// it one particle at a time and LANES at a time.
+template <int D>
+inline void noncentral_wishart(const double (&root)[D][D], double s, const double (&b)[D][D],
+                               const double (&w)[D][D], double (&m)[D][D])
+{
+  double a[D][D];
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) a[r][c] = root[r][c] + s * b[r][c];
+  for (int r = 0; r < D; ++r)
+    for (int c = r; c < D; ++c) {
+      double product = 0.0;
+      for (int k = 0; k < D; ++k) product += a[r][k] * a[c][k];
+      m[r][c] = product + s * s * w[r][c];
+      m[c][r] = m[r][c];
+    }
+}
+
+// W = L L^T from Bartlett's lower triangular factor L (zero above the diagonal, as given)
+template <int D> inline void bartlett_product(const double (&lower)[D][D], double (&w)[D][D])
+{
+  for (int r = 0; r < D; ++r)
+    for (int c = r; c < D; ++c) {
+      double sum = 0.0;
+      for (int k = 0; k < D; ++k) sum += lower[r][k] * lower[c][k];
+      w[r][c] = sum;
+      w[c][r] = sum;
+    }
+}
 
 }    // namespace SDPDVE
 

@@ -2,21 +2,22 @@
    sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
 ------------------------------------------------------------------------- */
 
-// The tensor model's noise matrices (sdpd_ve_conformation_noise.h) for LANES particles at once,
-// as fix sdpd/ve draws them. The law is the same exact non-central Wishart transition,
-//   M = (diag(lambda)^(1/2) + s B)(diag(lambda)^(1/2) + s B)^T + s^2 L L^T,
-// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1) (the tensor
-// noise's main cost when drawn one particle at a time). Here:
+// The tensor model's noise sub-step (Howto_sdpd_ve §5.6) as fix sdpd/ve draws it: the formula
+// noncentral_wishart (sdpd_ve_conformation_noise.h),
+//   M = (A + s B)(A + s B)^T + s^2 L L^T,  A A^T = c,
+// B a DxD matrix of standard normals, L Bartlett's factor of Wishart_D(Np - D, 1), with its
+// one-particle reference tensor_noise_particle and the LANES-particle version tensor_noise_lanes,
+// which is layout over the same scalar pieces and gives each lane the reference's matrix:
 //  - the words come from Philox4x32-10 under the key (seed, stream 3) with the counter
 //    (tag mod 2^32, tag div 2^32, step mod 2^32, 2^8 (step div 2^32) + block), blocks 0, 1, ...
-//    of each particle: eight lanes (four particles, two blocks) per AVX2 instruction, the same
-//    words without AVX2 (sdpd_ve_noise_simd.h). A pure function of (seed, step, tag): the result
-//    does not depend on ranks, sorting or restarts.
-//  - the normals by Marsaglia's polar method on pairs of 32-bit words, with a logarithm that the
-//    compiler vectorises (log_of_fraction below, within 2 ulp of std::log);
-//  - the chi-squared variates chi^2(n - a) = 2 Gamma((n - a)/2) by Marsaglia and Tsang's
-//    rejection with the words of block 0 as its uniforms. A rejected draw (4.8% of them at
-//    shape 1, 1.4% at 2.5, 0.3% at 10), a shape below 1 or the singular Wishart of an integer
+//    of each particle; the lanes take eight lanes (four particles, two blocks) per AVX2
+//    instruction, the same words without AVX2 (sdpd_ve_noise_simd.h). A pure function of
+//    (seed, step, tag): the result does not depend on ranks, sorting or restarts.
+//  - the normals by Marsaglia's polar method on pairs of 32-bit words (polar_normals), with a
+//    logarithm that the compiler vectorises (log_of_fraction, within 2 ulp of std::log);
+//  - the chi-squared variates chi^2(n - a) = 2 Gamma((n - a)/2) by one attempt of Marsaglia and
+//    Tsang's rejection with the words of block 0 as its uniforms. A rejected draw (4.8% of them
+//    at shape 1, 1.4% at 2.5, 0.3% at 10), a shape below 1 or the singular Wishart of an integer
 //    n <= D - 1 (the smallest Np) is drawn instead by CounterRandom (seed, stream 3, step, tag,
 //    1 + a): still a pure function of the particle, and an independent draw, so the sample stays
 //    exact.
@@ -106,84 +107,167 @@ inline Mat3 eigenvalue_root(const double *lambda, int dimension)
   return root;
 }
 
-// Lower Cholesky factors of the DxD blocks of the lanes' symmetric m (upper triangles read);
-// ok[l] = 0 where lane l is not positive definite or not finite (its root is then not to be
-// used)
-template <int D> inline void cholesky_lanes(const LaneMatrices &m, LaneMatrices &root, LaneFlag *ok)
+// How many normals a particle takes: B (D^2) first, then L below the diagonal, then one per
+// chi-squared attempt
+template <int D> struct TensorNoiseNormals {
+  static constexpr int BELOW = D * D, ATTEMPT = BELOW + D * (D - 1) / 2, WANTED = ATTEMPT + D;
+  // the lanes' buffer: a lane that still needs normals takes at most 16 more per call
+  static constexpr int ROOM = WANTED + 2 * CONFORMATION_WORDS;
+};
+
+// Marsaglia's polar method on the point (u, v) of two words: two normals and 2 where the point
+// is inside the unit disc, 0 (and finite values, to be dropped) where it is not
+inline int polar_normals(std::uint32_t word_u, std::uint32_t word_v, double &normal_u,
+                         double &normal_v)
 {
-  for (int k = 0; k < MATRIX_ELEMENTS; ++k)
-    for (int l = 0; l < LANES; ++l) root.e[k][l] = 0.0;
-  for (int l = 0; l < LANES; ++l) ok[l] = 1;
-  for (int r = 0; r < D; ++r) {
-    for (int c = 0; c < r; ++c)
-#pragma omp simd
-      for (int l = 0; l < LANES; ++l) {
-        double sum = m.e[element(c, r)][l];
-        for (int k = 0; k < c; ++k) sum -= root.e[element(r, k)][l] * root.e[element(c, k)][l];
-        root.e[element(r, c)][l] = sum / root.e[element(c, c)][l];
-      }
-#pragma omp simd
-    for (int l = 0; l < LANES; ++l) {
-      double diagonal = m.e[element(r, r)][l];
-      for (int k = 0; k < r; ++k) diagonal -= root.e[element(r, k)][l] * root.e[element(r, k)][l];
-      const bool good =
-          diagonal > 0.0 && std::fabs(diagonal) <= std::numeric_limits<double>::max();
-      ok[l] = good ? ok[l] : 0;
-      root.e[element(r, r)][l] = std::sqrt(good ? diagonal : 1.0);
+  const double u = signed_unit_of_word(word_u), v = signed_unit_of_word(word_v);
+  const double s = u * u + v * v;
+  const double t = s < 1.0 ? s : 0.5;    // any value in (0, 1): the point is dropped
+  const double scale = std::sqrt(-2.0 * log_of_fraction(t) / t);
+  normal_u = u * scale;
+  normal_v = v * scale;
+  return s < 1.0 ? 2 : 0;
+}
+
+// One attempt of Marsaglia and Tsang's rejection for Gamma(shape), shape >= 1 ("regular"): the
+// proposal d v, d = shape - 1/3, v = (1 + x/(9 d)^(1/2))^3 from a normal x, accepted with a
+// uniform u by the squeeze u < 1 - 0.0331 x^4 or else by the logarithmic test
+struct GammaProposal {
+  double d, v;
+  bool regular, positive;    // shape >= 1; 1 + x/(9 d)^(1/2) > 0
+};
+inline GammaProposal gamma_proposal(double shape, double x)
+{
+  const bool regular = shape >= 1.0;
+  const double d = regular ? shape - 1.0 / 3.0 : 1.0, c = 1.0 / std::sqrt(9.0 * d);
+  const double t = 1.0 + c * x;
+  return {d, t * t * t, regular, t > 0.0};
+}
+inline bool gamma_squeeze(double x, double u)
+{
+  const double x2 = x * x;
+  return u < 1.0 - 0.0331 * x2 * x2;
+}
+inline bool gamma_log_test(const GammaProposal &g, double x, double u)
+{
+  return std::log(u) < 0.5 * (x * x) + g.d - g.d * g.v + g.d * std::log(g.v);
+}
+
+// The Gamma((n - a)/2) of Bartlett's L_aa where the attempt fails (or the shape is below 1): an
+// independent draw by CounterRandom (seed, stream 3, step, tag, 1 + a), still a pure function
+// of the particle, so that the sample stays exact
+inline double gamma_retry(std::uint64_t seed, std::uint64_t step, std::uint64_t tag, int a,
+                          double shape)
+{
+  CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag, 1 + a);
+  return retry.gamma(shape);
+}
+
+// Bartlett's L_aa = chi^2(n - a)^(1/2) = (2 Gamma((n - a)/2))^(1/2) from the attempt's normal x
+// and uniform u (|.|: the lanes also take it of idle lanes' rejected proposals)
+inline double bartlett_diagonal(double gamma)
+{
+  return std::sqrt(2.0 * std::fabs(gamma));
+}
+inline double bartlett_diagonal(std::uint64_t seed, std::uint64_t step, std::uint64_t tag, int a,
+                                double n, double x, double u)
+{
+  const double shape = 0.5 * (n - a);
+  const GammaProposal g = gamma_proposal(shape, x);
+  const bool accepted = g.regular && g.positive && (gamma_squeeze(x, u) || gamma_log_test(g, x, u));
+  return bartlett_diagonal(accepted ? g.d * g.v : gamma_retry(seed, step, tag, a, shape));
+}
+
+// One particle's normals (TensorNoiseNormals order) and the attempts' three uniforms: block 0's
+// words 0 .. 2 are the uniforms, the point pairs (words 0, 1) and (2, 3) of blocks 1, 2, ...
+// the normals, in order; past block 255 (probability below 1e-300) CounterRandom (..., 4)
+inline void particle_normals(std::uint64_t seed, std::uint64_t step, std::uint64_t tag, int wanted,
+                             double *normal, double *uniform)
+{
+  const std::uint32_t stream = static_cast<std::uint32_t>(NoiseStream::CONFORMATION);
+  const std::uint32_t step_hi = static_cast<std::uint32_t>(step >> 32) << 8;
+  int have = 0;
+  for (std::uint32_t block = 0; block < 256 && have < wanted; ++block) {
+    const PhiloxWords r =
+        philox4x32_10(static_cast<std::uint32_t>(tag), static_cast<std::uint32_t>(tag >> 32),
+                      static_cast<std::uint32_t>(step), step_hi | block,
+                      static_cast<std::uint32_t>(seed), stream);
+    for (int w = 0; w < 3 && block == 0; ++w) uniform[w] = unit_of_word(r.w[w]);
+    for (int p = 0; p < 2 && block > 0 && have < wanted; ++p) {
+      double pair[2];
+      if (!polar_normals(r.w[2 * p], r.w[2 * p + 1], pair[0], pair[1])) continue;
+      for (int k = 0; k < 2 && have < wanted; ++k) normal[have++] = pair[k];
     }
   }
+  CounterRandom more(seed, NoiseStream::CONFORMATION, step, tag, 4);
+  while (have < wanted) normal[have++] = more.gaussian();
 }
 
-// the same for one matrix: false where m is not positive definite (or not finite)
-inline bool cholesky_factor(const Mat3 &m, int dimension, Mat3 &root)
-{
-  LaneMatrices lanes, roots;
-  for (int l = 0; l < LANES; ++l) lanes.set(l, l == 0 ? m : Mat3::Identity());
-  LaneFlag ok[LANES];
-  if (dimension == 3)
-    cholesky_lanes<3>(lanes, roots, ok);
-  else
-    cholesky_lanes<2>(lanes, roots, ok);
-  root = roots.get(0);
-  return ok[0] != 0;
-}
-
-// The tensor noise matrices M' = (A + s B)(A + s B)^T + s^2 W of count (<= LANES) particles from
-// square roots A A^T = c of their conformations (any root: B is isotropic, so (A Q + s B) has
-// the law of (A + s B) Q for orthogonal Q), in the basis that A is given in, lane-minor as the
-// conformation step's matrices; in 2D out_of_plane[l] is M'(2, 2), the inert axis. From tags,
-// Np and tau. Every lane is formed (the idle ones from tag 0 and the first particle's polymer)
-// and the lanes never mix.
+// The one-particle reference of the tensor noise sub-step (Howto_sdpd_ve §5.6): M' of
+// noncentral_wishart from a square root A of c (its DxD block; in 2D M'(2, 2) = out_of_plane),
+// W by Bartlett's decomposition from the particle's normals, or for the integer n = Np - D <=
+// D - 1 the singular Wishart of singular_wishart (CounterRandom (..., 1)). tensor_noise_lanes
+// gives each lane bit for bit this matrix.
 template <int D>
-inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count,
-                               const std::uint64_t *tag, const LaneMatrices &root,
-                               const double *out_of_plane, const PolymerParams *const *polymer,
-                               double dt, LaneMatrices &out, bool allow_simd = true)
+inline Mat3 tensor_noise_particle(std::uint64_t seed, std::uint64_t step, std::uint64_t tag,
+                                  const Mat3 &root, double out_of_plane, const PolymerParams &p,
+                                  double dt)
 {
-  // normals per particle: B (D^2), L below the diagonal, one per chi-squared attempt
-  constexpr int BELOW = D * D, ATTEMPT = BELOW + D * (D - 1) / 2, WANTED = ATTEMPT + D;
-  // (a lane that still needs normals takes at most 16 more per call: room for 14 + 16)
-  constexpr int ROOM = WANTED + 2 * CONFORMATION_WORDS;
+  using N = TensorNoiseNormals<D>;
+  double normal[N::WANTED], uniform[3];
+  particle_normals(seed, step, tag, N::WANTED, normal, uniform);
+  const double s = conformation_noise_scale(dt, p), n = p.n_polymers - D;
+  double a[D][D], b[D][D], lower[D][D] = {}, w[D][D], m[D][D];
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) {
+      a[r][c] = root(r, c);
+      b[r][c] = normal[r * D + c];
+    }
+  if (n > D - 1.0) {
+    for (int r = 0; r < D; ++r) {
+      for (int c = 0; c < r; ++c) lower[r][c] = normal[N::BELOW + r * (r - 1) / 2 + c];
+      lower[r][r] = bartlett_diagonal(seed, step, tag, r, n, normal[N::ATTEMPT + r], uniform[r]);
+    }
+    bartlett_product<D>(lower, w);
+  } else {
+    CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag, 1);
+    const Mat3 singular = singular_wishart(D, static_cast<int>(n), retry);
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) w[r][c] = singular(r, c);
+  }
+  noncentral_wishart<D>(a, s, b, w, m);
+  Mat3 out = Mat3::Zero();
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) out(r, c) = m[r][c];
+  if (D == 2) out(2, 2) = out_of_plane;
+  return out;
+}
+
+// The lanes' normals and uniforms, normal[k][l] and uniform[a][l] as particle_normals gives
+// them: LANES particles' words at once (conformation_words), the polar method in one flat loop
+// that vectorises, each lane keeping its accepted points in order (written always, counted
+// where inside: no branch on the 21% of points outside the disc). A lane that has enough takes
+// no more calls.
+template <int D>
+inline void conformation_normals_lanes(std::uint64_t seed, std::uint64_t step, int count,
+                                       const std::uint64_t *tag, bool allow_simd,
+                                       double (*normal)[LANES], double (*uniform)[LANES])
+{
+  constexpr int WANTED = TensorNoiseNormals<D>::WANTED;
+  constexpr int POINTS = CONFORMATION_WORDS / 2, FLAT = POINTS * LANES;
   std::uint32_t tag_lo[LANES] = {}, tag_hi[LANES] = {};
   for (int l = 0; l < count; ++l) {
     tag_lo[l] = static_cast<std::uint32_t>(tag[l]);
     tag_hi[l] = static_cast<std::uint32_t>(tag[l] >> 32);
   }
-  alignas(64) double normal[ROOM][LANES];
   int have[LANES] = {};
-  // the chi-squared attempts' uniforms: words 0 .. 2 of call 0
-  alignas(64) double uniform[3][LANES];
   std::uint32_t words[CONFORMATION_WORDS][LANES];
-  for (int call = 0;; ++call) {
+  for (int call = 0; call < 64; ++call) {    // blocks 0 .. 255, as particle_normals
     conformation_words(static_cast<std::uint32_t>(seed), step, tag_lo, tag_hi, call, words,
                        allow_simd);
-    // call 0 keeps its first block for the uniforms; the polar method takes word pairs
-    const int first = call == 0 ? 4 : 0;
-    if (call == 0)
-      for (int a = 0; a < 3; ++a)
-        for (int l = 0; l < LANES; ++l) uniform[a][l] = unit_of_word(words[a][l]);
-    // the points (u, v) of words 2p, 2p + 1, lane by lane in one flat loop that vectorises
-    constexpr int POINTS = CONFORMATION_WORDS / 2, FLAT = POINTS * LANES;
+    const int first = call == 0 ? 2 : 0;    // call 0's first block holds the uniforms
+    for (int a = 0; a < 3 && call == 0; ++a)
+      for (int l = 0; l < LANES; ++l) uniform[a][l] = unit_of_word(words[a][l]);
     std::uint32_t word_u[FLAT], word_v[FLAT];
     for (int p = 0; p < POINTS; ++p)
       for (int l = 0; l < LANES; ++l) {
@@ -193,119 +277,126 @@ inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count
     double nu[FLAT], nv[FLAT];
     int inside[FLAT];
 #pragma omp simd
-    for (int q = first / 2 * LANES; q < FLAT; ++q) {
-      const double u = signed_unit_of_word(word_u[q]);
-      const double v = signed_unit_of_word(word_v[q]);
-      const double s = u * u + v * v;
-      inside[q] = s < 1.0 ? 2 : 0;
-      const double t = s < 1.0 ? s : 0.5;    // any value in (0, 1): the point is dropped
-      const double scale = std::sqrt(-2.0 * log_of_fraction(t) / t);
-      nu[q] = u * scale;
-      nv[q] = v * scale;
-    }
-    // each lane keeps its accepted points in order: written always, counted where inside (no
-    // branch on the 21% of points outside the disc); a lane that has enough takes no more
+    for (int q = first * LANES; q < FLAT; ++q)
+      inside[q] = polar_normals(word_u[q], word_v[q], nu[q], nv[q]);
     bool done = true;
     for (int l = 0; l < LANES; ++l) {
       if (have[l] >= WANTED) continue;
-      for (int p = first / 2; p < POINTS; ++p) {
+      for (int p = first; p < POINTS; ++p) {
         normal[have[l]][l] = nu[p * LANES + l];
         normal[have[l] + 1][l] = nv[p * LANES + l];
         have[l] += inside[p * LANES + l];
       }
       done = done && (have[l] >= WANTED || l >= count);
     }
-    // 2^8 blocks per step; the chance of needing more than the first 64 is below 1e-300
-    if (done || call == 63) break;
+    if (done) break;
   }
-  for (int l = 0; l < count; ++l) {    // (never in practice: the rest one particle at a time)
+  for (int l = 0; l < count; ++l) {
     if (have[l] >= WANTED) continue;
     CounterRandom more(seed, NoiseStream::CONFORMATION, step, tag[l], 4);
     while (have[l] < WANTED) normal[have[l]++][l] = more.gaussian();
   }
+}
+
+// Bartlett's diagonal L_aa of every lane, as bartlett_diagonal: the proposals and squeezes in
+// the lanes, the logarithmic tests and the retries one lane at a time. Lanes with the singular
+// Wishart (n <= D - 1) are skipped (their values are not used).
+template <int D>
+inline void bartlett_diagonal_lanes(std::uint64_t seed, std::uint64_t step, int count,
+                                    const std::uint64_t *tag, const double *n,
+                                    const double (*attempt_normal)[LANES],
+                                    const double (*uniform)[LANES], double (*diagonal)[LANES])
+{
+  for (int r = 0; r < D; ++r) {
+    LaneFlag accepted[LANES], log_test[LANES];
+    double gamma[LANES], d_of[LANES], v_of[LANES];
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) {
+      const GammaProposal g = gamma_proposal(0.5 * (n[l] - r), attempt_normal[r][l]);
+      const bool squeeze = gamma_squeeze(attempt_normal[r][l], uniform[r][l]);
+      accepted[l] = g.regular && g.positive && squeeze;
+      log_test[l] = g.regular && g.positive && !squeeze;
+      gamma[l] = g.d * g.v;
+      d_of[l] = g.d;
+      v_of[l] = g.v;
+    }
+    for (int l = 0; l < count; ++l) {
+      if (!(n[l] > D - 1.0)) continue;
+      if (log_test[l])
+        accepted[l] =
+            gamma_log_test({d_of[l], v_of[l], true, true}, attempt_normal[r][l], uniform[r][l]);
+      if (!accepted[l]) gamma[l] = gamma_retry(seed, step, tag[l], r, 0.5 * (n[l] - r));
+    }
+#pragma omp simd
+    for (int l = 0; l < LANES; ++l) diagonal[r][l] = bartlett_diagonal(gamma[l]);
+  }
+}
+
+// M' of noncentral_wishart in every lane, W from Bartlett's factor (the normals below the
+// diagonal and the diagonal from bartlett_diagonal_lanes); in 2D the out-of-plane entry
+template <int D>
+inline void wishart_lanes(const LaneMatrices &root, const double *s, const double (*normal)[LANES],
+                          const double (*diagonal)[LANES], const double *out_of_plane,
+                          LaneMatrices &out)
+{
+  using N = TensorNoiseNormals<D>;
+  for (int k = 0; k < MATRIX_ELEMENTS; ++k)
+    for (int l = 0; l < LANES; ++l) out.e[k][l] = k == diagonal_element(2) ? out_of_plane[l] : 0.0;
+#pragma omp simd
+  for (int l = 0; l < LANES; ++l) {
+    double a[D][D], b[D][D], lower[D][D], w[D][D], m[D][D];
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) {
+        a[r][c] = root.e[element(r, c)][l];
+        b[r][c] = normal[r * D + c][l];
+        lower[r][c] = c < r ? normal[N::BELOW + r * (r - 1) / 2 + c][l]
+                            : (c == r ? diagonal[r][l] : 0.0);
+      }
+    bartlett_product<D>(lower, w);
+    noncentral_wishart<D>(a, s[l], b, w, m);
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) out.e[element(r, c)][l] = m[r][c];
+  }
+}
+
+// The tensor noise matrices M' of count (<= LANES) particles, lane-minor as the conformation
+// step's matrices, from square roots A A^T = c of their conformations (any root: B is
+// isotropic, so (A Q + s B) has the law of (A + s B) Q for orthogonal Q), in the basis that A
+// is given in; in 2D out_of_plane[l] is M'(2, 2), the inert axis. From tags, Np and tau. Lane l
+// is tensor_noise_particle of particle l; every lane is formed (the idle ones from tag 0 and the
+// first particle's polymer) and the lanes never mix.
+template <int D>
+inline void tensor_noise_lanes(std::uint64_t seed, std::uint64_t step, int count,
+                               const std::uint64_t *tag, const LaneMatrices &root,
+                               const double *out_of_plane, const PolymerParams *const *polymer,
+                               double dt, LaneMatrices &out, bool allow_simd = true)
+{
+  using N = TensorNoiseNormals<D>;
+  alignas(64) double normal[N::ROOM][LANES], uniform[3][LANES], diagonal[D][LANES];
+  conformation_normals_lanes<D>(seed, step, count, tag, allow_simd, normal, uniform);
   double s[LANES], n[LANES];
   for (int l = 0; l < LANES; ++l) {
     const PolymerParams &p = *polymer[l < count ? l : 0];
-    s[l] = std::sqrt(dt / (p.tau * p.n_polymers));
+    s[l] = conformation_noise_scale(dt, p);
     n[l] = p.n_polymers - D;
   }
-  // Bartlett's factor L of Wishart_D(n, 1): L_aa^2 ~ chi^2(n - a) = 2 Gamma((n - a)/2) by
-  // Marsaglia and Tsang from the attempt's normal and uniform (its squeeze in the lanes, the
-  // logarithmic test and the rejections one lane at a time), L_ab ~ N(0, 1) below the diagonal
-  alignas(64) double diagonal[D][LANES];
-  for (int r = 0; r < D; ++r) {
-    LaneFlag accepted[LANES], log_test[LANES];
-    double gamma[LANES], dd_of[LANES], v_of[LANES];
-#pragma omp simd
-    for (int l = 0; l < LANES; ++l) {
-      const double shape = 0.5 * (n[l] - r);
-      const bool regular = shape >= 1.0;
-      const double dd = regular ? shape - 1.0 / 3.0 : 1.0, cc = 1.0 / std::sqrt(9.0 * dd);
-      const double x = normal[ATTEMPT + r][l], t = 1.0 + cc * x, u = uniform[r][l];
-      const double v = t * t * t, x2 = x * x;
-      const bool squeeze = u < 1.0 - 0.0331 * x2 * x2;
-      accepted[l] = regular && t > 0.0 && squeeze;
-      log_test[l] = regular && t > 0.0 && !squeeze;
-      gamma[l] = dd * v;
-      dd_of[l] = dd;
-      v_of[l] = v;
-    }
-    for (int l = 0; l < count; ++l) {
-      if (!(n[l] > D - 1.0)) continue;    // the singular Wishart, below
-      if (log_test[l]) {
-        const double x = normal[ATTEMPT + r][l], x2 = x * x, dd = dd_of[l], v = v_of[l];
-        accepted[l] = std::log(uniform[r][l]) < 0.5 * x2 + dd - dd * v + dd * std::log(v);
-      }
-      if (!accepted[l]) {
-        CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1 + r);
-        gamma[l] = retry.gamma(0.5 * (n[l] - r));
-      }
-    }
-#pragma omp simd
-    for (int l = 0; l < LANES; ++l) diagonal[r][l] = std::sqrt(2.0 * std::fabs(gamma[l]));
-  }
-  // M' = (A + s B)(A + s B)^T + s^2 L L^T over the DxD block; L_rk below the diagonal is
-  // normal BELOW + r (r - 1)/2 + k (zero above: the sums over k < D add exact zeros)
-  LaneMatrices a, lower;
-  for (int r = 0; r < D; ++r)
-    for (int c = 0; c < D; ++c)
-      for (int l = 0; l < LANES; ++l) {
-        a.e[element(r, c)][l] = root.e[element(r, c)][l] + s[l] * normal[r * D + c][l];
-        lower.e[element(r, c)][l] =
-            c < r ? normal[BELOW + r * (r - 1) / 2 + c][l] : (c == r ? diagonal[r][l] : 0.0);
-      }
-  for (int r = 0; r < 3; ++r)
-    for (int c = r; c < 3; ++c) {
-      const int rc = element(r, c), cr = element(c, r);
-      if (r >= D || c >= D) {
-        for (int l = 0; l < LANES; ++l) {
-          out.e[rc][l] = r == c ? out_of_plane[l] : 0.0;
-          out.e[cr][l] = out.e[rc][l];
-        }
-        continue;
-      }
-#pragma omp simd
-      for (int l = 0; l < LANES; ++l) {
-        double product = 0.0, wishart = 0.0;
-        for (int k = 0; k < D; ++k) {
-          product += a.e[element(r, k)][l] * a.e[element(c, k)][l];
-          wishart += lower.e[element(r, k)][l] * lower.e[element(c, k)][l];
-        }
-        out.e[rc][l] = product + s[l] * s[l] * wishart;
-      }
-      for (int l = 0; l < LANES; ++l) out.e[cr][l] = out.e[rc][l];
-    }
+  bartlett_diagonal_lanes<D>(seed, step, count, tag, n, normal + N::ATTEMPT, uniform, diagonal);
+  wishart_lanes<D>(root, s, normal, diagonal, out_of_plane, out);
   // the singular Wishart of an integer n <= D - 1: one particle at a time
   for (int l = 0; l < count; ++l) {
     if (n[l] > D - 1.0) continue;
     CounterRandom retry(seed, NoiseStream::CONFORMATION, step, tag[l], 1);
-    const Mat3 w = wishart_identity(D, n[l], retry);
+    const Mat3 singular = singular_wishart(D, static_cast<int>(n[l]), retry);
+    double a[D][D], b[D][D], w[D][D], m[D][D];
     for (int r = 0; r < D; ++r)
       for (int c = 0; c < D; ++c) {
-        double product = 0.0;
-        for (int k = 0; k < D; ++k) product += a.e[element(r, k)][l] * a.e[element(c, k)][l];
-        out.e[element(r, c)][l] = product + s[l] * s[l] * w(r, c);
+        a[r][c] = root.e[element(r, c)][l];
+        b[r][c] = normal[r * D + c][l];
+        w[r][c] = singular(r, c);
       }
+    noncentral_wishart<D>(a, s[l], b, w, m);
+    for (int r = 0; r < D; ++r)
+      for (int c = 0; c < D; ++c) out.e[element(r, c)][l] = m[r][c];
   }
 }
 
@@ -374,8 +465,7 @@ inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64
   }
   tensor_noise_lanes<D>(seed, step, lanes, tag, root, out_of_plane, polymer, dt, noisy);
   rediagonalise(noisy, lanes, D, lambda, evec, status);
-  for (int l = 0; l < lanes; ++l)
-    status[l] = check_extension(lambda[l], *polymer[l], D, status[l]);
+  for (int l = 0; l < lanes; ++l) status[l] = check_extension(lambda[l], *polymer[l], D, status[l]);
 }
 
 inline void explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,

@@ -483,18 +483,19 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
 
 TEST(ConformationNoise, WishartMoments)
 {
-  // Wishart_D(n, 1): E W = n 1, Var W_ab = n (a != b), Var W_aa = 2n. n = 2.5 in 3D (Bartlett
-  // with a fractional chi^2), n = 1 in 3D (rank one), n = 7 in 2D.
+  // Wishart_D(n, 1) of an integer n (the tensor noise's W for n = Np - D <= D - 1; Bartlett's
+  // is checked in LaneSubStepHasTheExactTransitionMoments): E W = n 1, Var W_ab = n (a != b),
+  // Var W_aa = 2n. n = 1, 2 in 3D (rank one, two), n = 7 in 2D.
   struct Case {
     int dim;
     double n;
   };
-  for (const Case c : {Case{3, 2.5}, Case{3, 1.0}, Case{2, 7.0}}) {
+  for (const Case c : {Case{3, 2.0}, Case{3, 1.0}, Case{2, 7.0}}) {
     Moments diag, off, mean_off;
     const int samples = 60000;
     for (int id = 0; id < samples; ++id) {
       CounterRandom r(11, NoiseStream::CONFORMATION, 3, id, 0);
-      const Mat3 w = wishart_identity(c.dim, c.n, r);
+      const Mat3 w = singular_wishart(c.dim, static_cast<int>(c.n), r);
       diag.add(w(c.dim - 1, c.dim - 1));
       off.add(w(0, 1));
     }
@@ -586,8 +587,8 @@ TEST(ConformationNoise, LaneSubStepHasTheExactTransitionMoments)
   // particles at a time: M = (diag(l)^1/2 + s B)(...)^T + s^2 W, W ~ Wishart_D(Np - D, 1),
   // s^2 = dt/(tau Np): mean l + Np s^2, Var M_xy = s^2 (l_x + l_y) + Np s^4,
   // Var M_xx = 4 l_x s^2 + 2 Np s^4.
-  // Np = 5 (3D: chi^2 shapes 1, 0.5, the second by the fallback), 6 (shapes 1.5, 1, 0.5),
-  // 4 (3D: the singular Wishart of n = 1), 10 in 2D.
+  // Np = 5 (3D: the singular Wishart of n = 2), 6 (shapes 1.5, 1, 0.5, the last by the
+  // retry), 4 (3D: the singular Wishart of n = 1), 10 in 2D.
   struct Case {
     int dim;
     double np;
@@ -706,6 +707,144 @@ TEST(ConformationNoise, LanesNeverMix)
       EXPECT_EQ(plain[l], alone) << "lane " << l;
     }
     EXPECT_NE(group[0], group[3]);    // same eigenvalues, other tag and Np
+  }
+}
+
+// ---- the lanes against the one-particle reference (tensor_noise_particle) --------------------
+
+TEST(ConformationNoise, WishartFormulaIsTheNonCentralWishartStep)
+{
+  // noncentral_wishart and bartlett_product against the matrix products they stand for,
+  // (A + s B)(A + s B)^T + s^2 L L^T, to round-off; the result exactly symmetric
+  double root[3][3] = {{1.2, 0.0, 0.0}, {0.3, 0.9, 0.0}, {-0.2, 0.1, 1.1}};
+  double b[3][3] = {{0.5, -1.1, 0.2}, {1.7, 0.3, -0.4}, {-0.8, 0.6, 2.1}};
+  double lower[3][3] = {{1.9, 0.0, 0.0}, {0.7, 1.3, 0.0}, {-0.5, 1.2, 0.8}};
+  double w[3][3], m[3][3];
+  const double s = 0.07;
+  bartlett_product<3>(lower, w);
+  noncentral_wishart<3>(root, s, b, w, m);
+  Mat3 ea, eb, el;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      ea(r, c) = root[r][c];
+      eb(r, c) = b[r][c];
+      el(r, c) = lower[r][c];
+    }
+  const Mat3 want = (ea + s * eb) * (ea + s * eb).transpose() + s * s * el * el.transpose();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(m[r][c], want(r, c), 1e-15 * want.norm()) << r << c;
+      EXPECT_EQ(m[r][c], m[c][r]);
+    }
+  EXPECT_EQ(conformation_noise_scale(0.2, hookean(8.0, 2.0)), std::sqrt(0.2 / 16.0));
+}
+
+TEST(ConformationNoise, LaneNormalsAreEachParticlesNormals)
+{
+  // conformation_normals_lanes gives each lane the normals and uniforms of particle_normals,
+  // bit for bit, with and without AVX2, all lanes or a few
+  std::uint64_t tags[LANES];
+  for (int l = 0; l < LANES; ++l) tags[l] = 1 + 37 * l + (l % 3 == 0 ? (5ull << 32) : 0);
+  for (std::uint64_t step : {1ull, 977ull, (2ull << 32) + 5})
+    for (int count : {LANES, 3})
+      for (bool simd : {true, false}) {
+        constexpr int WANTED = TensorNoiseNormals<3>::WANTED;
+        alignas(64) double normal[TensorNoiseNormals<3>::ROOM][LANES], uniform[3][LANES];
+        conformation_normals_lanes<3>(4, step, count, tags, simd, normal, uniform);
+        for (int l = 0; l < count; ++l) {
+          double want[WANTED], want_uniform[3];
+          particle_normals(4, step, tags[l], WANTED, want, want_uniform);
+          for (int k = 0; k < WANTED; ++k) ASSERT_EQ(normal[k][l], want[k]) << l << " " << k;
+          for (int a = 0; a < 3; ++a) ASSERT_EQ(uniform[a][l], want_uniform[a]);
+        }
+      }
+}
+
+namespace {
+// how a particle's Bartlett diagonal is drawn (from the reference's own pieces): counts of
+// squeezes, logarithmic tests that accept and retries (rejections and shapes below 1)
+struct BartlettPaths {
+  long squeeze = 0, log_test = 0, retry = 0;
+};
+template <int D>
+void count_paths(std::uint64_t seed, std::uint64_t step, std::uint64_t tag, double n,
+                 BartlettPaths &paths)
+{
+  if (!(n > D - 1.0)) return;
+  using N = TensorNoiseNormals<D>;
+  double normal[N::WANTED], uniform[3];
+  particle_normals(seed, step, tag, N::WANTED, normal, uniform);
+  for (int a = 0; a < D; ++a) {
+    const double x = normal[N::ATTEMPT + a];
+    const GammaProposal g = gamma_proposal(0.5 * (n - a), x);
+    if (g.regular && g.positive && gamma_squeeze(x, uniform[a]))
+      ++paths.squeeze;
+    else if (g.regular && g.positive && gamma_log_test(g, x, uniform[a]))
+      ++paths.log_test;
+    else
+      ++paths.retry;
+  }
+}
+
+// tensor_noise_lanes against tensor_noise_particle, lane by lane: the same matrix bit for bit,
+// for `particles` particles of Np, each from its own non-diagonal root of c (lower triangular
+// as fix sdpd/ve's Cholesky factors, or full)
+template <int D> void lanes_are_the_reference(double np, int particles, BartlettPaths &paths)
+{
+  const PolymerParams p = hookean(np, 1.5);
+  const PolymerParams *polymer[LANES];
+  std::fill(polymer, polymer + LANES, &p);
+  const double dt = 0.3;
+  for (int first = 0; first < particles; first += LANES) {
+    const int count = std::min(LANES, particles - first);
+    std::uint64_t tag[LANES];
+    LaneMatrices root, out;
+    Mat3 roots[LANES];
+    double inert[LANES];
+    for (int l = 0; l < LANES; ++l) {
+      const double x = 0.01 * (first + l);
+      roots[l] << 1.0 + 0.5 * std::sin(x), 0.0, 0.0, 0.3 * std::cos(3 * x), 0.8 + 0.1 * x, 0.0,
+          0.2 * std::sin(5 * x), -0.1, 1.3;
+      if (l % 2) roots[l](0, 1) = 0.05;    // any root will do
+      tag[l] = first + l + 1 + (l % 5 == 0 ? (1ull << 32) : 0);
+      inert[l] = 1.0 + 0.1 * l;
+      root.set(l, roots[l]);
+    }
+    for (bool simd : {true, false}) {
+      const std::uint64_t step = simd ? 12 : (3ull << 32) + 12;
+      tensor_noise_lanes<D>(7, step, count, tag, root, inert, polymer, dt, out, simd);
+      for (int l = 0; l < count; ++l) {
+        const Mat3 want = tensor_noise_particle<D>(7, step, tag[l], roots[l], inert[l], p, dt);
+        ASSERT_EQ(out.get(l), want) << D << "D, Np " << np << ", tag " << tag[l];
+        if (simd) count_paths<D>(7, step, tag[l], np - D, paths);
+      }
+    }
+  }
+}
+}    // namespace
+
+TEST(ConformationNoise, LanesAreTheParticleReference)
+{
+  // every Np path of the lanes: the singular Wishart (3D Np = 4, 5 and 2D Np = 3: n = 1, 2, 1),
+  // shapes below 1 (retried), shapes from 1 up (squeeze, logarithmic test, rejection), large Np
+  for (double np : {4.0, 5.0, 5.5, 6.0, 7.25, 10.0, 40.0, 1000.0}) {
+    BartlettPaths paths;
+    lanes_are_the_reference<3>(np, 3 * LANES + 5, paths);
+    if (np == 5.5) EXPECT_GT(paths.retry, 0);    // shape 0.75
+  }
+  for (double np : {3.0, 4.0, 4.5, 6.0, 12.0, 100.0}) {
+    BartlettPaths paths;
+    lanes_are_the_reference<2>(np, 3 * LANES + 5, paths);
+  }
+  // enough particles at small shapes that the rare paths are taken: Np = 6 in 3D (shapes 1.5, 1,
+  // 0.5), Np = 4 in 2D (shapes 1, 0.5); rejections are 4.8% at shape 1, the log test a few %
+  BartlettPaths three, two;
+  lanes_are_the_reference<3>(6.0, 1600, three);
+  lanes_are_the_reference<2>(4.0, 1600, two);
+  for (const BartlettPaths &paths : {three, two}) {
+    EXPECT_GT(paths.squeeze, 1000);
+    EXPECT_GT(paths.log_test, 5);
+    EXPECT_GT(paths.retry, 1600);    // every shape 0.5 and the rejections at shape 1
   }
 }
 
