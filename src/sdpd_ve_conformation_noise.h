@@ -68,7 +68,7 @@ inline Mat3 singular_wishart(int dimension, int count, CounterRandom &rng)
   return w;
 }
 
-// eigen model: the exact noise sub-step of each eigenvalue over dt
+// eigen model: the exact noise sub-step of each eigenvalue over dt (Howto_sdpd_ve §5.5)
 inline StepStatus eigen_noise_step(double *lambda, double dt, const PolymerParams &p, int dimension,
                                    CounterRandom &rng)
 {

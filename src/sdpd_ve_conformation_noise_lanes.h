@@ -203,11 +203,11 @@ inline void particle_normals(std::uint64_t seed, std::uint64_t step, std::uint64
   while (have < wanted) normal[have++] = more.gaussian();
 }
 
-// The one-particle reference of the tensor noise sub-step (Howto_sdpd_ve §5.6): M' of
-// noncentral_wishart from a square root A of c (its DxD block; in 2D M'(2, 2) = out_of_plane),
-// W by Bartlett's decomposition from the particle's normals, or for the integer n = Np - D <=
-// D - 1 the singular Wishart of singular_wishart (CounterRandom (..., 1)). tensor_noise_lanes
-// gives each lane bit for bit this matrix.
+// The one-particle reference of the tensor noise sub-step: M' of noncentral_wishart from a
+// square root A of c (its DxD block; in 2D M'(2, 2) = out_of_plane) and W by Bartlett's
+// decomposition from the particle's normals, or, for an integer n = Np - D <= D - 1, the
+// singular_wishart of CounterRandom (..., 1). tensor_noise_lanes gives each lane bit for bit
+// this matrix.
 template <int D>
 inline Mat3 tensor_noise_particle(std::uint64_t seed, std::uint64_t step, std::uint64_t tag,
                                   const Mat3 &root, double out_of_plane, const PolymerParams &p,
