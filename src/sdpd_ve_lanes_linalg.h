@@ -48,13 +48,13 @@ constexpr int element_column(int k)
   return k % 3;
 }
 
-// The conformation step (sdpd_ve_conformation.h) works on LANES particles at once, stored lane-minor (element k of the row-major 3x3
-// matrix of lane l at e[k][l]), so that every operation below is one loop over the lanes that
-// the compiler turns into SIMD code. The lanes never mix: each lane gets bit for bit the result
-// it would get alone (a single particle is one lane, the others idle). Sixteen lanes are four
-// AVX2 vectors (two AVX-512) per operation: the Jacobi rotations below are chains of dependent
-// square roots and divisions, and independent vectors keep the divider busy (the results do not
-// depend on the number of lanes).
+// LANES matrices at once, stored lane-minor (element k of the row-major 3x3 matrix of lane l at
+// e[k][l]), so that every operation below is one loop over the lanes that the compiler turns
+// into SIMD code. The lanes never mix: each lane gets bit for bit the result it would get alone
+// (a single matrix is one lane, the others idle). Sixteen lanes are four AVX2 vectors (two
+// AVX-512) per operation: the Jacobi rotations below are chains of dependent square roots and
+// divisions, and independent vectors keep the divider busy (the results do not depend on the
+// number of lanes).
 constexpr int LANES = 16;
 // per-lane flags as wide as a double, so that flags and values share the vector lanes
 using LaneFlag = std::int64_t;
