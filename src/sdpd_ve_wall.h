@@ -27,8 +27,8 @@
 #ifndef SDPD_VE_WALL_H
 #define SDPD_VE_WALL_H
 
-#include "sdpd_ve_lanes_linalg.h"
 #include "sdpd_ve_friction.h"
+#include "sdpd_ve_lanes_linalg.h"
 
 #include <cmath>
 
