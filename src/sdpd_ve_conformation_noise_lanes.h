@@ -129,29 +129,7 @@ inline int polar_normals(std::uint32_t word_u, std::uint32_t word_v, double &nor
   return s < 1.0 ? 2 : 0;
 }
 
-// One attempt of Marsaglia and Tsang's rejection for Gamma(shape), shape >= 1 ("regular"): the
-// proposal d v, d = shape - 1/3, v = (1 + x/(9 d)^(1/2))^3 from a normal x, accepted with a
-// uniform u by the squeeze u < 1 - 0.0331 x^4 or else by the logarithmic test
-struct GammaProposal {
-  double d, v;
-  bool regular, positive;    // shape >= 1; 1 + x/(9 d)^(1/2) > 0
-};
-inline GammaProposal gamma_proposal(double shape, double x)
-{
-  const bool regular = shape >= 1.0;
-  const double d = regular ? shape - 1.0 / 3.0 : 1.0, c = 1.0 / std::sqrt(9.0 * d);
-  const double t = 1.0 + c * x;
-  return {d, t * t * t, regular, t > 0.0};
-}
-inline bool gamma_squeeze(double x, double u)
-{
-  const double x2 = x * x;
-  return u < 1.0 - 0.0331 * x2 * x2;
-}
-inline bool gamma_log_test(const GammaProposal &g, double x, double u)
-{
-  return std::log(u) < 0.5 * (x * x) + g.d - g.d * g.v + g.d * std::log(g.v);
-}
+// The attempts of Marsaglia and Tsang's rejection: gamma_proposal and its tests (sdpd_ve_noise.h).
 
 // The Gamma((n - a)/2) of Bartlett's L_aa where the attempt fails (or the shape is below 1): an
 // independent draw by CounterRandom (seed, stream 3, step, tag, 1 + a), still a pure function

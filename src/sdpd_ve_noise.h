@@ -34,6 +34,30 @@ enum class NoiseStream : std::uint64_t {
   WALL = 4              // per-solid-atom noise of the mirrored wall velocity (sdpd_ve_wall.h)
 };
 
+// One attempt of Marsaglia and Tsang's (2000) rejection for Gamma(shape), shape >= 1 ("regular"): the
+// proposal d v, d = shape - 1/3, v = (1 + x/(9 d)^(1/2))^3 from a normal x, accepted with a
+// uniform u by the squeeze u < 1 - 0.0331 x^4 or else by the logarithmic test
+struct GammaProposal {
+  double d, v;
+  bool regular, positive;    // shape >= 1; 1 + x/(9 d)^(1/2) > 0
+};
+inline GammaProposal gamma_proposal(double shape, double x)
+{
+  const bool regular = shape >= 1.0;
+  const double d = regular ? shape - 1.0 / 3.0 : 1.0, c = 1.0 / std::sqrt(9.0 * d);
+  const double t = 1.0 + c * x;
+  return {d, t * t * t, regular, t > 0.0};
+}
+inline bool gamma_squeeze(double x, double u)
+{
+  const double x2 = x * x;
+  return u < 1.0 - 0.0331 * x2 * x2;
+}
+inline bool gamma_log_test(const GammaProposal &g, double x, double u)
+{
+  return std::log(u) < 0.5 * (x * x) + g.d - g.d * g.v + g.d * std::log(g.v);
+}
+
 class CounterRandom {
  public:
   CounterRandom(std::uint64_t seed, NoiseStream stream, std::uint64_t timestep, std::uint64_t id1,
@@ -81,16 +105,13 @@ class CounterRandom {
   double gamma(double shape)
   {
     if (shape < 1.0) return gamma(shape + 1.0) * std::pow(uniform(), 1.0 / shape);
-    const double d = shape - 1.0 / 3.0, c = 1.0 / std::sqrt(9.0 * d);
     for (;;) {
       const double x = gaussian();
-      const double t = 1.0 + c * x;
-      if (t <= 0.0) continue;
-      const double v = t * t * t;
+      const GammaProposal g = gamma_proposal(shape, x);
+      if (!g.positive) continue;
       const double u = uniform();
-      const double x2 = x * x;
-      if (u < 1.0 - 0.0331 * x2 * x2) return d * v;    // their squeeze: most accept here
-      if (std::log(u) < 0.5 * x2 + d - d * v + d * std::log(v)) return d * v;
+      // their squeeze (most accept there), else the logarithmic test
+      if (gamma_squeeze(x, u) || gamma_log_test(g, x, u)) return g.d * g.v;
     }
   }
 

@@ -24,7 +24,7 @@ bugs=(
   "10|src/fix_rigid_small_le.cpp|s/  flip_body_images();/  \/\/ flip_body_images();/|test_colloid"
   "11|src/sdpd_ve_solid_boundary.cpp|s/g_rel\[c\] -= state\[3 + c\];/g_rel[c] += state[3 + c];/|test_walls"
   "12|src/pair_sdpd_ve_rows.cpp|s/ + sx, dvy = ratio \* (v\[3 \* f + 1\] - vyw) + sy,/, dvy = ratio * (v[3 * f + 1] - vyw),/|test_walls"
-  "13|src/sdpd_ve_conformation_noise_lanes.h|s/      gamma\[l\] = dd \* v;/      gamma[l] = 1.1 * dd * v;/|test_noise|test_fluctuations"
+  "13|src/sdpd_ve_conformation_noise_lanes.h|s/      gamma\[l\] = g.d \* g.v;/      gamma[l] = 1.1 * g.d * g.v;/|test_noise|test_fluctuations"
   # issue 30: the audit's six (14-19), the wall virial (20), then the sweep over the terms
   "14|src/pair_sdpd_ve_rows.cpp|s/const double rho_w = w \* mass\[type\[f\]\] \* df;/const double rho_w = w * df;/|test_walls"
   "15|src/sdpd_ve_pair.h|s/^  out.f\[0\] = fx;/  out.f[0] = fx; out.f_rev[0] += px; out.f_rev[1] += py; out.f_rev[2] += pz;/|test_pair|test_stress"
