@@ -184,11 +184,6 @@ void PairSDPDVE::init_style()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
-  // the density rho = m d and the fix's integration take the per-type mass
-  if (atom->rmass_flag)
-    error->all(FLERR,
-               "Pair style sdpd/ve: per-atom masses (fix property/atom rmass) are not supported: "
-               "sdpd/ve uses the per-type mass of the mass command");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
@@ -236,6 +231,7 @@ void PairSDPDVE::setup()
   SDPDVE::check_unique_ids(lmp, noise_flag);
   SDPDVE::check_conformation_integrated(lmp, *material_table);
   SDPDVE::check_integrators(lmp, *material_table, any_solid);
+  SDPDVE::check_per_atom_masses(lmp);
   density_checked = false;    // after the first force computation of the run
 }
 

@@ -225,3 +225,21 @@ void SDPDVE::check_mass_density(LAMMPS *lmp, const SDPDVEMaterial &material, con
                           t, rho, atom->mass[t], rho / rho0, rho0);
   }
 }
+
+void SDPDVE::check_per_atom_masses(LAMMPS *lmp)
+{
+  Atom *atom = lmp->atom;
+  if (!atom->rmass_flag) return;
+  tagint local = 0, first = 0;    // the smallest ID of an atom whose mass is not its type's
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->rmass[i] != atom->mass[atom->type[i]] && (local == 0 || atom->tag[i] < local))
+      local = atom->tag[i];
+  if (local == 0) local = MAXTAGINT;
+  MPI_Allreduce(&local, &first, 1, MPI_LMP_TAGINT, MPI_MIN, lmp->world);
+  if (first != MAXTAGINT)
+    lmp->error->all(FLERR,
+                    "Pair style sdpd/ve: atom {} has a per-atom mass (fix property/atom rmass) "
+                    "other than the mass of its type: sdpd/ve and fix sdpd/ve use the per-type "
+                    "mass of the mass command",
+                    first);
+}

@@ -37,6 +37,9 @@ void check_conformation_integrated(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::SDPD
 // Lees-Edwards with bodies needs fix rigid/small/le and fix deform on group all; solid atoms
 // integrated one by one (fix nve ...) do not move as a body: warning
 void check_integrators(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::SDPDVEMaterial &m, bool any_solid);
+// the density rho = m d and fix sdpd/ve take the per-type mass: per-atom masses (fix
+// property/atom rmass) that differ from it are refused, naming an atom
+void check_per_atom_masses(LAMMPS_NS::LAMMPS *lmp);
 // after the first densities of a run: each fluid type's mean mass density m d against the
 // reference density of its equation of state (a wrong mass); logged for every fluid type
 void check_mass_density(LAMMPS_NS::LAMMPS *lmp, const LAMMPS_NS::SDPDVEMaterial &m,

@@ -347,9 +347,11 @@ TEST_F(InputErrors, RespaAndPerAtomMassRefused)
                                  "fix integrate all sdpd/ve", "run_style respa 2 2", "run 0"}),
                       "Fix sdpd/ve does not support run_style respa");
   restart_instance();
-  EXPECT_LAMMPS_ERROR(with(BOX, {"fix m all property/atom rmass", "set type 1 mass 0.02",
-                                 "pair_style sdpd/ve temperature 1", COEFF, "run 0"}),
-                      "per-atom masses .* are not supported");
+  // per-atom masses equal to the type's run (LAMMPS' fix-timestep harness sets them so)
+  cmds(with(BOX, {"fix m all property/atom rmass", "set type 1 mass 0.01",
+                  "pair_style sdpd/ve temperature 1", COEFF, "run 0"}));
+  EXPECT_LAMMPS_ERROR((std::vector<std::string>{"set atom 7 mass 0.02", "run 0"}),
+                      "atom 7 has a per-atom mass .* other than the mass of its type");
 }
 
 TEST_F(InputErrors, WrongMassOfTaitFluidWarns)
