@@ -14,6 +14,7 @@
 #include "sdpd_ve_pair.h"
 #include "sdpd_ve_scatter.h"
 #include "sdpd_ve_simd.h"
+#include "sdpd_ve_wall.h"
 
 #include <cmath>
 #include <type_traits>
@@ -23,9 +24,14 @@ using namespace LAMMPS_NS::SDPDVERows;
 
 namespace {
 
-// UNIFORM: the per type pair constants of the row are the same for every type of j (one fluid
-// type, say), so they are read once instead of gathered by the type of each neighbour
-template <SDPDVE::KernelType K, bool UNIFORM>
+// the helpers of the row functions: inlined into each row function's clones (a call out of
+// the vectorised loop would not vectorise, and a helper compiled for the default target would
+// run without the clone's AVX2/AVX-512)
+#define SDPD_VE_ROW_INLINE inline __attribute__((always_inline))
+
+// SAME_TYPES: the per type pair constants of the row are the same for every type of j (one
+// fluid type, say), so they are read once instead of gathered by the type of each neighbour
+template <SDPDVE::KernelType K, bool SAME_TYPES>
 SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
                                   const int *__restrict jlist, int jnum, const int *__restrict type,
                                   const double *__restrict inv_h, const double *__restrict w0,
@@ -39,7 +45,7 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
     const int j = jlist[jj] & NEIGHMASK;
     const double dx = xt - x[3 * j], dy = yt - x[3 * j + 1], dz = zt - x[3 * j + 2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const int jt = UNIFORM ? 1 : type[j];
+    const int jt = SAME_TYPES ? 1 : type[j];
     const double w = w0[jt] * SDPDVE::kernel_shape<K>(std::sqrt(rsq) * inv_h[jt]);
     w_out[jj] = w;
     rsq_out[jj] = rsq;
@@ -47,7 +53,7 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
   }
   for (int first = 0; first < jnum; first += 64) {
     const int n = jnum - first < 64 ? jnum - first : 64;
-    if constexpr (UNIFORM) {
+    if constexpr (SAME_TYPES) {
       bits[first >> 6] = SDPDVE::in_range_word(rsq_out + first, n, force_cutsq[1]);
     } else {
       std::uint64_t word = 0;
@@ -62,132 +68,107 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
   return sum;
 }
 
-// The force row (ForceRowFn). D: the dimension (in 2D the noise has 3 numbers and the velocity
-// gradient 4 nonzero components). VIRIAL: the reversible part of each force is kept too.
-// UNIFORM: as for density_row over the types j of the row's pairs (and their heat capacity),
-// read at in.uniform_type.
-template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL,
-          bool UNIFORM>
-SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
-                              double *__restrict columns, ForceRowSums &sums)
+// The pair input of row i and its neighbour j (of type jt, slot k of the chunk): the gather of
+// force_row. The atom arrays are the row's (x, v, stress, density, temperature: `in`'s) and the
+// noise numbers draw[c stride + k].
+template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA>
+SDPD_VE_ROW_INLINE SDPDVE::PairInput gather_pair(const ForceRowInput &in, const double *__restrict x,
+                                     const double *__restrict s, const double *__restrict density,
+                                     std::int64_t j, int jt, const double *__restrict draw, int k)
 {
-  const double *__restrict x = in.x_all;
-  const double *__restrict v = in.v_all;
-  const double *__restrict s = in.s_all;
-  const double *__restrict d = in.d_all;
-  const double *__restrict temp = in.t_all;
-  const double *__restrict cv = in.cv_type;
-  const int *__restrict type = in.type;
-  const tagint *__restrict tag = in.tag_all;
-  const double *__restrict inv_h = in.inv_h;
-  const double *__restrict w0_over_h = in.w0_over_h;
-  const double *__restrict fa = in.a;
-  const double *__restrict fb = in.b;
-  const double *__restrict amp_a = in.amp_a;
-  const double *__restrict amp_b = in.amp_b;
-  const double *__restrict conductivity = in.conductivity;
   constexpr int stride = ROW_CHUNK;
-  double *__restrict ofx = columns + COL_FX * stride;
-  double *__restrict ofy = columns + COL_FY * stride;
-  double *__restrict ofz = columns + COL_FZ * stride;
-  double *__restrict ovw = columns + COL_VW * stride;
-  double *__restrict odej = columns + COL_DEJ * stride;
-  double *__restrict odsj = columns + COL_DSJ * stride;
-  double *__restrict orev = columns + COL_REV * stride;
-  const double *__restrict draw = columns + COL_DRAW * stride;    // drawn before the row
-  constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;         // with the heat noise
-  const double xt = in.x[0], yt = in.x[1], zt = in.x[2];
-  const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
-  const double si0 = in.s[0], si1 = in.s[1], si2 = in.s[2], si3 = in.s[3], si4 = in.s[4],
-               si5 = in.s[5];
-  const tagint tagi = in.tag;
-  const int jt_uniform = in.uniform_type;
+  constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;    // with the heat noise
+  SDPDVE::PairInput p;
+  p.dx = in.x[0] - x[3 * j];
+  p.dy = in.x[1] - x[3 * j + 1];
+  p.dz = in.x[2] - x[3 * j + 2];
+  p.r = std::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
+  p.minus_dw = in.w0_over_h[jt] * SDPDVE::kernel_minus_slope<K>(p.r * in.inv_h[jt]);
+  p.didj = in.d * density[j];
+  // without the velocity gradient there is no polymer (a polymer always asks for kappa,
+  // PairSDPDVE::init_style), so the stress is isotropic: one number of j is read
+  p.s[0] = in.s[0] + s[6 * j];
+  if constexpr (KAPPA) {
+    p.s[1] = in.s[1] + s[6 * j + 1];
+    p.s[2] = in.s[2] + s[6 * j + 2];
+    p.s[3] = in.s[3] + s[6 * j + 3];
+    p.s[4] = in.s[4] + s[6 * j + 4];
+    p.s[5] = in.s[5] + s[6 * j + 5];
+  }
+  p.a = in.a[jt];
+  p.b = in.b[jt];
+  p.kT = in.kT;
+  if constexpr (NOISE) {
+    p.amp_a = in.amp_a[jt];
+    p.amp_b = in.amp_b[jt];
+    p.inv_dt = in.inv_dt;
+    p.xi[0] = draw[k];
+    p.xi[1] = draw[stride + k];
+    p.xi[2] = draw[2 * stride + k];
+    if constexpr (D == 3) {
+      p.xi[3] = draw[3 * stride + k];
+      p.xi[4] = draw[4 * stride + k];
+      p.xi[5] = draw[5 * stride + k];
+    }
+    if constexpr (THERMAL) p.xi[ndraws - 1] = draw[(ndraws - 1) * stride + k];
+  }
+  if constexpr (THERMAL) {
+    p.ti = in.t;
+    p.tj = in.t_all[j];
+    p.cvi = in.cv;
+    p.cvj = in.cv_type[jt];
+    p.conductivity = in.conductivity[jt];
+    p.sign = in.tag < in.tag_all[j] ? 1.0 : -1.0;
+  }
+  return p;
+}
 
-  // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
-  // with AVX2, two vectors for every double, and spills twice the registers
-  std::int64_t jw[ROW_CHUNK];
-  for (int k = 0; k < n; k++) jw[k] = jc[k];
-  double fxi = 0.0, fyi = 0.0, fzi = 0.0, dei = 0.0, dsi = 0.0;
-#pragma omp simd reduction(+ : dei, dsi)
-  for (int k = 0; k < n; k++) {
-    const std::int64_t j = jw[k];
-    const int jt = UNIFORM ? jt_uniform : type[j];
-    SDPDVE::PairInput p;
-    p.dx = xt - x[3 * j];
-    p.dy = yt - x[3 * j + 1];
-    p.dz = zt - x[3 * j + 2];
-    p.r = std::sqrt(p.dx * p.dx + p.dy * p.dy + p.dz * p.dz);
-    p.minus_dw = w0_over_h[jt] * SDPDVE::kernel_minus_slope<K>(p.r * inv_h[jt]);
-    p.didj = in.d * d[j];
-    // without the velocity gradient there is no polymer (a polymer always asks for kappa,
-    // PairSDPDVE::init_style), so the stress is isotropic: one number of j is read
-    p.s[0] = si0 + s[6 * j];
-    if constexpr (KAPPA) {
-      p.s[1] = si1 + s[6 * j + 1];
-      p.s[2] = si2 + s[6 * j + 2];
-      p.s[3] = si3 + s[6 * j + 3];
-      p.s[4] = si4 + s[6 * j + 4];
-      p.s[5] = si5 + s[6 * j + 5];
-    }
-    p.a = fa[jt];
-    p.b = fb[jt];
-    p.kT = in.kT;
-    if constexpr (NOISE) {
-      p.amp_a = amp_a[jt];
-      p.amp_b = amp_b[jt];
-      p.inv_dt = in.inv_dt;
-      p.xi[0] = draw[k];
-      p.xi[1] = draw[stride + k];
-      p.xi[2] = draw[2 * stride + k];
-      if constexpr (D == 3) {
-        p.xi[3] = draw[3 * stride + k];
-        p.xi[4] = draw[4 * stride + k];
-        p.xi[5] = draw[5 * stride + k];
-      }
-      if constexpr (THERMAL) p.xi[ndraws - 1] = draw[(ndraws - 1) * stride + k];
-    }
-    if constexpr (THERMAL) {
-      p.ti = in.t;
-      p.tj = temp[j];
-      p.cvi = in.cv;
-      p.cvj = cv[jt];
-      p.conductivity = conductivity[jt];
-      p.sign = tagi < tag[j] ? 1.0 : -1.0;
-    }
-    const SDPDVE::PairOutput o = SDPDVE::pair_interaction<D, !KAPPA, NOISE, THERMAL>(
-        p, vxi - v[3 * j], vyi - v[3 * j + 1], vzi - v[3 * j + 2]);
-
-    ofx[k] = o.f[0];
-    ofy[k] = o.f[1];
-    ofz[k] = o.f[2];
-    if constexpr (VIRIAL) {
-      orev[k] = o.f_rev[0];
-      orev[stride + k] = o.f_rev[1];
-      orev[2 * stride + k] = o.f_rev[2];
-    }
-    if constexpr (THERMAL) {
-      dei += o.de_i;
-      dsi += o.ds_i;
-      odej[k] = o.de_j;
-      odsj[k] = o.ds_j;
-    }
-    // velocity gradient sums: in 2D only the in-plane components xx, xy, yx, yy are nonzero
-    if constexpr (KAPPA) {
-      ovw[k] = o.vw[0];
-      ovw[stride + k] = o.vw[1];
-      ovw[3 * stride + k] = o.vw[3];
-      ovw[4 * stride + k] = o.vw[4];
-      if constexpr (D == 3) {
-        ovw[2 * stride + k] = o.vw[2];
-        ovw[5 * stride + k] = o.vw[5];
-        ovw[6 * stride + k] = o.vw[6];
-        ovw[7 * stride + k] = o.vw[7];
-        ovw[8 * stride + k] = o.vw[8];
-      }
+// What force_row keeps of a pair in its columns (slot k): the force, its reversible part
+// (VIRIAL), dE_j/dt and its irreversible part over T_j (THERMAL) and v_ij (x) omega_ij (KAPPA;
+// in 2D only the in-plane components xx, xy, yx, yy are nonzero)
+template <int D, bool THERMAL, bool KAPPA, bool VIRIAL>
+SDPD_VE_ROW_INLINE void store_pair(const SDPDVE::PairOutput &o, double *__restrict columns, int k)
+{
+  constexpr int stride = ROW_CHUNK;
+  columns[COL_FX * stride + k] = o.f[0];
+  columns[COL_FY * stride + k] = o.f[1];
+  columns[COL_FZ * stride + k] = o.f[2];
+  if constexpr (VIRIAL) {
+    columns[COL_REV * stride + k] = o.f_rev[0];
+    columns[(COL_REV + 1) * stride + k] = o.f_rev[1];
+    columns[(COL_REV + 2) * stride + k] = o.f_rev[2];
+  }
+  if constexpr (THERMAL) {
+    columns[COL_DEJ * stride + k] = o.de_j;
+    columns[COL_DSJ * stride + k] = o.ds_j;
+  }
+  if constexpr (KAPPA) {
+    double *__restrict vw = columns + COL_VW * stride + k;
+    vw[0] = o.vw[0];
+    vw[stride] = o.vw[1];
+    vw[3 * stride] = o.vw[3];
+    vw[4 * stride] = o.vw[4];
+    if constexpr (D == 3) {
+      vw[2 * stride] = o.vw[2];
+      vw[5 * stride] = o.vw[5];
+      vw[6 * stride] = o.vw[6];
+      vw[7 * stride] = o.vw[7];
+      vw[8 * stride] = o.vw[8];
     }
   }
-  // the force on i and kappa_i: sums of the columns, in loops of their own (in the loop above,
-  // twelve more accumulators would not fit the vector registers)
+}
+
+// The force on i and kappa_i: sums of a chunk's columns, in loops of their own (in the pair loop,
+// twelve more accumulators would not fit the vector registers)
+template <int D, bool KAPPA>
+SDPD_VE_ROW_INLINE void sum_row_columns(const double *__restrict columns, int n, ForceRowSums &sums)
+{
+  constexpr int stride = ROW_CHUNK;
+  const double *__restrict ofx = columns + COL_FX * stride;
+  const double *__restrict ofy = columns + COL_FY * stride;
+  const double *__restrict ofz = columns + COL_FZ * stride;
+  const double *__restrict ovw = columns + COL_VW * stride;
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0;
 #pragma omp simd reduction(+ : fxi, fyi, fzi)
   for (int k = 0; k < n; k++) {
     fxi += ofx[k];
@@ -223,11 +204,52 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   sums.f[2] = fzi;
   const double ks[9] = {k0, k1, k2, k3, k4, k5, k6, k7, k8};
   for (int c = 0; c < 9; c++) sums.kappa[c] = ks[c];
+}
+
+// The force row (ForceRowFn): SDPDVE::pair_interaction (sdpd_ve_pair.h) of each in-range
+// neighbour, gathered by gather_pair and kept by store_pair. D: the dimension (in 2D the noise
+// has 3 numbers and the velocity gradient 4 nonzero components). VIRIAL: the reversible part of
+// each force is kept too. SAME_TYPES: as for density_row over the types j of the row's pairs
+// (and their heat capacity), read at in.uniform_type.
+template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL,
+          bool SAME_TYPES>
+SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
+                              double *__restrict columns, ForceRowSums &sums)
+{
+  const double *__restrict x = in.x_all;
+  const double *__restrict v = in.v_all;
+  const double *__restrict s = in.s_all;
+  const double *__restrict density = in.d_all;
+  const int *__restrict type = in.type;
+  const double *__restrict draw = columns + COL_DRAW * ROW_CHUNK;    // drawn before the row
+  const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
+  const int jt_same = in.uniform_type;
+
+  // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
+  // with AVX2, two vectors for every double, and spills twice the registers
+  std::int64_t jw[ROW_CHUNK];
+  for (int k = 0; k < n; k++) jw[k] = jc[k];
+  double dei = 0.0, dsi = 0.0;
+#pragma omp simd reduction(+ : dei, dsi)
+  for (int k = 0; k < n; k++) {
+    const std::int64_t j = jw[k];
+    const int jt = SAME_TYPES ? jt_same : type[j];
+    const SDPDVE::PairInput p =
+        gather_pair<K, D, NOISE, THERMAL, KAPPA>(in, x, s, density, j, jt, draw, k);
+    const SDPDVE::PairOutput o = SDPDVE::pair_interaction<D, !KAPPA, NOISE, THERMAL>(
+        p, vxi - v[3 * j], vyi - v[3 * j + 1], vzi - v[3 * j + 2]);
+    store_pair<D, THERMAL, KAPPA, VIRIAL>(o, columns, k);
+    if constexpr (THERMAL) {
+      dei += o.de_i;
+      dsi += o.ds_i;
+    }
+  }
+  sum_row_columns<D, KAPPA>(columns, n, sums);
   sums.de = dei;
   sums.ds = dsi;
 }
 
-// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL, UNIFORM> for the run-time flags, in that order:
+// force_row<K, D, NOISE, THERMAL, KAPPA, VIRIAL, SAME_TYPES> for the run-time flags, in that order:
 // each flag picks one of two instantiations
 template <SDPDVE::KernelType K, int D, bool... F> ForceRowFn select_force_row(const bool *flag)
 {
@@ -275,39 +297,6 @@ void scatter_row(const int *__restrict jc, int n, int nlimit, const double *__re
   }
 }
 
-// A fluid-solid candidate pair of the wall rows: r = x_f - x_w, its inverse length, s = r/h,
-// 1 in range (as the in-range lists) or 0, and F_fw = -W'(r)/r (0 out of range). In range is a
-// factor, not a branch (GCC's AVX2 clone does not vectorise a loop with conditional loads);
-// the distance of coincident atoms is taken as 1, so that nothing divides by zero.
-struct WallPairGeometry {
-  double rx, ry, rz, inv_dist, s, inside, fr;
-  // the pair's friction tensor A_fw = fa 1 + fb r r^T, from F_fw/(d_f d_w) and the type pair's
-  // a, b (sdpd_ve_wall.h friction_tensor: fric (a 1 + b e e^T))
-  void friction(double df, double inv_dw, double a, double b, double &fa, double &fb) const
-  {
-    const double fric = fr * inv_dw / df;
-    fa = fric * a;
-    fb = fric * b * inv_dist * inv_dist;
-  }
-};
-template <SDPDVE::KernelType K>
-inline WallPairGeometry wall_pair_geometry(const double *__restrict x, std::int64_t f,
-                                           const double *xw, double cutsq, double inv_h,
-                                           double w0)
-{
-  WallPairGeometry g;
-  g.rx = x[3 * f] - xw[0];
-  g.ry = x[3 * f + 1] - xw[1];
-  g.rz = x[3 * f + 2] - xw[2];
-  const double rsq = g.rx * g.rx + g.ry * g.ry + g.rz * g.rz;
-  g.inside = (rsq < cutsq) & (rsq > 0.0) ? 1.0 : 0.0;
-  const double dist = std::sqrt(rsq > 0.0 ? rsq : 1.0);
-  g.inv_dist = 1.0 / dist;
-  g.s = dist * inv_h;
-  g.fr = g.inside * w0 * inv_h * SDPDVE::kernel_minus_slope<K>(g.s) * g.inv_dist;
-  return g;
-}
-
 // the candidates' indices as 64-bit integers (as in force_row: eight 32-bit lanes would split
 // every double over two vectors)
 inline void widen_indices(const int *__restrict fluid, const int *__restrict tp, int n,
@@ -319,27 +308,31 @@ inline void widen_indices(const int *__restrict fluid, const int *__restrict tp,
   }
 }
 
-// The wall row (WallRowFn): out-of-range candidates add nothing (W = F = 0).
+// The wall row (WallRowFn): SDPDVE::wall_sum_terms (sdpd_ve_wall.h) of each candidate pair,
+// summed; out-of-range candidates add nothing (W = F = 0).
 template <SDPDVE::KernelType K, bool STRESS6, bool HYDROSTATIC>
 SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid,
                              const int *__restrict tp, int n, WallRowSums &sums)
 {
   const double *__restrict x = in.x_all;
   const double *__restrict v = in.v_all;
-  const double *__restrict d = in.d_all;
+  const double *__restrict density = in.d_all;
   const double *__restrict p = in.p_all;
   const double *__restrict inv_h = in.inv_h;
   const double *__restrict w0 = in.w0;
-  const double *__restrict ca = in.a;
-  const double *__restrict cb = in.b;
+  const double *__restrict friction_a = in.a;
+  const double *__restrict friction_b = in.b;
   const double *__restrict cutsq = in.force_cutsq;
   const int *__restrict type = in.type;
   const double *__restrict mass = in.mass;
-  const double xw[3] = {in.x[0], in.x[1], in.x[2]};
-  const double vxw = in.v[0], vyw = in.v[1], vzw = in.v[2];
-  const double inv_dw = 1.0 / in.d, zf = in.z_factor;
-  const double L0 = in.L[0], L1 = in.L[1], L2 = in.L[2], L3 = in.L[3], L4 = in.L[4],
-               L5 = in.L[5], L6 = in.L[6], L7 = in.L[7], L8 = in.L[8];
+  const double xw = in.x[0], yw = in.x[1], zw = in.x[2];
+  const double *L = in.L;
+  const SDPDVE::WallSolid solid = {{in.v[0], in.v[1], in.v[2]},
+                                   1.0 / in.d,
+                                   in.z_factor,
+                                   {L[0], L[1], L[2], L[3], L[4], L[5], L[6], L[7], L[8]},
+                                   {0.0, 0.0, 0.0},
+                                   {0.0, 0.0, 0.0}};
   std::int64_t fw[ROW_CHUNK], tw[ROW_CHUNK];
   widen_indices(fluid, tp, n, fw, tw);
   double sw = 0.0, p0 = 0.0, p1 = 0.0, p2 = 0.0, p3 = 0.0, p4 = 0.0, p5 = 0.0;
@@ -349,45 +342,29 @@ SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid
                                g3, g4, g5)
   for (int k = 0; k < n; k++) {
     const std::int64_t f = fw[k], t = tw[k];
-    const WallPairGeometry g = wall_pair_geometry<K>(x, f, xw, cutsq[t], inv_h[t], w0[t]);
-    const double rx = g.rx, ry = g.ry, rz = g.rz;
-    const double w = g.inside * w0[t] * SDPDVE::kernel_shape<K>(g.s);
-    const double df = d[f];
-    double fa, fb;
-    g.friction(df, inv_dw, ca[t], cb[t], fa, fb);
-    // Shepard sums of the fluid's stress (P or Pi) at the solid atom
-    const double wd2 = w * df * df;
+    SDPDVE::WallFluid fl;
+    fl.r[0] = x[3 * f] - xw, fl.r[1] = x[3 * f + 1] - yw, fl.r[2] = x[3 * f + 2] - zw;
+    fl.v[0] = v[3 * f], fl.v[1] = v[3 * f + 1], fl.v[2] = v[3 * f + 2];
+    fl.d = density[f];
     if constexpr (STRESS6) {
-      p0 += wd2 * p[6 * f];
-      p1 += wd2 * p[6 * f + 1];
-      p2 += wd2 * p[6 * f + 2];
-      p3 += wd2 * p[6 * f + 3];
-      p4 += wd2 * p[6 * f + 4];
-      p5 += wd2 * p[6 * f + 5];
+      fl.s[0] = p[6 * f], fl.s[1] = p[6 * f + 1], fl.s[2] = p[6 * f + 2];
+      fl.s[3] = p[6 * f + 3], fl.s[4] = p[6 * f + 4], fl.s[5] = p[6 * f + 5];
     } else {
-      p0 += wd2 * p[f];
+      fl.p = p[f];
     }
-    if constexpr (HYDROSTATIC) {
-      const double rho_w = w * mass[type[f]] * df;
-      m0 += rho_w * rx;
-      m1 += rho_w * ry;
-      m2 += rho_w * rz;
+    if constexpr (HYDROSTATIC) fl.mass = mass[type[f]];
+    fl.cutsq = cutsq[t], fl.inv_h = inv_h[t], fl.w0 = w0[t];
+    fl.friction_a = friction_a[t], fl.friction_b = friction_b[t];
+    const SDPDVE::WallSumTerms o = SDPDVE::wall_sum_terms<K, STRESS6, HYDROSTATIC>(solid, fl);
+    sw += o.w;
+    p0 += o.p[0];
+    if constexpr (STRESS6) {
+      p1 += o.p[1], p2 += o.p[2], p3 += o.p[3], p4 += o.p[4], p5 += o.p[5];
     }
-    sw += w;
-    // A_fw (v_f - v_w - L_w r_fw), A_fw = fa 1 + fb r r^T (no z row in 2D)
-    const double ux = v[3 * f] - vxw - (L0 * rx + L1 * ry + L2 * rz);
-    const double uy = v[3 * f + 1] - vyw - (L3 * rx + L4 * ry + L5 * rz);
-    const double uz = v[3 * f + 2] - vzw - (L6 * rx + L7 * ry + L8 * rz);
-    const double ru = fb * (rx * ux + ry * uy + rz * uz);
-    fl0 += fa * ux + ru * rx;
-    fl1 += fa * uy + ru * ry;
-    fl2 += zf * fa * uz + ru * rz;
-    g0 += fa + fb * rx * rx;
-    g1 += fa + fb * ry * ry;
-    g2 += zf * fa + fb * rz * rz;
-    g3 += fb * rx * ry;
-    g4 += fb * rx * rz;
-    g5 += fb * ry * rz;
+    if constexpr (HYDROSTATIC) m0 += o.moment[0], m1 += o.moment[1], m2 += o.moment[2];
+    fl0 += o.flux[0], fl1 += o.flux[1], fl2 += o.flux[2];
+    g0 += o.gamma[0], g1 += o.gamma[1], g2 += o.gamma[2];
+    g3 += o.gamma[3], g4 += o.gamma[4], g5 += o.gamma[5];
   }
   sums.w = sw;
   sums.p[0] = p0, sums.p[1] = p1, sums.p[2] = p2, sums.p[3] = p3, sums.p[4] = p4, sums.p[5] = p5;
@@ -397,7 +374,8 @@ SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid
   sums.gamma[3] = g3, sums.gamma[4] = g4, sums.gamma[5] = g5;
 }
 
-// The wall force row (WallForceRowFn)
+// The wall force row (WallForceRowFn): SDPDVE::wall_pair_force (sdpd_ve_wall.h) of each
+// candidate pair into the columns
 template <SDPDVE::KernelType K, bool NOISE, bool MIRROR>
 SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restrict fluid,
                                    const int *__restrict tp, int n, double *__restrict columns,
@@ -406,72 +384,56 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
   constexpr int stride = ROW_CHUNK;
   const double *__restrict x = in.x_all;
   const double *__restrict v = in.v_all;
-  const double *__restrict d = in.d_all;
+  const double *__restrict density = in.d_all;
   const double *__restrict sd = in.s_all;
   const double *__restrict pd = in.p_all;
   const double *__restrict inv_h = in.inv_h;
   const double *__restrict w0 = in.w0;
-  const double *__restrict ca = in.a;
-  const double *__restrict cb = in.b;
+  const double *__restrict friction_a = in.a;
+  const double *__restrict friction_b = in.b;
   const double *__restrict cutsq = in.force_cutsq;
   double *__restrict fx = columns + COL_FX * stride;
   double *__restrict fy = columns + COL_FY * stride;
   double *__restrict fz = columns + COL_FZ * stride;
   double *__restrict vw = columns + COL_VW * stride;
   double *__restrict in_range = columns + COL_IN * stride;
-  const double xw[3] = {in.x[0], in.x[1], in.x[2]};
-  const double vxw = in.v[0], vyw = in.v[1], vzw = in.v[2];
-  const double sx = in.slip[0], sy = in.slip[1], sz = in.slip[2];
-  const double yx = in.noise[0], yy = in.noise[1], yz = in.noise[2];
-  const double inv_dw = 1.0 / in.d, zf = in.z_factor;
+  const double xw = in.x[0], yw = in.x[1], zw = in.x[2];
+  const SDPDVE::WallSolid solid = {{in.v[0], in.v[1], in.v[2]},
+                                   1.0 / in.d,
+                                   in.z_factor,
+                                   {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+                                   {in.slip[0], in.slip[1], in.slip[2]},
+                                   {in.noise[0], in.noise[1], in.noise[2]}};
   std::int64_t fw[ROW_CHUNK], tw[ROW_CHUNK];
   widen_indices(fluid, tp, n, fw, tw);
   double wx = 0.0, wy = 0.0, wz = 0.0;
 #pragma omp simd reduction(+ : wx, wy, wz)
   for (int k = 0; k < n; k++) {
     const std::int64_t f = fw[k], t = tw[k];
-    const WallPairGeometry g = wall_pair_geometry<K>(x, f, xw, cutsq[t], inv_h[t], w0[t]);
-    const double df = d[f];
-    double ox = 0.0, oy = 0.0, oz = 0.0;    // the force on the fluid atom
-    if constexpr (NOISE) {    // A_fw y_w
-      double fa, fb;
-      g.friction(df, inv_dw, ca[t], cb[t], fa, fb);
-      const double ry = fb * (g.rx * yx + g.ry * yy + g.rz * yz);
-      ox = fa * yx + ry * g.rx;
-      oy = fa * yy + ry * g.ry;
-      oz = zf * (fa * yz + ry * g.rz);
-    }
+    SDPDVE::WallFluid fl;
+    fl.r[0] = x[3 * f] - xw, fl.r[1] = x[3 * f + 1] - yw, fl.r[2] = x[3 * f + 2] - zw;
+    fl.d = density[f];
+    fl.cutsq = cutsq[t], fl.inv_h = inv_h[t], fl.w0 = w0[t];
+    if constexpr (NOISE) fl.friction_a = friction_a[t], fl.friction_b = friction_b[t];
     if constexpr (MIRROR) {
-      // Pi^p_f / d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1) d_f^2/d_w^2, on omega_fw = F_fw r
-      const double omx = g.fr * g.rx, omy = g.fr * g.ry, omz = g.fr * g.rz;
-      const double ratio = df * df * inv_dw * inv_dw;
-      const double pf = pd[f];
-      const double s0 = ratio * (sd[6 * f] - pf), s1 = ratio * (sd[6 * f + 1] - pf),
-                   s2 = ratio * (sd[6 * f + 2] - pf), s3 = ratio * sd[6 * f + 3],
-                   s4 = ratio * sd[6 * f + 4], s5 = ratio * sd[6 * f + 5];
-      ox += s0 * omx + s3 * omy + s4 * omz;
-      oy += s3 * omx + s1 * omy + s5 * omz;
-      oz += s4 * omx + s5 * omy + s2 * omz;
-      // kappa_f: (d_f^2/d_w^2)(v_f - v_w) + slip_w on omega_fw
-      const double dvx = ratio * (v[3 * f] - vxw) + sx, dvy = ratio * (v[3 * f + 1] - vyw) + sy,
-                   dvz = ratio * (v[3 * f + 2] - vzw) + sz;
-      vw[0 * stride + k] = dvx * omx;
-      vw[1 * stride + k] = dvx * omy;
-      vw[2 * stride + k] = dvx * omz;
-      vw[3 * stride + k] = dvy * omx;
-      vw[4 * stride + k] = dvy * omy;
-      vw[5 * stride + k] = dvy * omz;
-      vw[6 * stride + k] = dvz * omx;
-      vw[7 * stride + k] = dvz * omy;
-      vw[8 * stride + k] = dvz * omz;
+      fl.v[0] = v[3 * f], fl.v[1] = v[3 * f + 1], fl.v[2] = v[3 * f + 2];
+      fl.s[0] = sd[6 * f], fl.s[1] = sd[6 * f + 1], fl.s[2] = sd[6 * f + 2];
+      fl.s[3] = sd[6 * f + 3], fl.s[4] = sd[6 * f + 4], fl.s[5] = sd[6 * f + 5];
+      fl.p = pd[f];
     }
-    fx[k] = -ox;
-    fy[k] = -oy;
-    fz[k] = -oz;
-    in_range[k] = g.inside;
-    wx += ox;
-    wy += oy;
-    wz += oz;
+    const SDPDVE::WallPairForce o = SDPDVE::wall_pair_force<K, NOISE, MIRROR>(solid, fl);
+    if constexpr (MIRROR) {
+      vw[k] = o.vw[0], vw[stride + k] = o.vw[1], vw[2 * stride + k] = o.vw[2];
+      vw[3 * stride + k] = o.vw[3], vw[4 * stride + k] = o.vw[4], vw[5 * stride + k] = o.vw[5];
+      vw[6 * stride + k] = o.vw[6], vw[7 * stride + k] = o.vw[7], vw[8 * stride + k] = o.vw[8];
+    }
+    fx[k] = -o.f[0];
+    fy[k] = -o.f[1];
+    fz[k] = -o.f[2];
+    in_range[k] = o.inside;
+    wx += o.f[0];
+    wy += o.f[1];
+    wz += o.f[2];
   }
   on_wall[0] = -wx;
   on_wall[1] = -wy;
@@ -482,21 +444,21 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
 
 /* ---------------------------------------------------------------------- */
 
-DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel, bool uniform)
+DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel, bool same_types)
 {
   using SDPDVE::KernelType;
   if (kernel == KernelType::QUINTIC)
-    return uniform ? density_row<KernelType::QUINTIC, true>
-                   : density_row<KernelType::QUINTIC, false>;
-  return uniform ? density_row<KernelType::WENDLAND_C2, true>
+    return same_types ? density_row<KernelType::QUINTIC, true>
+                      : density_row<KernelType::QUINTIC, false>;
+  return same_types ? density_row<KernelType::WENDLAND_C2, true>
                  : density_row<KernelType::WENDLAND_C2, false>;
 }
 
 ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise,
-                                     bool thermal, bool kappa, bool virial, bool uniform)
+                                     bool thermal, bool kappa, bool virial, bool same_types)
 {
   using SDPDVE::KernelType;
-  const bool flags[5] = {noise, thermal, kappa, virial, uniform};
+  const bool flags[5] = {noise, thermal, kappa, virial, same_types};
   if (kernel == KernelType::QUINTIC)
     return dimension == 3 ? select_force_row<KernelType::QUINTIC, 3>(flags)
                           : select_force_row<KernelType::QUINTIC, 2>(flags);

@@ -45,16 +45,18 @@ namespace SDPDVERows {
   // (sdpd_ve_in_range.h: set where 0 < r_ij^2 < force_cutsq, so that coincident atoms, those
   // beyond the support and pairs of two solid particles, force_cutsq 0, are skipped) into
   // bits[0 .. in_range_words(jnum)); returns sum_j W(r_ij). Per type pair arrays (inv_h, w0,
-  // force_cutsq) are indexed by the type of j; uniform: they are the same for every type of j
-  // (TypeRows::uniform), read once instead of per neighbour.
+  // force_cutsq) are indexed by the type of j; same_types: they are the same for every type of j
+  // (SDPDVEMaterial::Rows::density_same), read once instead of per neighbour.
   using DensityRowFn = double (*)(const double *xi, const double *x, const int *jlist, int jnum,
                                   const int *type, const double *inv_h, const double *w0,
                                   const double *force_cutsq, double *w_out, double *rsq_out,
                                   std::uint64_t *bits);
-  DensityRowFn density_row_for(SDPDVE::KernelType kernel, bool uniform);
+  DensityRowFn density_row_for(SDPDVE::KernelType kernel, bool same_types);
 
-  // Stage 3 for one atom: what the force row reads. Arrays are indexed by atom (x, v: 3 per
-  // atom, stress: 6) or, for the per type pair rows, by the type of j.
+  // Stage 3 for one atom: what the force row reads (SDPDVE::PairInput's sources). Arrays are
+  // indexed by atom (x, v: 3 per atom, stress: 6) or, for the per type pair rows, by the type of
+  // j: a, b the friction constants (SDPDVEMaterial::Rows::friction_a, friction_b), amp_a, amp_b
+  // the noise amplitudes (noise_a, noise_b); d, d_all the densities d_i, d_j.
   struct ForceRowInput {
     double x[3], v[3], s[6], d, t, cv;
     tagint tag;
@@ -62,7 +64,7 @@ namespace SDPDVERows {
     const int *type;
     const tagint *tag_all;
     const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
-    int uniform_type;    // the type j whose constants a uniform row reads
+    int uniform_type;    // the type j whose constants a same-types row reads
     double kT, inv_dt;
   };
 
@@ -76,11 +78,11 @@ namespace SDPDVERows {
   using ForceRowFn = void (*)(const ForceRowInput &in, const int *jc, int n, double *columns,
                               ForceRowSums &sums);
   // kappa: the velocity gradient is wanted (without it the stress is isotropic, one number per
-  // neighbour); virial: the reversible part of each force is kept (COL_REV); uniform: the
-  // constants (and the heat capacity of j) are the same for every type j of the row's pairs,
-  // read once from in.uniform_type
+  // neighbour); virial: the reversible part of each force is kept (COL_REV); same_types: the
+  // constants (and the heat capacity of j) are the same for every type j of the row's pairs
+  // (SDPDVEMaterial::Rows::force_same), read once from in.uniform_type
   ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
-                           bool kappa, bool virial, bool uniform);
+                           bool kappa, bool virial, bool same_types);
 
   // Adds a chunk's columns to the neighbours j < nlimit: force, velocity-gradient sums and
   // thermal rates
@@ -91,8 +93,7 @@ namespace SDPDVERows {
   // Stage 2 for one solid atom w (compute_wall_extrapolation, sdpd_ve_wall.h): over its
   // fluid-solid candidate pairs (neighbour list, skin included) with the fluid atoms
   // fluid[0..n) and their type pair rows tp[0..n), the sums of the generalized wall boundary
-  // condition (Howto_sdpd_ve §14) over the pairs in range. The friction tensor of a pair is
-  // A_fw = fric (a 1 + b e e^T) (sdpd_ve_wall.h friction_tensor), fric = F_fw/(d_f d_w).
+  // condition over the pairs in range: SDPDVE::wall_sum_terms (sdpd_ve_wall.h) of each pair.
   struct WallRowCommon {
     double x[3], v[3], d;    // the solid atom
     double z_factor;         // 1 in 3D, 0 in 2D (A_fw has no z row)
@@ -118,8 +119,9 @@ namespace SDPDVERows {
   // fluid-solid forces beyond compute_forces' friction and pressure, into the columns as the
   // force row leaves them for scatter_row (COL_FX..COL_FZ: minus the force on the fluid atom;
   // COL_VW: what kappa of the fluid atom adds) and COL_IN (1 in range, else 0); returns in
-  // on_wall the sum of the forces on w. noise: the mirror's noise force A_fw y_w; mirror:
-  // wall_polymer mirror's polymer force and kappa (Howto_sdpd_ve §14).
+  // on_wall the sum of the forces on w: SDPDVE::wall_pair_force (sdpd_ve_wall.h) of each pair.
+  // noise: the mirror's noise force A_fw y_w; mirror: wall_polymer mirror's polymer force and
+  // kappa.
   constexpr int COL_IN = COL_DRAW;
   struct WallForceInput : WallRowCommon {
     double slip[3], noise[3];       // of the solid atom: v - v_seen, y_w

@@ -23,8 +23,8 @@ struct Friction {
 // (3D, zeta = 0: a = b = 5 eta / 3; 2D, zeta = 0: a = 2 eta, b = 0.)
 inline Friction friction_coefficients(int dimension, double eta, double zeta)
 {
-  const double d = dimension;
-  return {(d + 2.0) * eta / d - zeta, (d + 2.0) * (zeta + (d - 2.0) * eta / d)};
+  const double dim = dimension;
+  return {(dim + 2.0) * eta / dim - zeta, (dim + 2.0) * (zeta + (dim - 2.0) * eta / dim)};
 }
 
 // The central friction of the same shear viscosity (pair_style ... friction central,
@@ -42,8 +42,8 @@ inline Friction central_friction_coefficients(int dimension, double eta)
 // B^2 = 4 kB T F/(d_i d_j) (D/2) [b - a (D-2)/D].
 inline Friction noise_amplitudes(int dimension, const Friction &fr)
 {
-  const double d = dimension;
-  const double trace_part = 0.5 * d * (fr.b - fr.a * (d - 2.0) / d);
+  const double dim = dimension;
+  const double trace_part = 0.5 * dim * (fr.b - fr.a * (dim - 2.0) / dim);
   return {std::sqrt(4.0 * fr.a), std::sqrt(4.0 * (trace_part > 0.0 ? trace_part : 0.0))};
 }
 
@@ -62,6 +62,11 @@ constexpr int pair_noise_draws(int dimension)
 // dimension, so that the vectorised pair loop computes it in its lanes.
 struct SymmetricMatrix {
   double xx, yy, zz, xy, xz, yz;
+};
+
+// a vector by value (a force, a velocity), for the pair functions' lanes
+struct Vector3 {
+  double x, y, z;
 };
 
 template <int D>
@@ -86,26 +91,6 @@ inline SymmetricMatrix noise_matrix(double amp_a, double amp_b, double x0, doubl
             0.0,
             0.0};
   }
-}
-
-// the same for a dimension known at run time, with the numbers in xi[0 .. D(D+1)/2)
-inline SymmetricMatrix pair_noise_matrix(int dimension, double amp_a, double amp_b,
-                                         const double *xi)
-{
-  if (dimension == 3)
-    return noise_matrix<3>(amp_a, amp_b, xi[0], xi[1], xi[2], xi[3], xi[4], xi[5]);
-  return noise_matrix<2>(amp_a, amp_b, xi[0], xi[1], xi[2]);
-}
-
-// Noise impulse on i from j per unit sqrt(kB T_ij F_ij / (d_i d_j) / dt): M . e with e = e_ij.
-inline void pair_noise_impulse(int dimension, double amp_a, double amp_b, const double *e,
-                               const double *xi, double *impulse)
-{
-  const SymmetricMatrix m = pair_noise_matrix(dimension, amp_a, amp_b, xi);
-  const double ez = dimension == 3 ? e[2] : 0.0;
-  impulse[0] = m.xx * e[0] + m.xy * e[1] + m.xz * ez;
-  impulse[1] = m.xy * e[0] + m.yy * e[1] + m.yz * ez;
-  impulse[2] = m.xz * e[0] + m.yz * e[1] + m.zz * ez;
 }
 
 }    // namespace SDPDVE

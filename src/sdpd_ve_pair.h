@@ -41,6 +41,66 @@ struct PairOutput {
   double vw[9];
 };
 
+// The reversible force (Howto_sdpd_ve §4): (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij, S = p.s
+// (ISOTROPIC: s[0] 1)
+template <bool ISOTROPIC>
+inline Vector3 reversible_force(const PairInput &p, double wx, double wy, double wz)
+{
+  if constexpr (ISOTROPIC) {
+    return {p.s[0] * wx, p.s[0] * wy, p.s[0] * wz};
+  } else {
+    return {p.s[0] * wx + p.s[3] * wy + p.s[4] * wz, p.s[3] * wx + p.s[1] * wy + p.s[5] * wz,
+            p.s[4] * wx + p.s[5] * wy + p.s[2] * wz};
+  }
+}
+
+// The momentum noise force (Howto_sdpd_ve §5.1): M . e_ij sqrt(kB T_ij F_ij/(d_i d_j) / dt),
+// M from the pair's own numbers (noise_matrix), so that i-j and j-i cancel exactly;
+// fric = F_ij/(d_i d_j)
+template <int D>
+inline Vector3 momentum_noise(const PairInput &p, double tij, double fric, double inv_r)
+{
+  const SymmetricMatrix m =
+      noise_matrix<D>(p.amp_a, p.amp_b, p.xi[0], p.xi[1], p.xi[2], D == 3 ? p.xi[3] : 0.0,
+                      D == 3 ? p.xi[4] : 0.0, D == 3 ? p.xi[5] : 0.0);
+  const double scale = std::sqrt(tij * fric * p.inv_dt);
+  const double ex = p.dx * inv_r, ey = p.dy * inv_r, ez = p.dz * inv_r;
+  return {scale * (m.xx * ex + m.xy * ey + m.xz * ez), scale * (m.xy * ex + m.yy * ey + m.yz * ez),
+          scale * (m.xz * ex + m.yz * ey + m.zz * ez)};
+}
+
+// The energy equation's pair terms (Howto_sdpd_ve §4, §10) into out.de_i, de_j and their
+// irreversible parts over T, out.ds_i, ds_j (the entropy production): viscous heating shared
+// equally, heat conduction i -> j; with NOISE the work of the noise force `noise` and the heat
+// noise. wfric, fric: F_ij/(d_i d_j) with and without the Ito factor; vdotr = r_ij . v_ij.
+template <int D, bool NOISE>
+inline void pair_energy(const PairInput &p, double wfric, double fric, double vx, double vy,
+                        double vz, double vdotr, double inv_r, const Vector3 &noise,
+                        PairOutput &out)
+{
+  const double heating =
+      0.5 * wfric * (p.a * (vx * vx + vy * vy + vz * vz) + p.b * vdotr * vdotr * inv_r * inv_r);
+  const double kw = 2.0 * p.conductivity * fric;
+  const double conduction = kw * (p.ti - p.tj);
+  double de_i = heating - conduction, de_j = heating + conduction;
+  out.ds_i = de_i / p.ti;
+  out.ds_j = de_j / p.tj;
+  if constexpr (NOISE) {
+    // the work of the noise force, -1/2 dP . v_ij for each (Howto_sdpd_ve §5.2); its Ito part
+    // (§5.3) is in the kinetic-energy bookkeeping of fix sdpd/ve
+    const double work = -0.5 * (noise.x * vx + noise.y * vy + noise.z * vz);
+    // heat noise C_ij dV_ij, dV_ij = -dV_ji, C_ij^2 = 4 kappa_T kB T_i T_j F/(d_i d_j), and
+    // its Ito drift
+    constexpr int heat = pair_noise_draws(D);
+    const double heat_noise = p.sign * std::sqrt(2.0 * kw * p.ti * p.tj * p.inv_dt) * p.xi[heat];
+    const double drift = kw * conduction_fluctuation_term(p.ti, p.tj, p.cvi, p.cvj);
+    de_i += work + heat_noise + drift;
+    de_j += work - heat_noise - drift;
+  }
+  out.de_i = de_i;
+  out.de_j = de_j;
+}
+
 // D: dimension. ISOTROPIC: S = s[0] 1 (a Newtonian fluid: one number per neighbour is read).
 // NOISE: momentum (and, with THERMAL, heat) noise. THERMAL: non-isothermal model.
 template <int D, bool ISOTROPIC, bool NOISE, bool THERMAL>
@@ -53,21 +113,10 @@ inline PairOutput pair_interaction(const PairInput &p, double vx, double vy, dou
   const double fr = p.minus_dw * inv_r;    // F_ij = -W'(r)/r
   // omega_ij = -W'(r) e_ij = F_ij r_ij (Howto_sdpd_ve §1)
   const double wx = fr * p.dx, wy = fr * p.dy, wz = fr * p.dz;
-
-  // reversible (Howto_sdpd_ve §4): (Pi_i/d_i^2 + Pi_j/d_j^2) . omega_ij
-  double fx, fy, fz;
-  if constexpr (ISOTROPIC) {
-    fx = p.s[0] * wx;
-    fy = p.s[0] * wy;
-    fz = p.s[0] * wz;
-  } else {
-    fx = p.s[0] * wx + p.s[3] * wy + p.s[4] * wz;
-    fy = p.s[3] * wx + p.s[1] * wy + p.s[5] * wz;
-    fz = p.s[4] * wx + p.s[5] * wy + p.s[2] * wz;
-  }
-  out.f_rev[0] = fx;
-  out.f_rev[1] = fy;
-  out.f_rev[2] = fz;
+  const Vector3 rev = reversible_force<ISOTROPIC>(p, wx, wy, wz);
+  out.f_rev[0] = rev.x;
+  out.f_rev[1] = rev.y;
+  out.f_rev[2] = rev.z;
 
   // friction (Howto_sdpd_ve §4): -(F_ij/(d_i d_j)) [a v_ij + b e_ij (e_ij . v_ij)], with
   // thermal noise scaled by the Ito factor 1 + kB c_ij (Howto_sdpd_ve §5.3)
@@ -80,56 +129,21 @@ inline PairOutput pair_interaction(const PairInput &p, double vx, double vy, dou
   const double wfric = factor * fric;
   const double vdotr = p.dx * vx + p.dy * vy + p.dz * vz;
   const double bproj = p.b * vdotr * inv_r * inv_r;
-  fx -= wfric * (p.a * vx + bproj * p.dx);
-  fy -= wfric * (p.a * vy + bproj * p.dy);
-  fz -= wfric * (p.a * vz + bproj * p.dz);
-
-  // momentum noise (Howto_sdpd_ve §5.1): M . e_ij sqrt(kB T_ij F_ij/(d_i d_j) / dt), M from the
-  // pair's own numbers, so that i-j and j-i cancel exactly
-  double px = 0.0, py = 0.0, pz = 0.0;
+  double fx = rev.x - wfric * (p.a * vx + bproj * p.dx);
+  double fy = rev.y - wfric * (p.a * vy + bproj * p.dy);
+  double fz = rev.z - wfric * (p.a * vz + bproj * p.dz);
+  Vector3 noise = {0.0, 0.0, 0.0};
   if constexpr (NOISE) {
-    const SymmetricMatrix m =
-        noise_matrix<D>(p.amp_a, p.amp_b, p.xi[0], p.xi[1], p.xi[2], D == 3 ? p.xi[3] : 0.0,
-                        D == 3 ? p.xi[4] : 0.0, D == 3 ? p.xi[5] : 0.0);
-    const double scale = std::sqrt(tij * fric * p.inv_dt);
-    const double ex = p.dx * inv_r, ey = p.dy * inv_r, ez = p.dz * inv_r;
-    px = scale * (m.xx * ex + m.xy * ey + m.xz * ez);
-    py = scale * (m.xy * ex + m.yy * ey + m.yz * ez);
-    pz = scale * (m.xz * ex + m.yz * ey + m.zz * ez);
-    fx += px;
-    fy += py;
-    fz += pz;
+    noise = momentum_noise<D>(p, tij, fric, inv_r);
+    fx += noise.x;
+    fy += noise.y;
+    fz += noise.z;
   }
   out.f[0] = fx;
   out.f[1] = fy;
   out.f[2] = fz;
-
-  // energy equation (Howto_sdpd_ve §4, §10): viscous heating shared equally, heat conduction
-  // i -> j; the irreversible part over T is the entropy production
   out.de_i = out.de_j = out.ds_i = out.ds_j = 0.0;
-  if constexpr (THERMAL) {
-    const double heating =
-        0.5 * wfric * (p.a * (vx * vx + vy * vy + vz * vz) + p.b * vdotr * vdotr * inv_r * inv_r);
-    const double kw = 2.0 * p.conductivity * fric;
-    const double conduction = kw * (p.ti - p.tj);
-    double de_i = heating - conduction, de_j = heating + conduction;
-    out.ds_i = de_i / p.ti;
-    out.ds_j = de_j / p.tj;
-    if constexpr (NOISE) {
-      // the work of the noise impulse, -1/2 dP . v_ij for each (Howto_sdpd_ve §5.2); its Ito part (§5.3)
-      // is in the kinetic-energy bookkeeping of fix sdpd/ve
-      const double work = -0.5 * (px * vx + py * vy + pz * vz);
-      // heat noise C_ij dV_ij, dV_ij = -dV_ji, C_ij^2 = 4 kappa_T kB T_i T_j F/(d_i d_j), and
-      // its Ito drift
-      constexpr int heat = pair_noise_draws(D);
-      const double heat_noise = p.sign * std::sqrt(2.0 * kw * p.ti * p.tj * p.inv_dt) * p.xi[heat];
-      const double drift = kw * conduction_fluctuation_term(p.ti, p.tj, p.cvi, p.cvj);
-      de_i += work + heat_noise + drift;
-      de_j += work - heat_noise - drift;
-    }
-    out.de_i = de_i;
-    out.de_j = de_j;
-  }
+  if constexpr (THERMAL) pair_energy<D, NOISE>(p, wfric, fric, vx, vy, vz, vdotr, inv_r, noise, out);
 
   // velocity gradient sums (Howto_sdpd_ve §2): v_ij (x) omega_ij, the same for i and j
   out.vw[0] = vx * wx;

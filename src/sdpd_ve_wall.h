@@ -29,26 +29,151 @@
 
 #include "sdpd_ve_conformation.h"
 #include "sdpd_ve_friction.h"
+#include "sdpd_ve_kernel.h"
 
 #include <cmath>
 
 namespace SDPDVE {
 
-// A_fw = fric (a 1 + b e e^T) with fric = F_fw / (d_f d_w) and e the pair's unit vector; in 2D
-// without its z row and column
-inline SymmetricMatrix friction_tensor(int dimension, double fric, double a, double b,
-                                       const double *e)
+// ---- one fluid-solid pair f-w (Howto_sdpd_ve §14) --------------------------------------------
+// The wall rows of the pair style (pair_sdpd_ve_rows.cpp) call these for every candidate pair of
+// a solid atom inside their vectorised loops: inline, branch-free, plain values in and out.
+
+// The solid atom w of a row: its velocity, 1/d_w, z_factor 1 in 3D and 0 in 2D (A_fw has no z
+// row there), the body's rigid velocity gradient L_w (row-major; zero: translation only), and
+// from the extrapolation the slip v_w - v_seen and the mirror's noise velocity y_w.
+struct WallSolid {
+  double v[3], inv_d, z_factor;
+  double L[9], slip[3], noise[3];
+};
+
+// The fluid atom f of a pair: r_fw = x_f - x_w, v_f, d_f, its mass (hydrostatic moment),
+// P_f/d_f^2 and Pi_f/d_f^2 (xx yy zz xy xz yz), and the type pair's constants: the squared
+// cutoff of the force, 1/h, w0 (W = w0 shape(r/h)) and the friction a, b.
+struct WallFluid {
+  double r[3], v[3], d, mass, p, s[6];
+  double cutsq, inv_h, w0, friction_a, friction_b;
+};
+
+// The pair's geometry: its inverse length, s = r/h, 1 in range (0 < r^2 < cutsq, as the
+// in-range lists) or 0, and F_fw = -W'(r)/r (0 out of range). In range is a factor, not a branch
+// (GCC's AVX2 clone does not vectorise a loop with conditional loads); the distance of
+// coincident atoms is taken as 1, so that nothing divides by zero.
+struct WallPairGeometry {
+  double inv_dist, s, inside, fr;
+};
+template <KernelType K> inline WallPairGeometry wall_pair_geometry(const WallFluid &f)
 {
-  const double ez = dimension == 3 ? e[2] : 0.0, az = dimension == 3 ? a : 0.0;
-  return {fric * (a + b * e[0] * e[0]), fric * (a + b * e[1] * e[1]), fric * (az + b * ez * ez),
-          fric * b * e[0] * e[1],       fric * b * e[0] * ez,         fric * b * e[1] * ez};
+  WallPairGeometry g;
+  const double rsq = f.r[0] * f.r[0] + f.r[1] * f.r[1] + f.r[2] * f.r[2];
+  g.inside = (rsq < f.cutsq) & (rsq > 0.0) ? 1.0 : 0.0;
+  const double dist = std::sqrt(rsq > 0.0 ? rsq : 1.0);
+  g.inv_dist = 1.0 / dist;
+  g.s = dist * f.inv_h;
+  g.fr = g.inside * f.w0 * f.inv_h * kernel_minus_slope<K>(g.s) * g.inv_dist;
+  return g;
 }
 
-inline void symmetric_times(const SymmetricMatrix &m, const double *u, double *out)
+// The pair's friction tensor A_fw = (F_fw/(d_f d_w)) (a 1 + b e e^T) = a_fw 1 + b_fw r r^T
+// (sdpd_ve_friction.h), kept as a_fw, b_fw and a_fw z_factor, the zz diagonal's a (none in 2D)
+struct WallFriction {
+  double a, a_z, b;
+};
+inline WallFriction wall_friction(const WallSolid &w, const WallFluid &f, const WallPairGeometry &g)
 {
-  out[0] = m.xx * u[0] + m.xy * u[1] + m.xz * u[2];
-  out[1] = m.xy * u[0] + m.yy * u[1] + m.yz * u[2];
-  out[2] = m.xz * u[0] + m.yz * u[1] + m.zz * u[2];
+  const double fric = g.fr * w.inv_d / f.d;
+  const double a = fric * f.friction_a;
+  return {a, w.z_factor * a, fric * f.friction_b * g.inv_dist * g.inv_dist};
+}
+
+// A_fw u
+inline Vector3 friction_times(const WallFriction &t, double rx, double ry, double rz, double ux,
+                              double uy, double uz)
+{
+  const double ru = t.b * (rx * ux + ry * uy + rz * uz);
+  return {t.a * ux + ru * rx, t.a * uy + ru * ry, t.a_z * uz + ru * rz};
+}
+
+// One pair's terms of the solid atom's sums for the generalized wall boundary condition: the
+// kernel weight W_fw, the Shepard sums' W d_f^2 (P_f/d_f^2) (STRESS6: W d_f^2 (Pi_f/d_f^2)),
+// the hydrostatic moment W rho_f r_fw (HYDROSTATIC), the friction-weighted flux
+// A_fw (v_f - v_w - L_w r_fw) and the friction tensor A_fw of Gamma_w (xx yy zz xy xz yz).
+// Out of range every term is zero.
+struct WallSumTerms {
+  double w, p[6], moment[3], flux[3], gamma[6];
+};
+template <KernelType K, bool STRESS6, bool HYDROSTATIC>
+inline WallSumTerms wall_sum_terms(const WallSolid &w, const WallFluid &f)
+{
+  WallSumTerms o;
+  const WallPairGeometry g = wall_pair_geometry<K>(f);
+  const double rx = f.r[0], ry = f.r[1], rz = f.r[2];
+  o.w = g.inside * f.w0 * kernel_shape<K>(g.s);
+  const WallFriction t = wall_friction(w, f, g);
+  const double wd2 = o.w * f.d * f.d;
+  if constexpr (STRESS6) {
+    o.p[0] = wd2 * f.s[0], o.p[1] = wd2 * f.s[1], o.p[2] = wd2 * f.s[2];
+    o.p[3] = wd2 * f.s[3], o.p[4] = wd2 * f.s[4], o.p[5] = wd2 * f.s[5];
+  } else {
+    o.p[0] = wd2 * f.p;
+  }
+  if constexpr (HYDROSTATIC) {
+    const double rho_w = o.w * f.mass * f.d;
+    o.moment[0] = rho_w * rx, o.moment[1] = rho_w * ry, o.moment[2] = rho_w * rz;
+  }
+  const Vector3 flux =
+      friction_times(t, rx, ry, rz, f.v[0] - w.v[0] - (w.L[0] * rx + w.L[1] * ry + w.L[2] * rz),
+                     f.v[1] - w.v[1] - (w.L[3] * rx + w.L[4] * ry + w.L[5] * rz),
+                     f.v[2] - w.v[2] - (w.L[6] * rx + w.L[7] * ry + w.L[8] * rz));
+  o.flux[0] = flux.x, o.flux[1] = flux.y, o.flux[2] = flux.z;
+  o.gamma[0] = t.a + t.b * rx * rx;
+  o.gamma[1] = t.a + t.b * ry * ry;
+  o.gamma[2] = t.a_z + t.b * rz * rz;
+  o.gamma[3] = t.b * rx * ry;
+  o.gamma[4] = t.b * rx * rz;
+  o.gamma[5] = t.b * ry * rz;
+  return o;
+}
+
+// One pair's fluid-solid forces beyond compute_forces' friction and pressure: on the fluid atom
+// the mirror's noise force A_fw y_w (NOISE) and, with wall_polymer mirror (MIRROR, "The polymer
+// at walls"), the polymer stress carried to the solid, Pi^p_f/d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1)
+// d_f^2/d_w^2, on omega_fw = F_fw r_fw, and the fluid atom's velocity-gradient term
+// ((d_f^2/d_w^2)(v_f - v_w) + slip_w) (x) omega_fw (row-major). The solid atom gets -force.
+struct WallPairForce {
+  double f[3], vw[9], inside;
+};
+template <KernelType K, bool NOISE, bool MIRROR>
+inline WallPairForce wall_pair_force(const WallSolid &w, const WallFluid &f)
+{
+  WallPairForce o;
+  const WallPairGeometry g = wall_pair_geometry<K>(f);
+  const double rx = f.r[0], ry = f.r[1], rz = f.r[2];
+  double ox = 0.0, oy = 0.0, oz = 0.0;
+  if constexpr (NOISE) {
+    const Vector3 y =
+        friction_times(wall_friction(w, f, g), rx, ry, rz, w.noise[0], w.noise[1], w.noise[2]);
+    ox = y.x, oy = y.y, oz = y.z;
+  }
+  if constexpr (MIRROR) {
+    const double omx = g.fr * rx, omy = g.fr * ry, omz = g.fr * rz;
+    const double ratio = f.d * f.d * w.inv_d * w.inv_d;
+    const double s0 = ratio * (f.s[0] - f.p), s1 = ratio * (f.s[1] - f.p),
+                 s2 = ratio * (f.s[2] - f.p), s3 = ratio * f.s[3], s4 = ratio * f.s[4],
+                 s5 = ratio * f.s[5];
+    ox += s0 * omx + s3 * omy + s4 * omz;
+    oy += s3 * omx + s1 * omy + s5 * omz;
+    oz += s4 * omx + s5 * omy + s2 * omz;
+    const double dvx = ratio * (f.v[0] - w.v[0]) + w.slip[0],
+                 dvy = ratio * (f.v[1] - w.v[1]) + w.slip[1],
+                 dvz = ratio * (f.v[2] - w.v[2]) + w.slip[2];
+    o.vw[0] = dvx * omx, o.vw[1] = dvx * omy, o.vw[2] = dvx * omz;
+    o.vw[3] = dvy * omx, o.vw[4] = dvy * omy, o.vw[5] = dvy * omz;
+    o.vw[6] = dvz * omx, o.vw[7] = dvz * omy, o.vw[8] = dvz * omz;
+  }
+  o.f[0] = ox, o.f[1] = oy, o.f[2] = oz;
+  o.inside = g.inside;
+  return o;
 }
 
 // From Gamma_w (xx yy zz xy xz yz) and flux = sum_f A_fw (v_f - v_w - L_w r_fw): the slip
@@ -112,13 +237,6 @@ inline void wall_slip_and_noise(int count, const double *const *gamma, const dou
       slip[l][c] = -s[c][l];
       noise[l][c] = y[c][l];
     }
-}
-
-// one solid atom (xi may be null: no noise)
-inline void wall_slip_and_noise(const double *gamma, const double *flux, double two_kT_over_dt,
-                                const double *xi, double *slip, double *noise)
-{
-  wall_slip_and_noise(1, &gamma, &flux, two_kT_over_dt, xi ? &xi : nullptr, &slip, &noise);
 }
 
 // Adami, Hu & Adams' hydrostatic term of the wall pressure (Howto_sdpd_ve §14): a fluid particle f

@@ -69,6 +69,8 @@ sdpd_ve_add_test(test_thermal LAMMPS SOURCES test_thermal.cpp LABELS validation)
 sdpd_ve_add_test(test_stress LAMMPS SOURCES test_stress.cpp LABELS validation)
 # one pair's physics and virial, called directly
 sdpd_ve_add_test(test_pair SOURCES test_pair.cpp LABELS unit)
+# the row functions (liblammps) against the one-pair functions
+sdpd_ve_add_test(test_rows LAMMPS SOURCES test_rows.cpp LABELS unit)
 # solid walls: Poiseuille and Couette flows against closed forms
 sdpd_ve_add_test(test_walls LAMMPS SOURCES test_walls.cpp LABELS validation)
 # Brownian bodies and walls in a thermal fluid (runs examples/colloid/in.brownian)

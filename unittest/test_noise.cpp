@@ -10,6 +10,7 @@
 #include "sdpd_ve_conformation_noise_lanes.h"
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_noise_simd.h"
+#include "sdpd_ve_pair.h"
 #include "sdpd_ve_wall.h"
 
 #include <Eigen/Dense>
@@ -23,6 +24,15 @@
 #include <vector>
 
 using namespace SDPDVE;
+
+namespace {
+// the slip and noise velocity of one solid atom, by the lanes (xi may be null: no noise)
+void slip_and_noise_alone(const double *gamma, const double *flux, double two_kT_over_dt,
+                          const double *xi, double *slip, double *noise)
+{
+  wall_slip_and_noise(1, &gamma, &flux, two_kT_over_dt, xi ? &xi : nullptr, &slip, &noise);
+}
+}    // namespace
 
 namespace {
 
@@ -216,7 +226,20 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
 {
   // The impulse is linear in the independent draws xi_k (unit variance each): its covariance is
   // sum_k J_k J_k^T with J_k the impulse for xi = unit vector k. FDT requires
-  // 2 (a 1 + b e e^T) for kT F/(d_i d_j) = 1 (Howto_sdpd_ve §5.1).
+  // 2 (a 1 + b e e^T) for kT F/(d_i d_j) = 1 (Howto_sdpd_ve §5.1). The impulse is the noise
+  // force of pair_interaction (what the force rows run) at v_ij = 0, no stress and
+  // kT F/(d_i d_j) / dt = 1.
+  auto impulse = [](int dim, const Friction &fr, const Friction &amp, const double *e,
+                    const double *xi, double *j) {
+    PairInput p{};
+    p.dx = e[0], p.dy = e[1], p.dz = e[2];
+    p.r = p.minus_dw = p.didj = p.inv_dt = p.kT = 1.0;
+    p.a = fr.a, p.b = fr.b, p.amp_a = amp.a, p.amp_b = amp.b;
+    for (int k = 0; k < pair_noise_draws(dim); k++) p.xi[k] = xi[k];
+    const PairOutput o = dim == 3 ? pair_interaction<3, true, true, false>(p, 0.0, 0.0, 0.0)
+                                  : pair_interaction<2, true, true, false>(p, 0.0, 0.0, 0.0);
+    for (int m = 0; m < 3; m++) j[m] = o.f[m];
+  };
   const double e3[3] = {0.48, -0.6, 0.64};    // unit vector
   for (int dim : {2, 3}) {
     double e[3] = {e3[0], e3[1], dim == 3 ? e3[2] : 0.0};
@@ -231,7 +254,7 @@ TEST(PairNoise, CovarianceIsTwiceKTTimesFriction)
         std::vector<double> xi(nd, 0.0);
         xi[k] = 1.0;
         double j[3];
-        pair_noise_impulse(dim, amp.a, amp.b, e, xi.data(), j);
+        impulse(dim, fr, amp, e, xi.data(), j);
         for (int m = 0; m < 3; ++m)
           for (int n = 0; n < 3; ++n) cov[m][n] += j[m] * j[n];
       }
@@ -369,7 +392,7 @@ TEST(WallNoise, LanesMatchTheEigenSolverFormula)
         EXPECT_EQ(noise[l][c], 0.0);
       }
     double alone_slip[3], alone_noise[3];
-    wall_slip_and_noise(gamma[l], flux[l], two_kT_over_dt, xi[l], alone_slip, alone_noise);
+    slip_and_noise_alone(gamma[l], flux[l], two_kT_over_dt, xi[l], alone_slip, alone_noise);
     for (int c = 0; c < 3; ++c) {
       EXPECT_EQ(alone_slip[c], slip[l][c]) << "atom " << l;
       EXPECT_EQ(alone_noise[c], noise[l][c]) << "atom " << l;
@@ -399,17 +422,36 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
       const Friction fr = central ? central_friction_coefficients(dim, 0.1)
                                   : friction_coefficients(dim, 0.1, 0.0);
       const int n = 7, nv = 3 * (n + 1);    // fluid atoms 0 .. n-1, the solid atom n
+      // the pairs' friction tensors as the wall rows compute them (wall_friction, friction_times,
+      // sdpd_ve_wall.h): F_fw/(d_f d_w) random, at random distances and directions
       std::vector<SymmetricMatrix> a(n);
+      WallSolid solid{};
+      solid.inv_d = 1.0;
+      solid.z_factor = dim == 3 ? 1.0 : 0.0;
+      auto times = [](const WallFriction &t, const double *r, const Eigen::Vector3d &u) {
+        const Vector3 out = friction_times(t, r[0], r[1], r[2], u[0], u[1], u[2]);
+        return Eigen::Vector3d(out.x, out.y, out.z);
+      };
       for (int f = 0; f < n; ++f) {
         double e[3] = {uniform() - 0.5, uniform() - 0.5, dim == 3 ? uniform() - 0.5 : 0.0};
         const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-        for (double &c : e) c /= norm;
-        a[f] = friction_tensor(dim, 0.5 + uniform(), fr.a, fr.b, e);
+        const double dist = 0.2 + uniform();
+        WallFluid fluid{};
+        for (int c = 0; c < 3; c++) fluid.r[c] = e[c] / norm * dist;
+        fluid.d = 1.0;
+        fluid.friction_a = fr.a;
+        fluid.friction_b = fr.b;
+        const WallPairGeometry g{1.0 / dist, 0.0, 1.0, 0.5 + uniform()};
+        const WallFriction t = wall_friction(solid, fluid, g);
+        Eigen::Matrix3d m;
+        for (int c = 0; c < 3; c++) m.col(c) = times(t, fluid.r, Eigen::Vector3d::Unit(c));
+        EXPECT_LT((m - m.transpose()).norm(), 1e-14 * m.norm());
+        a[f] = {m(0, 0), m(1, 1), m(2, 2), m(0, 1), m(0, 2), m(1, 2)};
       }
-      auto times = [](const SymmetricMatrix &m, const Eigen::Vector3d &u) {
-        double in[3] = {u[0], u[1], u[2]}, out[3];
-        symmetric_times(m, in, out);
-        return Eigen::Vector3d(out[0], out[1], out[2]);
+      auto times_matrix = [](const SymmetricMatrix &m, const Eigen::Vector3d &u) {
+        Eigen::Matrix3d full;
+        full << m.xx, m.xy, m.xz, m.xy, m.yy, m.yz, m.xz, m.yz, m.zz;
+        return Eigen::Vector3d(full * u);
       };
       SymmetricMatrix sum = {0, 0, 0, 0, 0, 0};
       for (const auto &m : a) {
@@ -424,15 +466,15 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
       // the forces for velocities v (noise off)
       auto forces = [&](const Eigen::VectorXd &v) {
         Eigen::Vector3d vw = v.segment<3>(3 * n), flux = Eigen::Vector3d::Zero();
-        for (int f = 0; f < n; ++f) flux += times(a[f], v.segment<3>(3 * f) - vw);
+        for (int f = 0; f < n; ++f) flux += times_matrix(a[f], v.segment<3>(3 * f) - vw);
         double fl[3] = {flux[0], flux[1], flux[2]}, slip[3], noise[3];
-        wall_slip_and_noise(gamma, fl, 0.0, nullptr, slip, noise);
+        slip_and_noise_alone(gamma, fl, 0.0, nullptr, slip, noise);
         Eigen::VectorXd out = Eigen::VectorXd::Zero(nv);
         for (int f = 0; f < n; ++f) {
           const Eigen::Vector3d rel =
               v.segment<3>(3 * f) - vw - Eigen::Vector3d(slip[0], slip[1], slip[2]);
-          out.segment<3>(3 * f) -= times(a[f], rel);
-          out.segment<3>(3 * n) += times(a[f], rel);
+          out.segment<3>(3 * f) -= times_matrix(a[f], rel);
+          out.segment<3>(3 * n) += times_matrix(a[f], rel);
         }
         return out;
       };
@@ -460,10 +502,10 @@ TEST(WallNoise, MirrorVelocityNoiseBalancesItsFriction)
       for (int k = 0; k < 3; ++k) {
         double xi[3] = {0, 0, 0}, zero[3] = {0, 0, 0}, slip[3], y[3];
         xi[k] = 1.0;
-        wall_slip_and_noise(gamma, zero, 2.0 * kT / dt, xi, slip, y);
+        slip_and_noise_alone(gamma, zero, 2.0 * kT / dt, xi, slip, y);
         Eigen::VectorXd col = Eigen::VectorXd::Zero(nv);
         for (int f = 0; f < n; ++f) {
-          const Eigen::Vector3d g = times(a[f], Eigen::Vector3d(y[0], y[1], y[2]));
+          const Eigen::Vector3d g = times_matrix(a[f], Eigen::Vector3d(y[0], y[1], y[2]));
           col.segment<3>(3 * f) += g;
           col.segment<3>(3 * n) -= g;
         }
