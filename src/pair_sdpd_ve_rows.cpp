@@ -3,7 +3,9 @@
 ------------------------------------------------------------------------- */
 
 // The row functions of pair sdpd/ve and their dispatch (pair_sdpd_ve_rows.h). The physics of a
-// pair is SDPDVE::pair_interaction (sdpd_ve_pair.h); here it is laid out over a row.
+// pair is SDPDVE::pair_interaction (sdpd_ve_pair.h) and, for the solid atoms' rows,
+// SDPDVE::wall_sum_terms and wall_pair_force (sdpd_ve_wall.h); here it is laid out over a row:
+// gather, the one-pair function, store to the chunk's columns.
 
 #include "pair_sdpd_ve_rows.h"
 

@@ -6,8 +6,10 @@
 // ROW_CHUNK, over contiguous scratch columns: gather-and-compute (vectorised: no branch and no
 // store to another atom, so the compiler turns it into SIMD code, cloned for AVX2/FMA where the
 // CPU has it, sdpd_ve_simd.h), then a scalar sweep that scatters to the neighbours. The physics
-// of one pair is sdpd_ve_pair.h; these functions only lay it out over a row and pick the
-// instantiation for the run-time flags (the way LAMMPS' OPENMP styles keep their eval<>).
+// of one pair is in scalar one-pair functions: SDPDVE::pair_interaction (sdpd_ve_pair.h) for the
+// force row, SDPDVE::wall_sum_terms and wall_pair_force (sdpd_ve_wall.h) for the wall rows; these
+// functions only lay them out over a row and pick the instantiation for the run-time flags (the
+// way LAMMPS' OPENMP styles keep their eval<>). test_rows checks each row against them.
 
 #ifndef LMP_PAIR_SDPD_VE_ROWS_H
 #define LMP_PAIR_SDPD_VE_ROWS_H

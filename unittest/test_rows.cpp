@@ -3,11 +3,13 @@
 // same inputs gathered here independently: the force row against SDPDVE::pair_interaction
 // (sdpd_ve_pair.h) for every instantiation (kernel, dimension, noise, thermal, kappa, virial, same
 // types), the wall row against SDPDVE::wall_sum_terms and the wall force row against
-// SDPDVE::wall_pair_force (sdpd_ve_wall.h). Equal to round-off, not bit for bit: the row
+// SDPDVE::wall_pair_force (sdpd_ve_wall.h), the density row against SDPDVE::kernel_shape and the
+// in-range test (the bits exactly, from the row's own r^2). Equal to round-off, not bit for bit: the row
 // functions' x86-64-v3/v4 clones contract a*b+c into FMAs where this scalar build does not (and
 // the sums over a row are reassociated by the vector reductions); the bound 1e-12 of the
 // quantity's scale is some hundred times the double precision of the O(1) inputs.
 #include "pair_sdpd_ve_rows.h"
+#include "sdpd_ve_in_range.h"
 #include "sdpd_ve_pair.h"
 #include "sdpd_ve_wall.h"
 
@@ -321,6 +323,52 @@ template <KernelType K, bool NOISE, bool MIRROR> void check_wall_force_row(int d
 }
 
 }    // namespace
+
+// The density row: W(r_ij) = w0 shape(r/h) and r_ij^2 of each entry of a neighbour list (with
+// LAMMPS' special-bond bits set on some entries), their sum, and the in-range bits 0 < r^2 <
+// force_cutsq, with per-type constants and with those of type 1 for all (same types); entries
+// beyond the support, at the cutoff and coincident included, over more than one word of bits.
+TEST(DensityRow, IsTheKernelOfEachNeighbour)
+{
+  const int mask = 0x1FFFFFFF, n = 150;    // LAMMPS' NEIGHMASK
+  TestSequence q{31};
+  std::vector<double> x(3 * (n + 1));
+  for (double &c : x) c = 5.0 * q.uniform();
+  for (int c = 0; c < 3; c++) x[3 * 7 + c] = x[3 * n + c];    // coincident with i
+  std::vector<int> type(n + 1), jlist(n);
+  for (int j = 0; j <= n; j++) type[j] = 1 + (j % 4 == 0);
+  for (int k = 0; k < n; k++) jlist[k] = k | (k % 5 == 0 ? 1 << 30 : 0);
+  const std::vector<double> inv_h = {0.0, 0.8, 1.1}, w0 = {0.0, 1.3, 0.7},
+                            cutsq = {0.0, 3.5, 2.9};
+  for (KernelType K : {KernelType::QUINTIC, KernelType::WENDLAND_C2})
+    for (bool same : {false, true}) {
+      std::vector<double> w(n), rsq(n);
+      std::vector<std::uint64_t> bits(SDPDVE::in_range_words(n));
+      const double sum = density_row_for(K, same)(&x[3 * n], x.data(), jlist.data(), n,
+                                                  type.data(), inv_h.data(), w0.data(),
+                                                  cutsq.data(), w.data(), rsq.data(), bits.data());
+      double expected_sum = 0.0;
+      int inside = 0;
+      for (int k = 0; k < n; k++) {
+        const int j = jlist[k] & mask, jt = same ? 1 : type[j];
+        const double dx = x[3 * n] - x[3 * j], dy = x[3 * n + 1] - x[3 * j + 1],
+                     dz = x[3 * n + 2] - x[3 * j + 2];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        const double shape = K == KernelType::QUINTIC
+            ? SDPDVE::kernel_shape<KernelType::QUINTIC>(std::sqrt(r2) * inv_h[jt])
+            : SDPDVE::kernel_shape<KernelType::WENDLAND_C2>(std::sqrt(r2) * inv_h[jt]);
+        expect_close(rsq[k], r2, 1.0, "r^2 " + std::to_string(k));
+        expect_close(w[k], w0[jt] * shape, 1.0, "W " + std::to_string(k));
+        expected_sum += w0[jt] * shape;
+        const bool in = rsq[k] > 0.0 && rsq[k] < cutsq[jt];
+        inside += in;
+        EXPECT_EQ((bits[k / 64] >> (k % 64)) & 1, in ? 1u : 0u) << "entry " << k << " same " << same;
+      }
+      EXPECT_GT(inside, 3);
+      EXPECT_LT(inside, n - 3);
+      expect_close(sum, expected_sum, n, "density sum");
+    }
+}
 
 TEST(ForceRow, EveryInstantiationIsThePairInteraction)
 {
