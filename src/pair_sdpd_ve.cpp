@@ -21,10 +21,11 @@
 #include "update.h"
 
 #include "sdpd_ve_eigenpairs.h"
-#include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_keywords.h"
 #include "sdpd_ve_noise.h"
+#include "sdpd_ve_setup_checks.h"
+#include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_virial.h"
 
 #include "sdpd_ve_citation.h"
@@ -52,11 +53,10 @@ constexpr int RESTART_INTS = 9;    // the integer settings in restart files
 PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
     Pair(lmp), kT(1.0), kernel_type(SDPDVE::KernelType::QUINTIC),
     material_table(new SDPDVEMaterial(lmp)), solid_boundary(new SDPDVESolidBoundary(lmp, this)),
-    cut(nullptr), noise_flag(false), gaussian_flag(false),
-    thermal_flag(false), kappa_flag(true), any_polymer(false), any_solid(false),
-    central_flag(false), momentum_flux_virial(false), seed(0), comm_stage(STAGE_DENSITY), nmax(0),
-    stress_d2(nullptr), temperature_(nullptr), energy_rate_(nullptr), entropy_rate_(nullptr),
-    avec(nullptr)
+    cut(nullptr), noise_flag(false), gaussian_flag(false), thermal_flag(false), kappa_flag(true),
+    any_polymer(false), any_solid(false), central_flag(false), momentum_flux_virial(false), seed(0),
+    comm_stage(STAGE_DENSITY), nmax(0), stress_d2(nullptr), temperatures(nullptr),
+    energy_rates(nullptr), entropy_rates(nullptr), avec(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(SDPDVE::citation);
   restartinfo = 1;
@@ -74,9 +74,9 @@ PairSDPDVE::PairSDPDVE(LAMMPS *lmp) :
 PairSDPDVE::~PairSDPDVE()
 {
   memory->destroy(stress_d2);
-  memory->destroy(temperature_);
-  memory->destroy(energy_rate_);
-  memory->destroy(entropy_rate_);
+  memory->destroy(temperatures);
+  memory->destroy(energy_rates);
+  memory->destroy(entropy_rates);
   delete solid_boundary;
   delete material_table;
   if (allocated) {
@@ -109,77 +109,49 @@ void PairSDPDVE::allocate()
 void PairSDPDVE::settings(int narg, char **arg)
 {
   bool have_temperature = false, have_seed = false;
-  noise_flag = false;
-  gaussian_flag = false;
-  thermal_flag = false;
-  central_flag = false;
-  momentum_flux_virial = false;
+  noise_flag = gaussian_flag = thermal_flag = central_flag = momentum_flux_virial = false;
   SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
   solid = SDPDVESolidBoundary::Settings();
-  for (int iarg = 0; iarg < narg;) {
+  for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     if (iarg + 2 > narg) error->all(FLERR, "Pair style sdpd/ve: missing value after {}", key);
+    const char *value = arg[iarg + 1];
+    auto yes_no = [&]() {
+      return SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, value);
+    };
+    auto choice = [&](std::initializer_list<const char *> words) {
+      return SDPDVE::keyword_choice(FLERR, lmp, STYLE, key, value, words);
+    };
     if (key == "temperature") {
-      kT = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      kT = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, value);
       if (!(kT > 0.0))
         error->all(FLERR, "Pair style sdpd/ve: temperature must be > 0 (got {})", kT);
       have_temperature = true;
     } else if (key == "kernel") {
-      const std::string k = arg[iarg + 1];
-      if (k == "quintic")
-        kernel_type = SDPDVE::KernelType::QUINTIC;
-      else if (k == "wendland")
-        kernel_type = SDPDVE::KernelType::WENDLAND_C2;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: kernel must be quintic or wendland (got {})", k);
+      kernel_type = choice({"quintic", "wendland"}) == 0 ? SDPDVE::KernelType::QUINTIC
+                                                         : SDPDVE::KernelType::WENDLAND_C2;
     } else if (key == "noise") {
-      noise_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      noise_flag = yes_no();
     } else if (key == "friction") {
-      const std::string fr = arg[iarg + 1];
-      if (fr == "full")
-        central_flag = false;
-      else if (fr == "central")
-        central_flag = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: friction must be full or central (got {})", fr);
+      central_flag = choice({"full", "central"}) == 1;
     } else if (key == "stress") {
-      const std::string st = arg[iarg + 1];
-      if (st == "symmetric")
-        momentum_flux_virial = false;
-      else if (st == "flux")
-        momentum_flux_virial = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: stress must be symmetric or flux (got {})", st);
+      momentum_flux_virial = choice({"symmetric", "flux"}) == 1;
     } else if (key == "thermal") {
-      thermal_flag = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      thermal_flag = yes_no();
     } else if (key == "distribution") {
-      const std::string d = arg[iarg + 1];
-      if (d == "uniform")
-        gaussian_flag = false;
-      else if (d == "gaussian")
-        gaussian_flag = true;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: distribution must be uniform or gaussian (got {})",
-                   d);
+      gaussian_flag = choice({"uniform", "gaussian"}) == 1;
     } else if (key == "gravity") {
       if (iarg + 4 > narg)
         error->all(FLERR, "Pair style sdpd/ve: gravity needs three values gx gy gz");
       for (int c = 0; c < 3; c++)
         solid.gravity[c] = SDPDVE::keyword_number(FLERR, lmp, STYLE, key, arg[iarg + 1 + c]);
-      iarg += 2;    // + 2 below
+      iarg += 2;    // + 2 in the loop
     } else if (key == "wall_acceleration") {
-      solid.wall_acceleration = SDPDVE::keyword_yes_no(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      solid.wall_acceleration = yes_no();
     } else if (key == "wall_polymer") {
-      const std::string wp = arg[iarg + 1];
-      if (wp == "mirror")
-        solid.polymer_mirror = true;
-      else if (wp == "extrapolate")
-        solid.polymer_mirror = false;
-      else
-        error->all(FLERR, "Pair style sdpd/ve: wall_polymer must be mirror or extrapolate (got {})",
-                   wp);
+      solid.polymer_mirror = choice({"mirror", "extrapolate"}) == 0;
     } else if (key == "seed") {
-      seed = SDPDVE::keyword_integer(FLERR, lmp, STYLE, key, arg[iarg + 1]);
+      seed = SDPDVE::keyword_integer(FLERR, lmp, STYLE, key, value);
       if (seed <= 0)
         error->all(FLERR, "Pair style sdpd/ve: seed must be a positive integer (got {})", seed);
       have_seed = true;
@@ -189,7 +161,6 @@ void PairSDPDVE::settings(int narg, char **arg)
                  "noise, seed, distribution, thermal, friction, stress, gravity, "
                  "wall_acceleration, wall_polymer)",
                  key);
-    iarg += 2;
   }
   if (!have_temperature)
     error->all(FLERR, "Pair style sdpd/ve: keyword temperature (kB T > 0) is required");
@@ -213,6 +184,11 @@ void PairSDPDVE::init_style()
 {
   avec = dynamic_cast<AtomVecSDPDVE *>(atom->avec);
   if (!avec) error->all(FLERR, "Pair style sdpd/ve requires atom style sdpd/ve");
+  // the density rho = m d and the fix's integration take the per-type mass
+  if (atom->rmass_flag)
+    error->all(FLERR,
+               "Pair style sdpd/ve: per-atom masses (fix property/atom rmass) are not supported: "
+               "sdpd/ve uses the per-type mass of the mass command");
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair style sdpd/ve requires ghost velocities: use comm_modify vel yes");
   if (!atom->tag_enable)
@@ -251,132 +227,16 @@ void PairSDPDVE::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   The noise of a pair is keyed on its two atom IDs, so no pair may interact through two
-   periodic images (nor an atom with its own image): every periodic width of the box, between
-   opposite faces for a triclinic one, must exceed twice the largest cutoff.
+   the checks of the run's set-up (sdpd_ve_setup_checks.h)
 ------------------------------------------------------------------------- */
 
 void PairSDPDVE::setup()
 {
-  check_noise_images();
-  check_unique_ids();
-  check_conformation_integrated();
-  // the pair noise counter holds 32-bit IDs (sdpd_ve_noise.h); only -DLAMMPS_BIGBIG has larger
-  if (noise_flag && sizeof(tagint) > 4) {
-    tagint local = 0, largest = 0;
-    for (int i = 0; i < atom->nlocal; i++) local = std::max(local, atom->tag[i]);
-    MPI_Allreduce(&local, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-    if (largest > (tagint) 0xffffffffu)
-      error->all(FLERR, "Pair style sdpd/ve: noise yes needs atom IDs below 2^32 (largest is {})",
-                 largest);
-  }
-  // LAMMPS 4Feb2025 shifts ghost velocities under fix deform remap v correctly only for group all:
-  // AtomVec::pack_comm_vel() and pack_border_vel() test mask[i] of the loop counter i instead of
-  // mask[j] of the atom j being packed when they add the box-rate shift, so with any other group
-  // a ghost gets the shift or not according to an unrelated atom; the velocity gradient and
-  // friction across the sheared boundary would be wrong otherwise
-  // fix rigid and rigid/small of LAMMPS 4Feb2025 give bodies that cross or straddle the sheared
-  // boundary the wrong velocity (fix_rigid_small_le.h); fix rigid/small/le corrects it
-  if (domain->deform_vremap && any_solid)
-    for (const auto &fix : modify->get_fix_list())
-      if (utils::strmatch(fix->style, "^rigid") && strcmp(fix->style, "rigid/small/le") != 0)
-        error->all(FLERR,
-                   "Pair style sdpd/ve: fix {} ({}) is not correct under fix deform remap "
-                   "v (bodies crossing the sheared boundary keep the wrong velocity): use fix "
-                   "rigid/small/le, which takes the same arguments",
-                   fix->id, fix->style);
-  if (domain->deform_vremap && domain->deform_groupbit != group->bitmask[0])
-    error->all(FLERR,
-               "Pair style sdpd/ve: fix deform with remap v must use group all (LAMMPS "
-               "shifts ghost velocities correctly only then)");
-}
-
-/* ----------------------------------------------------------------------
-   Atoms of a polymer type that no fix sdpd/ve integrates keep their conformation: fix nve
-   instead of fix sdpd/ve makes a Newtonian fluid with a frozen polymer stress, silently. Warn.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::check_conformation_integrated()
-{
-  int groupbits = 0;
-  for (const auto &fix : modify->get_fix_list())
-    if (strcmp(fix->style, "sdpd/ve") == 0) groupbits |= fix->groupbit;
-  bigint local = 0, count = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (material_table->polymer(atom->type[i]).active() && !(atom->mask[i] & groupbits)) local++;
-  MPI_Allreduce(&local, &count, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (count && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair style sdpd/ve: {} atoms of polymer types are in no fix sdpd/ve "
-                   "group: their conformation does not evolve (fix nve moves them as a "
-                   "Newtonian fluid with a frozen polymer stress); integrate them with fix "
-                   "sdpd/ve",
-                   count);
-}
-
-/* ----------------------------------------------------------------------
-   The noise is keyed on atom IDs (and a duplicated ID is a broken data file anyway): refuse
-   duplicates, naming one. Counts per ID in chunks of the ID range, summed over the ranks.
-------------------------------------------------------------------------- */
-
-void PairSDPDVE::check_unique_ids()
-{
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  tagint local_max = 0, max_tag = 0;
-  for (int i = 0; i < nlocal; i++) local_max = std::max(local_max, tag[i]);
-  MPI_Allreduce(&local_max, &max_tag, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  constexpr tagint CHUNK = 1 << 22;
-  std::vector<unsigned char> mine, all;
-  for (tagint lo = 1; lo <= max_tag; lo += CHUNK) {
-    const int n = (int) std::min(CHUNK, max_tag - lo + 1);
-    mine.assign(n, 0);
-    all.assign(n, 0);
-    for (int i = 0; i < nlocal; i++)
-      if (tag[i] >= lo && tag[i] < lo + n && mine[tag[i] - lo] < 2) mine[tag[i] - lo]++;
-    MPI_Allreduce(mine.data(), all.data(), n, MPI_UNSIGNED_CHAR, MPI_SUM, world);
-    for (int k = 0; k < n; k++)
-      if (all[k] > 1)
-        error->all(FLERR,
-                   "Pair style sdpd/ve: atom ID {} is used by more than one atom (the "
-                   "noise and the reproducibility are keyed on unique IDs)",
-                   lo + k);
-  }
-}
-
-void PairSDPDVE::check_noise_images()
-{
-  if (!noise_flag) return;
-  // A pair sees j through two images T1, T2 only if |T1 - T2| < 2 rc: the shortest periodic
-  // lattice vector decides, not the face-to-face widths (which are shorter in a tilted box:
-  // 0.894 L at xy = L/2, where the shortest vector is still L). The combinations n_a a + n_b b +
-  // n_c c of the periodic edge vectors with |n| <= 3 contain the shortest vector of any box whose
-  // tilts are at most the edge they lean on (LAMMPS warns beyond half of it; flips keep them
-  // there).
-  const double *h = domain->h;    // xx yy zz yz xz xy
-  const double edge[3][3] = {{h[0], 0.0, 0.0}, {h[5], h[1], 0.0}, {h[4], h[3], h[2]}};
-  const int periodic[3] = {domain->xperiodic, domain->yperiodic,
-                           domain->dimension == 3 ? domain->zperiodic : 0};
-  const int range[3] = {periodic[0] ? 3 : 0, periodic[1] ? 3 : 0, periodic[2] ? 3 : 0};
-  double shortest = -1.0, vec[3] = {0.0, 0.0, 0.0};
-  for (int na = -range[0]; na <= range[0]; na++)
-    for (int nb = -range[1]; nb <= range[1]; nb++)
-      for (int nc = -range[2]; nc <= range[2]; nc++) {
-        if (na == 0 && nb == 0 && nc == 0) continue;
-        double t[3];
-        for (int k = 0; k < 3; k++) t[k] = na * edge[0][k] + nb * edge[1][k] + nc * edge[2][k];
-        const double len = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-        if (shortest < 0.0 || len < shortest) {
-          shortest = len;
-          for (int k = 0; k < 3; k++) vec[k] = t[k];
-        }
-      }
-  if (shortest >= 0.0 && !(shortest > 2.0 * cutforce))
-    error->all(FLERR,
-               "Pair style sdpd/ve: with noise yes the shortest periodic vector of the box "
-               "({} {} {}, length {}) must exceed twice the cutoff ({}): the noise of a pair is "
-               "keyed on its atom IDs, so a pair must not interact through two images",
-               vec[0], vec[1], vec[2], shortest, 2.0 * cutforce);
+  if (noise_flag) SDPDVE::check_noise_images(lmp, cutforce);
+  SDPDVE::check_unique_ids(lmp, noise_flag);
+  SDPDVE::check_conformation_integrated(lmp, *material_table);
+  SDPDVE::check_integrators(lmp, *material_table, any_solid);
+  density_checked = false;    // after the first force computation of the run
 }
 
 /* ---------------------------------------------------------------------- */
@@ -425,11 +285,12 @@ void PairSDPDVE::compute_density()
   in_range_bits.resize(words);
   in_range_first.resize(inum + 1);
   in_range_row.resize(longest + SDPDVE::IN_RANGE_SLACK);
-  columns_.resize((size_t) NCOL * ROW_CHUNK);
-  double *w = columns_.data() + COL_W * ROW_CHUNK, *rsq = columns_.data() + COL_RSQ * ROW_CHUNK;
+  row_columns.resize((size_t) NCOL * ROW_CHUNK);
+  double *w = row_columns.data() + COL_W * ROW_CHUNK,
+         *rsq = row_columns.data() + COL_RSQ * ROW_CHUNK;
   const int stride = rows().stride;
   const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
-                                         density_row_for(kernel_type, true)};
+                                        density_row_for(kernel_type, true)};
   static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
 
   int next = 0;
@@ -490,19 +351,19 @@ void PairSDPDVE::grow_per_atom_arrays()
   // allocated even for a rank without atoms: the pair loops take the arrays' base pointers
   // the arrays of solid atoms only where there are solid types
   if (any_solid) solid_boundary->grow(atom->nmax);
-  if (nall > nmax || !stress_d2 || (thermal_flag != !!energy_rate_)) {
+  if (nall > nmax || !stress_d2 || (thermal_flag != !!energy_rates)) {
     nmax = std::max(atom->nmax, 1);
     memory->destroy(stress_d2);
-    memory->destroy(temperature_);
-    memory->destroy(energy_rate_);
-    memory->destroy(entropy_rate_);
+    memory->destroy(temperatures);
+    memory->destroy(energy_rates);
+    memory->destroy(entropy_rates);
     memory->create(stress_d2, nmax, 6, "pair:stress_d2");
     // the thermal model's temperatures and rates only where it is on (isothermal: T = kT;
     // compute sdpd/ve/thermo then counts no solvent entropy production)
     if (thermal_flag) {
-      memory->create(temperature_, nmax, "pair:temperature");
-      memory->create(energy_rate_, nmax, "pair:energy_rate");
-      memory->create(entropy_rate_, nmax, "pair:entropy_rate");
+      memory->create(temperatures, nmax, "pair:temperature");
+      memory->create(energy_rates, nmax, "pair:energy_rate");
+      memory->create(entropy_rates, nmax, "pair:entropy_rate");
     }
   }
 }
@@ -538,7 +399,7 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
                    "temperature must stay > 0 (timestep too large for the heating rate?)",
                    atom->tag[i], energy[i], update->ntimestep);
     }
-    if (thermal_flag) temperature_[i] = t;
+    if (thermal_flag) temperatures[i] = t;
     double p_over_d2 = material_table->pressure(itype, mass[itype] * d) / (d * d);
     if (thermal_flag) p_over_d2 *= t / kT;
     if (pressure_d2) pressure_d2[i] = p_over_d2;
@@ -568,12 +429,14 @@ void PairSDPDVE::compute_stress_over_density(int first, int last, bool with_poly
 void PairSDPDVE::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (domain->box_change) check_noise_images();
+  if (domain->box_change && noise_flag) SDPDVE::check_noise_images(lmp, cutforce);
   grow_per_atom_arrays();
   compute_density();    // 1: d_i (reverse comm), S_i = Pi_i / d_i^2 of owned atoms, forward comm
+  if (!density_checked) SDPDVE::check_mass_density(lmp, *material_table, avec->density);
+  density_checked = true;
   compute_ghost_stress_over_density();    // 2: S_i (Newtonian) or T_i, P_i / d_i^2 of ghosts
   if (any_solid) {
-    solid_boundary->compute_rigid_gradient(list);    // the rigid motion of their bodies
+    solid_boundary->compute_rigid_gradient(list);              // the rigid motion of their bodies
     solid_boundary->compute_extrapolation(list, stress_d2);    // Pi and velocity seen there
   }
   compute_forces();    // 3: forces, kappa and thermal sums, virial
@@ -587,84 +450,83 @@ void PairSDPDVE::compute(int eflag, int vflag)
    the virial, row by row (pair_sdpd_ve_rows.h)
 ------------------------------------------------------------------------- */
 
+// the row input of every atom: the per-atom arrays and the run's constants
+ForceRowInput PairSDPDVE::force_row_common() const
+{
+  ForceRowInput in;
+  in.x_all = atom->x[0];
+  // the velocities the pair forces see: v + (v - v_extrapolated) for solid atoms
+  in.v_all = (any_solid ? solid_boundary->velocities_seen() : atom->v)[0];
+  in.s_all = stress_d2[0];
+  in.d_all = avec->density;
+  in.t_all = temperatures;
+  in.cv_type = rows().heat_capacity.data();
+  in.type = atom->type;
+  in.tag_all = atom->tag;
+  in.kT = kT;
+  in.inv_dt = 1.0 / update->dt;
+  return in;
+}
+
+// the row input of atom i: its own values and its type's rows of the material table
+void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
+{
+  const int itype = atom->type[i];
+  const size_t row_offset = (size_t) itype * rows().stride;
+  for (int c = 0; c < 3; c++) {
+    in.x[c] = in.x_all[3 * i + c];
+    in.v[c] = in.v_all[3 * i + c];
+  }
+  for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
+  in.d = avec->density[i];
+  in.t = thermal_flag ? temperatures[i] : kT;
+  in.cv = rows().heat_capacity[itype];
+  in.tag = atom->tag[i];
+  in.inv_h = rows().inv_h.data() + row_offset;
+  in.w0_over_h = rows().w0_over_h.data() + row_offset;
+  in.a = rows().friction_a.data() + row_offset;
+  in.b = rows().friction_b.data() + row_offset;
+  in.amp_a = rows().noise_a.data() + row_offset;
+  in.amp_b = rows().noise_b.data() + row_offset;
+  in.conductivity = rows().conductivity.data() + row_offset;
+  in.uniform_type = rows().force_type[itype];
+}
+
 void PairSDPDVE::compute_forces()
 {
-  double **x = atom->x;
   double **f = atom->f;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int nall = nlocal + atom->nghost;
-  const double *density = avec->density;
-  double **kappa = avec->kappa;
   const tagint *tag = atom->tag;
   const int dimension = domain->dimension;
   const int ndraws = SDPDVE::pair_noise_draws(dimension) + (thermal_flag ? 1 : 0);
   const std::uint64_t step = update->ntimestep;
+  double **kappa = avec->kappa;
 
   // the atoms whose sums this rank accumulates: with newton on the ghosts too (reverse comm)
-  const int nclear = newton_pair ? nall : nlocal;
+  const int nclear = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
   if (kappa_flag)
     for (int i = 0; i < nclear; i++)
       for (int k = 0; k < 9; k++) kappa[i][k] = 0.0;
   if (thermal_flag)
-    for (int i = 0; i < nclear; i++) energy_rate_[i] = entropy_rate_[i] = 0.0;
+    for (int i = 0; i < nclear; i++) energy_rates[i] = entropy_rates[i] = 0.0;
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  double *columns = columns_.data();
-  double *fp = f[0], *kp = kappa[0];
-
-  ForceRowInput in;
-  in.x_all = x[0];
-  // the velocities the pair forces see: v + (v - v_extrapolated) for solid atoms
-  double **v = any_solid ? solid_boundary->velocities_seen() : atom->v;
-  in.v_all = v[0];
-  in.s_all = stress_d2[0];
-  in.d_all = density;
-  in.t_all = temperature_;
-  in.cv_type = rows().heat_capacity.data();
-  in.type = type;
-  in.tag_all = tag;
-  in.kT = kT;
-  in.inv_dt = 1.0 / update->dt;
+  double *columns = row_columns.data();
+  ForceRowInput in = force_row_common();
+  const bool virial = vflag_either != 0;
   const ForceRowFn force_rows[2] = {
-      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
-                    vflag_either != 0, false),
-      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag,
-                    vflag_either != 0, true)};
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag, virial, false),
+      force_row_for(kernel_type, dimension, noise_flag, thermal_flag, kappa_flag, virial, true)};
   const ScatterRowFn scatter = scatter_row_for(kappa_flag, thermal_flag, dimension);
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
     const int itype = type[i];
-    const size_t row_offset = (size_t) itype * rows().stride;
-    for (int c = 0; c < 3; c++) {
-      in.x[c] = x[i][c];
-      in.v[c] = v[i][c];
-    }
-    for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
-    in.d = density[i];
-    in.t = thermal_flag ? temperature_[i] : kT;
-    in.cv = rows().heat_capacity[itype];
-    in.tag = tag[i];
-    in.inv_h = rows().inv_h.data() + row_offset;
-    in.w0_over_h = rows().w0_over_h.data() + row_offset;
-    in.a = rows().friction_a.data() + row_offset;
-    in.b = rows().friction_b.data() + row_offset;
-    in.amp_a = rows().noise_a.data() + row_offset;
-    in.amp_b = rows().noise_b.data() + row_offset;
-    in.conductivity = rows().conductivity.data() + row_offset;
-    in.uniform_type = rows().force_type[itype];
-
+    set_force_row_atom(in, i);
     // the in-range neighbours, from the density pass's bits
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const uint64_t *bits = in_range_bits.data() + in_range_first[ii];
     int *row_j = in_range_row.data();
-    const int nrow = SDPDVE::expand_in_range(jlist, jnum, bits, NEIGHMASK, row_j);
+    const int nrow =
+        SDPDVE::expand_in_range(list->firstneigh[i], list->numneigh[i],
+                                in_range_bits.data() + in_range_first[ii], NEIGHMASK, row_j);
     for (int start = 0; start < nrow; start += ROW_CHUNK) {
       const int *jc = row_j + start;
       const int n = std::min(ROW_CHUNK, nrow - start);
@@ -678,14 +540,15 @@ void PairSDPDVE::compute_forces()
       force_rows[rows().force_same[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
-      scatter(jc, n, nclear, columns, fp, kp, energy_rate_, entropy_rate_);
-      if (vflag_either) tally_row_virial(i, jc, n, rows().virial_weight.data() + row_offset);
+      scatter(jc, n, nclear, columns, f[0], kappa[0], energy_rates, entropy_rates);
+      if (virial)
+        tally_row_virial(i, jc, n, rows().virial_weight.data() + (size_t) itype * rows().stride);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
       if (thermal_flag) {
-        energy_rate_[i] += sums.de;
-        entropy_rate_[i] += sums.ds;
+        energy_rates[i] += sums.de;
+        entropy_rates[i] += sums.ds;
       }
     }
   }
@@ -716,7 +579,7 @@ void PairSDPDVE::finish_pair_sums()
       const double *k = kappa[i];
       const double contraction = s[0] * k[0] + s[1] * k[4] + s[2] * k[8] + s[3] * (k[1] + k[3]) +
           s[4] * (k[2] + k[6]) + s[5] * (k[5] + k[7]);
-      energy_rate_[i] -= density[i] * contraction;
+      energy_rates[i] -= density[i] * contraction;
     }
 }
 
@@ -732,7 +595,7 @@ void PairSDPDVE::tally_row_virial(int i, const int *jc, int n, const double *wei
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const int dimension = domain->dimension;
-  const double *columns = columns_.data();
+  const double *columns = row_columns.data();
   const double *fx = columns + COL_FX * ROW_CHUNK, *fy = columns + COL_FY * ROW_CHUNK;
   const double *fz = columns + COL_FZ * ROW_CHUNK, *rev = columns + COL_REV * ROW_CHUNK;
   for (int k = 0; k < n; k++) {
@@ -802,8 +665,8 @@ int PairSDPDVE::pack_reverse_comm(int n, int first, double *buf)
     if (kappa_flag)
       for (int k = 0; k < 9; k++) buf[m++] = avec->kappa[i][k];
     if (thermal_flag) {
-      buf[m++] = energy_rate_[i];
-      buf[m++] = entropy_rate_[i];
+      buf[m++] = energy_rates[i];
+      buf[m++] = entropy_rates[i];
     }
   }
   return m;
@@ -825,8 +688,8 @@ void PairSDPDVE::unpack_reverse_comm(int n, int *list, double *buf)
     if (kappa_flag)
       for (int c = 0; c < 9; c++) avec->kappa[list[k]][c] += buf[m++];
     if (thermal_flag) {
-      energy_rate_[list[k]] += buf[m++];
-      entropy_rate_[list[k]] += buf[m++];
+      energy_rates[list[k]] += buf[m++];
+      entropy_rates[list[k]] += buf[m++];
     }
   }
 }
@@ -855,10 +718,15 @@ void PairSDPDVE::tally_virial(int i, int j, const SDPDVE::SymmetricMatrix &v)
 void PairSDPDVE::write_restart_settings(FILE *fp)
 {
   const SDPDVESolidBoundary::Settings &solid = solid_boundary->settings;
-  const int ints[RESTART_INTS] = {
-      static_cast<int>(kernel_type), noise_flag ? 1 : 0,        seed,
-      gaussian_flag ? 1 : 0,         thermal_flag ? 1 : 0,      central_flag ? 1 : 0,
-      momentum_flux_virial ? 1 : 0,  solid.wall_acceleration ? 1 : 0, solid.polymer_mirror ? 1 : 0};
+  const int ints[RESTART_INTS] = {static_cast<int>(kernel_type),
+                                  noise_flag ? 1 : 0,
+                                  seed,
+                                  gaussian_flag ? 1 : 0,
+                                  thermal_flag ? 1 : 0,
+                                  central_flag ? 1 : 0,
+                                  momentum_flux_virial ? 1 : 0,
+                                  solid.wall_acceleration ? 1 : 0,
+                                  solid.polymer_mirror ? 1 : 0};
   fwrite(&kT, sizeof(double), 1, fp);
   fwrite(ints, sizeof(int), RESTART_INTS, fp);
   fwrite(solid.gravity, sizeof(double), 3, fp);
@@ -931,8 +799,9 @@ double PairSDPDVE::memory_usage()
   // the material table and the solid boundary's own
   const int columns = 6 + (thermal_flag ? 3 : 0);
   return Pair::memory_usage() + material_table->memory_usage() +
-      (any_solid ? solid_boundary->memory_usage() : 0.0) + (double) columns * nmax * sizeof(double) +
+      (any_solid ? solid_boundary->memory_usage() : 0.0) +
+      (double) columns * nmax * sizeof(double) +
       (double) in_range_bits.capacity() * sizeof(uint64_t) +
       (double) (in_range_first.capacity() + in_range_row.capacity()) * sizeof(int) +
-      (double) columns_.capacity() * sizeof(double);
+      (double) row_columns.capacity() * sizeof(double);
 }

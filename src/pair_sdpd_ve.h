@@ -12,6 +12,7 @@ PairStyle(sdpd/ve,PairSDPDVE);
 #define LMP_PAIR_SDPD_VE_H
 
 #include "pair.h"
+#include "pair_sdpd_ve_rows.h"
 
 #include "sdpd_ve_kernel.h"
 #include "sdpd_ve_material.h"
@@ -69,8 +70,8 @@ class PairSDPDVE : public Pair {
   // non-isothermal model (sdpd_ve_thermal.h): energies evolve, T_i = E_i / C_v
   bool thermal() const { return thermal_flag; }
   // dE_i/dt of the last force computation, and its irreversible part over T_i (owned atoms)
-  const double *energy_rate() const { return energy_rate_; }
-  const double *entropy_rate() const { return entropy_rate_; }
+  const double *energy_rate() const { return energy_rates; }
+  const double *entropy_rate() const { return entropy_rates; }
 
  public:
   // what the solid boundary (sdpd_ve_solid_boundary.h) reads of the pair style's settings, and
@@ -87,10 +88,10 @@ class PairSDPDVE : public Pair {
  protected:
   double kT;    // kB T, energy units (isothermal)
   SDPDVE::KernelType kernel_type;
-  class SDPDVEMaterial *material_table;           // per type and type pair: pair_coeff's values
-  class SDPDVESolidBoundary *solid_boundary;      // walls and bodies (pair_coeff I I h solid)
-  double **cut;                                   // per type pair cutoff = kernel support
-  bool noise_flag;              // momentum noise on
+  class SDPDVEMaterial *material_table;         // per type and type pair: pair_coeff's values
+  class SDPDVESolidBoundary *solid_boundary;    // walls and bodies (pair_coeff I I h solid)
+  double **cut;                                 // per type pair cutoff = kernel support
+  bool noise_flag;                              // momentum noise on
   bool gaussian_flag;           // normal rather than variance-matched uniform numbers
   bool thermal_flag;            // energies evolve (non-isothermal model)
   bool kappa_flag;              // compute the velocity gradient (init_style decides)
@@ -100,11 +101,12 @@ class PairSDPDVE : public Pair {
   bool momentum_flux_virial;    // stress flux: tally sum r_b f_a (sdpd_ve_virial.h)
   int seed;                     // of the counter-based generator (sdpd_ve_noise.h)
 
+  bool density_checked = false;    // the mass density against the equation of state's (setup)
   int comm_stage;    // which array the comm calls pack: STAGE_DENSITY, STAGE_FORCE or a solid one
   int nmax;
   double **stress_d2;                      // Pi_i / d_i^2 (xx yy zz xy xz yz), owned and ghost
-  double *temperature_;                    // T_i, owned and ghost (thermal yes; else null)
-  double *energy_rate_, *entropy_rate_;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
+  double *temperatures;                    // T_i, owned and ghost (thermal yes; else null)
+  double *energy_rates, *entropy_rates;    // dE_i/dt, irreversible dS_i/dt (thermal yes)
   class AtomVecSDPDVE *avec;
   bool is_solid(int type) const { return material_table->solid(type); }
   const SDPDVEMaterial::Rows &rows() const { return material_table->rows(); }
@@ -115,7 +117,7 @@ class PairSDPDVE : public Pair {
   std::vector<uint64_t> in_range_bits;
   std::vector<int> in_range_first;
   std::vector<int> in_range_row;
-  std::vector<double> columns_;    // per-neighbour scratch of one chunk of a row
+  std::vector<double> row_columns;    // per-neighbour scratch of one chunk of a row
 
   void allocate();
   void compute_density();
@@ -124,11 +126,10 @@ class PairSDPDVE : public Pair {
   void compute_ghost_stress_over_density();
   // values per ghost of the density stage: the density, and S = Pi/d^2 of a polymer fluid
   int density_forward_size() const { return any_polymer ? 7 : 1; }
+  SDPDVERows::ForceRowInput force_row_common() const;
+  void set_force_row_atom(SDPDVERows::ForceRowInput &in, int i) const;
   void compute_forces();
   void finish_pair_sums();
-  void check_noise_images();
-  void check_unique_ids();
-  void check_conformation_integrated();
   void tally_row_virial(int i, const int *jc, int n, const double *weight);
 };
 

@@ -399,6 +399,7 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
   double *__restrict fz = columns + COL_FZ * stride;
   double *__restrict vw = columns + COL_VW * stride;
   double *__restrict in_range = columns + COL_IN * stride;
+  double *__restrict rev = columns + COL_REV * stride;    // the reversible part, for the virial
   const double xw = in.x[0], yw = in.x[1], zw = in.x[2];
   const SDPDVE::WallSolid solid = {{in.v[0], in.v[1], in.v[2]},
                                    1.0 / in.d,
@@ -432,6 +433,9 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
     fx[k] = -o.f[0];
     fy[k] = -o.f[1];
     fz[k] = -o.f[2];
+    rev[k] = -o.f_rev[0];
+    rev[stride + k] = -o.f_rev[1];
+    rev[2 * stride + k] = -o.f_rev[2];
     in_range[k] = o.inside;
     wx += o.f[0];
     wy += o.f[1];

@@ -120,7 +120,8 @@ namespace SDPDVERows {
   // Stage 3 for one solid atom w (PairSDPDVE::apply_wall_pair_forces), over the same pairs: the
   // fluid-solid forces beyond compute_forces' friction and pressure, into the columns as the
   // force row leaves them for scatter_row (COL_FX..COL_FZ: minus the force on the fluid atom;
-  // COL_VW: what kappa of the fluid atom adds) and COL_IN (1 in range, else 0); returns in
+  // COL_VW: what kappa of the fluid atom adds; COL_REV: minus its reversible part, the mirrored
+  // polymer's) and COL_IN (1 in range, else 0); returns in
   // on_wall the sum of the forces on w: SDPDVE::wall_pair_force (sdpd_ve_wall.h) of each pair.
   // noise: the mirror's noise force A_fw y_w; mirror: wall_polymer mirror's polymer force and
   // kappa.

@@ -62,6 +62,11 @@ SDPDVESolidBoundary::SDPDVESolidBoundary(LAMMPS *lmp, PairSDPDVE *pair_in) :
 
 SDPDVESolidBoundary::~SDPDVESolidBoundary()
 {
+  destroy_arrays();
+}
+
+void SDPDVESolidBoundary::destroy_arrays()
+{
   memory->destroy(pressure_d2);
   memory->destroy(wall_sums);
   memory->destroy(slip);
@@ -110,9 +115,8 @@ void SDPDVESolidBoundary::init(bool any_solid)
   if (!settings.wall_acceleration || !any_solid) return;
   acceleration_store = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(ACCELERATION_STORE_ID));
   if (!acceleration_store)
-    acceleration_store = dynamic_cast<FixStoreAtom *>(
-        modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", ACCELERATION_STORE_ID,
-                                    SDPDVE::WALL_ACCELERATION_COLUMNS)));
+    acceleration_store = dynamic_cast<FixStoreAtom *>(modify->add_fix(fmt::format(
+        "{} all STORE/ATOM {} 0 0 1", ACCELERATION_STORE_ID, SDPDVE::WALL_ACCELERATION_COLUMNS)));
 }
 
 void SDPDVESolidBoundary::grow(int nmax_new)
@@ -120,13 +124,7 @@ void SDPDVESolidBoundary::grow(int nmax_new)
   const bool want_pressure = settings.polymer_mirror;
   if (nmax_new <= nmax && wall_sums && want_pressure == (pressure_d2 != nullptr)) return;
   nmax = std::max(nmax_new, 1);
-  memory->destroy(pressure_d2);
-  memory->destroy(wall_sums);
-  memory->destroy(slip);
-  memory->destroy(mirror_noise);
-  memory->destroy(v_seen);
-  memory->destroy(rigid_sums);
-  memory->destroy(rigid_gradient);
+  destroy_arrays();
   if (want_pressure) memory->create(pressure_d2, nmax, "pair:pressure_d2");
   memory->create(rigid_sums, nmax, RIGID_SUMS, "pair:rigid_sums");
   memory->create(rigid_gradient, nmax, 9, "pair:rigid_gradient");
@@ -243,7 +241,8 @@ void SDPDVESolidBoundary::compute_extrapolation(NeighList *list, double **stress
   const int nall = atom->nlocal + atom->nghost;
   double **v = atom->v;
   for (int i = 0; i < nall; i++)
-    for (int c = 0; c < 3; c++) v_seen[i][c] = v[i][c] + (material.solid(type[i]) ? slip[i][c] : 0.0);
+    for (int c = 0; c < 3; c++)
+      v_seen[i][c] = v[i][c] + (material.solid(type[i]) ? slip[i][c] : 0.0);
 }
 
 // the fluid-solid pairs of the neighbour list, grouped by solid atom in list order within each
@@ -267,8 +266,9 @@ void SDPDVESolidBoundary::collect_pairs(NeighList *list)
       found.push_back({i, j, wall, wall == i ? j : i});
     }
   }
-  std::stable_sort(found.begin(), found.end(),
-                   [](const Candidate &a, const Candidate &b) { return a.wall < b.wall; });
+  std::stable_sort(found.begin(), found.end(), [](const Candidate &a, const Candidate &b) {
+    return a.wall < b.wall;
+  });
   segments.clear();
   pair_i.resize(found.size());
   pair_j.resize(found.size());
@@ -344,7 +344,8 @@ void SDPDVESolidBoundary::sum_wall_rows(double **stress_d2)
     double *sum = wall_sums[wall];
     sum[SUM_W] += total.w;
     // wall_polymer mirror: the solid atom carries the pressure only
-    for (int c = 0; c < 6; c++) sum[SUM_P + c] += pressure_d2 ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
+    for (int c = 0; c < 6; c++)
+      sum[SUM_P + c] += pressure_d2 ? (c < 3 ? total.p[0] : 0.0) : total.p[c];
     for (int c = 0; c < 3; c++) sum[SUM_FLUX + c] += total.flux[c];
     for (int c = 0; c < 6; c++) sum[SUM_GAMMA + c] += total.gamma[c];
     if (moment)    // sum W rho_f r_fw, for the hydrostatic pressure carried to x_w
@@ -475,24 +476,29 @@ void SDPDVESolidBoundary::apply_pair_forces(double **stress_d2, bool kappa_flag,
         const double fi[3] = {sign * col[COL_FX * ROW_CHUNK + k],
                               sign * col[COL_FY * ROW_CHUNK + k],
                               sign * col[COL_FZ * ROW_CHUNK + k]};
-        tally_pair_virial(i, j, fi);
+        const double *rev = col + COL_REV * ROW_CHUNK + k;
+        const double fi_rev[3] = {sign * rev[0], sign * rev[ROW_CHUNK], sign * rev[2 * ROW_CHUNK]};
+        tally_pair_virial(i, j, fi, fi_rev);
       }
     }
   }
 }
 
 // the virial of the force fi on atom i of the fluid-solid pair (i, j) of the neighbour list, -fi
-// on j (sdpd_ve_virial.h)
-void SDPDVESolidBoundary::tally_pair_virial(int i, int j, const double *fi) const
+// on j, fi_rev its reversible part (wall_polymer mirror's polymer force; the rest, the mirror's
+// noise, is dissipative) (sdpd_ve_virial.h)
+void SDPDVESolidBoundary::tally_pair_virial(int i, int j, const double *fi,
+                                            const double *fi_rev) const
 {
   double **x = atom->x;
-  const double zero[3] = {0.0, 0.0, 0.0};
   const double r[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double f_diss[3] = {fi[0] - fi_rev[0], fi[1] - fi_rev[1], fi[2] - fi_rev[2]};
   const SDPDVEMaterial::Rows &rows = pair->material().rows();
   const SDPDVE::SymmetricMatrix vir = pair->flux_stress()
       ? SDPDVE::pair_momentum_flux(r, fi)
-      : SDPDVE::pair_virial(domain->dimension, r, zero, fi,
-                            rows.virial_weight[(size_t) atom->type[i] * rows.stride + atom->type[j]]);
+      : SDPDVE::pair_virial(
+            domain->dimension, r, fi_rev, f_diss,
+            rows.virial_weight[(size_t) atom->type[i] * rows.stride + atom->type[j]]);
   pair->tally_virial(i, j, vir);
 }
 

@@ -96,13 +96,14 @@ class SDPDVESolidBoundary : protected Pointers {
   std::vector<double> columns;    // the scratch of one chunk of a row
 
   int wall_sum_count() const;
+  void destroy_arrays();
   void collect_pairs(class NeighList *list);
   void sum_wall_rows(double **stress_d2);
   void slip_and_noise(double **stress_d2);
   double hydrostatic_pressure(int i, const double *sums);
   template <class Input> void set_row_common(Input &in) const;
   template <class Input> void set_row_atom(Input &in, int wall) const;
-  void tally_pair_virial(int i, int j, const double *fi) const;
+  void tally_pair_virial(int i, int j, const double *fi, const double *fi_rev) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -27,9 +27,9 @@
 #ifndef SDPD_VE_WALL_H
 #define SDPD_VE_WALL_H
 
-#include "sdpd_ve_conformation.h"
 #include "sdpd_ve_friction.h"
 #include "sdpd_ve_kernel.h"
+#include "sdpd_ve_lanes_linalg.h"
 
 #include <cmath>
 
@@ -139,14 +139,16 @@ inline WallSumTerms wall_sum_terms(const WallSolid &w, const WallFluid &f)
 // the mirror's noise force A_fw y_w (NOISE) and, with wall_polymer mirror (MIRROR, "The polymer
 // at walls"), the polymer stress carried to the solid, Pi^p_f/d_w^2 = (Pi_f/d_f^2 - P_f/d_f^2 1)
 // d_f^2/d_w^2, on omega_fw = F_fw r_fw, and the fluid atom's velocity-gradient term
-// ((d_f^2/d_w^2)(v_f - v_w) + slip_w) (x) omega_fw (row-major). The solid atom gets -force.
+// ((d_f^2/d_w^2)(v_f - v_w) + slip_w) (x) omega_fw (row-major); f_rev: the polymer's part of
+// the force, reversible (for the virial; 0 without MIRROR). The solid atom gets -force.
 struct WallPairForce {
-  double f[3], vw[9], inside;
+  double f[3], f_rev[3], vw[9], inside;
 };
 template <KernelType K, bool NOISE, bool MIRROR>
 inline WallPairForce wall_pair_force(const WallSolid &w, const WallFluid &f)
 {
   WallPairForce o;
+  o.f_rev[0] = o.f_rev[1] = o.f_rev[2] = 0.0;
   const WallPairGeometry g = wall_pair_geometry<K>(f);
   const double rx = f.r[0], ry = f.r[1], rz = f.r[2];
   double ox = 0.0, oy = 0.0, oz = 0.0;
@@ -161,9 +163,12 @@ inline WallPairForce wall_pair_force(const WallSolid &w, const WallFluid &f)
     const double s0 = ratio * (f.s[0] - f.p), s1 = ratio * (f.s[1] - f.p),
                  s2 = ratio * (f.s[2] - f.p), s3 = ratio * f.s[3], s4 = ratio * f.s[4],
                  s5 = ratio * f.s[5];
-    ox += s0 * omx + s3 * omy + s4 * omz;
-    oy += s3 * omx + s1 * omy + s5 * omz;
-    oz += s4 * omx + s5 * omy + s2 * omz;
+    o.f_rev[0] = s0 * omx + s3 * omy + s4 * omz;
+    o.f_rev[1] = s3 * omx + s1 * omy + s5 * omz;
+    o.f_rev[2] = s4 * omx + s5 * omy + s2 * omz;
+    ox += o.f_rev[0];
+    oy += o.f_rev[1];
+    oz += o.f_rev[2];
     const double dvx = ratio * (f.v[0] - w.v[0]) + w.slip[0],
                  dvy = ratio * (f.v[1] - w.v[1]) + w.slip[1],
                  dvz = ratio * (f.v[2] - w.v[2]) + w.slip[2];

@@ -313,6 +313,7 @@ template <KernelType K, bool NOISE, bool MIRROR> void check_wall_force_row(int d
     EXPECT_EQ(columns[COL_IN * ROW_CHUNK + k], o.inside) << at;
     for (int c = 0; c < 3; c++) {
       expect_close(columns[(COL_FX + c) * ROW_CHUNK + k], -o.f[c], 1.0, at + " force");
+      expect_close(columns[(COL_REV + c) * ROW_CHUNK + k], -o.f_rev[c], 1.0, at + " rev");
       total[c] -= o.f[c];
     }
     if (MIRROR)
