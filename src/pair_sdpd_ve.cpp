@@ -480,12 +480,12 @@ void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
   in.tag = atom->tag[i];
   in.inv_h = rows().inv_h.data() + row_offset;
   in.w0_over_h = rows().w0_over_h.data() + row_offset;
-  in.a = rows().friction_a.data() + row_offset;
-  in.b = rows().friction_b.data() + row_offset;
-  in.amp_a = rows().noise_a.data() + row_offset;
-  in.amp_b = rows().noise_b.data() + row_offset;
+  in.friction_a = rows().friction_a.data() + row_offset;
+  in.friction_b = rows().friction_b.data() + row_offset;
+  in.noise_a = rows().noise_a.data() + row_offset;
+  in.noise_b = rows().noise_b.data() + row_offset;
   in.conductivity = rows().conductivity.data() + row_offset;
-  in.uniform_type = rows().force_type[itype];
+  in.same_type = rows().force_type[itype];
 }
 
 void PairSDPDVE::compute_forces()

@@ -97,12 +97,12 @@ SDPD_VE_ROW_INLINE SDPDVE::PairInput gather_pair(const ForceRowInput &in, const 
     p.s[4] = in.s[4] + s[6 * j + 4];
     p.s[5] = in.s[5] + s[6 * j + 5];
   }
-  p.a = in.a[jt];
-  p.b = in.b[jt];
+  p.a = in.friction_a[jt];
+  p.b = in.friction_b[jt];
   p.kT = in.kT;
   if constexpr (NOISE) {
-    p.amp_a = in.amp_a[jt];
-    p.amp_b = in.amp_b[jt];
+    p.amp_a = in.noise_a[jt];
+    p.amp_b = in.noise_b[jt];
     p.inv_dt = in.inv_dt;
     p.xi[0] = draw[k];
     p.xi[1] = draw[stride + k];
@@ -212,7 +212,7 @@ SDPD_VE_ROW_INLINE void sum_row_columns(const double *__restrict columns, int n,
 // neighbour, gathered by gather_pair and kept by store_pair. D: the dimension (in 2D the noise
 // has 3 numbers and the velocity gradient 4 nonzero components). VIRIAL: the reversible part of
 // each force is kept too. SAME_TYPES: as for density_row over the types j of the row's pairs
-// (and their heat capacity), read at in.uniform_type.
+// (and their heat capacity), read at in.same_type.
 template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA, bool VIRIAL,
           bool SAME_TYPES>
 SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc, int n,
@@ -225,7 +225,7 @@ SDPD_VE_CLONES void force_row(const ForceRowInput &in, const int *__restrict jc,
   const int *__restrict type = in.type;
   const double *__restrict draw = columns + COL_DRAW * ROW_CHUNK;    // drawn before the row
   const double vxi = in.v[0], vyi = in.v[1], vzi = in.v[2];
-  const int jt_same = in.uniform_type;
+  const int jt_same = in.same_type;
 
   // the neighbours as 64-bit indices: a loop whose narrowest type is 32 bits gets eight lanes
   // with AVX2, two vectors for every double, and spills twice the registers
@@ -322,8 +322,8 @@ SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid
   const double *__restrict p = in.p_all;
   const double *__restrict inv_h = in.inv_h;
   const double *__restrict w0 = in.w0;
-  const double *__restrict friction_a = in.a;
-  const double *__restrict friction_b = in.b;
+  const double *__restrict friction_a = in.friction_a;
+  const double *__restrict friction_b = in.friction_b;
   const double *__restrict cutsq = in.force_cutsq;
   const int *__restrict type = in.type;
   const double *__restrict mass = in.mass;
@@ -391,8 +391,8 @@ SDPD_VE_CLONES void wall_force_row(const WallForceInput &in, const int *__restri
   const double *__restrict pd = in.p_all;
   const double *__restrict inv_h = in.inv_h;
   const double *__restrict w0 = in.w0;
-  const double *__restrict friction_a = in.a;
-  const double *__restrict friction_b = in.b;
+  const double *__restrict friction_a = in.friction_a;
+  const double *__restrict friction_b = in.friction_b;
   const double *__restrict cutsq = in.force_cutsq;
   double *__restrict fx = columns + COL_FX * stride;
   double *__restrict fy = columns + COL_FY * stride;

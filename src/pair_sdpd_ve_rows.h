@@ -65,8 +65,8 @@ namespace SDPDVERows {
     const double *x_all, *v_all, *s_all, *d_all, *t_all, *cv_type;
     const int *type;
     const tagint *tag_all;
-    const double *inv_h, *w0_over_h, *a, *b, *amp_a, *amp_b, *conductivity;
-    int uniform_type;    // the type j whose constants a same-types row reads
+    const double *inv_h, *w0_over_h, *friction_a, *friction_b, *noise_a, *noise_b, *conductivity;
+    int same_type;    // the type j whose constants a same-types row reads
     double kT, inv_dt;
   };
 
@@ -82,7 +82,7 @@ namespace SDPDVERows {
   // kappa: the velocity gradient is wanted (without it the stress is isotropic, one number per
   // neighbour); virial: the reversible part of each force is kept (COL_REV); same_types: the
   // constants (and the heat capacity of j) are the same for every type j of the row's pairs
-  // (SDPDVEMaterial::Rows::force_same), read once from in.uniform_type
+  // (SDPDVEMaterial::Rows::force_same), read once from in.same_type
   ForceRowFn force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise, bool thermal,
                            bool kappa, bool virial, bool same_types);
 
@@ -100,7 +100,7 @@ namespace SDPDVERows {
     double x[3], v[3], d;    // the solid atom
     double z_factor;         // 1 in 3D, 0 in 2D (A_fw has no z row)
     const double *x_all, *v_all, *d_all;
-    const double *inv_h, *w0, *a, *b, *force_cutsq;    // per type pair
+    const double *inv_h, *w0, *friction_a, *friction_b, *force_cutsq;    // per type pair
   };
   struct WallRowInput : WallRowCommon {
     double L[9];            // the body's rigid velocity gradient (zero: translation only)

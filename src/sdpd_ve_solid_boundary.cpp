@@ -298,8 +298,8 @@ template <class Input> void SDPDVESolidBoundary::set_row_common(Input &in) const
   in.d_all = avec->density;
   in.inv_h = rows.inv_h.data();
   in.w0 = rows.w0.data();
-  in.a = rows.friction_a.data();
-  in.b = rows.friction_b.data();
+  in.friction_a = rows.friction_a.data();
+  in.friction_b = rows.friction_b.data();
   in.force_cutsq = rows.force_cutsq.data();
 }
 

@@ -88,9 +88,9 @@ struct Row {
     in.d = d[i], in.t = t[i], in.cv = cv[type[i]], in.tag = tag[i];
     in.x_all = x.data(), in.v_all = v.data(), in.s_all = s.data(), in.d_all = d.data();
     in.t_all = t.data(), in.cv_type = cv.data(), in.type = type.data(), in.tag_all = tag.data();
-    in.inv_h = inv_h.data(), in.w0_over_h = w0_over_h.data(), in.a = a.data(), in.b = b.data();
-    in.amp_a = amp_a.data(), in.amp_b = amp_b.data(), in.conductivity = conductivity.data();
-    in.uniform_type = same_types ? 2 : 0;
+    in.inv_h = inv_h.data(), in.w0_over_h = w0_over_h.data(), in.friction_a = a.data(), in.friction_b = b.data();
+    in.noise_a = amp_a.data(), in.noise_b = amp_b.data(), in.conductivity = conductivity.data();
+    in.same_type = same_types ? 2 : 0;
     in.kT = 0.8, in.inv_dt = 50.0;
     return in;
   }
@@ -101,7 +101,7 @@ template <KernelType K>
 SDPDVE::PairInput reference_input(const Row &row, const ForceRowInput &in, int j, bool same_types,
                                   bool kappa)
 {
-  const int jt = same_types ? in.uniform_type : row.type[j];
+  const int jt = same_types ? in.same_type : row.type[j];
   SDPDVE::PairInput p{};
   p.dx = in.x[0] - row.x[3 * j];
   p.dy = in.x[1] - row.x[3 * j + 1];
@@ -222,7 +222,7 @@ struct WallCase {
     in.d = dw;
     in.z_factor = dim == 3 ? 1.0 : 0.0;
     in.x_all = x.data(), in.v_all = v.data(), in.d_all = d.data();
-    in.inv_h = inv_h.data(), in.w0 = w0.data(), in.a = a.data(), in.b = b.data();
+    in.inv_h = inv_h.data(), in.w0 = w0.data(), in.friction_a = a.data(), in.friction_b = b.data();
     in.force_cutsq = cutsq.data();
   }
 
