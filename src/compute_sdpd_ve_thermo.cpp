@@ -1,5 +1,19 @@
 /* ----------------------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 #include "compute_sdpd_ve_thermo.h"
@@ -76,8 +90,8 @@ void ComputeSDPDVEThermo::compute_vector()
     local[KINETIC] += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     local[INTERNAL] += avec->energy[i];
     local[SOLVENT_ENTROPY] +=
-        SDPDVE::solvent_entropy(avec->energy[i], pair->material().heat_capacity(t), 1.0 / avec->density[i], m,
-                                pair->material().sound_speed(t), t0);
+        SDPDVE::solvent_entropy(avec->energy[i], pair->material().heat_capacity(t),
+                                1.0 / avec->density[i], m, pair->material().sound_speed(t), t0);
     const SDPDVE::PolymerParams &p = pair->material().polymer(t);
     local[POLYMER_ENTROPY] += SDPDVE::polymer_entropy(avec->lambda[i], p, dimension);
     local[ENTROPY_PRODUCTION] += (entropy_rate ? entropy_rate[i] : 0.0) +

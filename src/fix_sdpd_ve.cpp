@@ -1,5 +1,19 @@
 /* ----------------------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 #include "fix_sdpd_ve.h"
@@ -45,18 +59,14 @@ simd_conformation_steps(bool implicit, int count, double *const *lambda, double 
                              status);
 }
 
-SDPD_VE_CLONES __attribute__((flatten)) void
-simd_explicit_half_step_with_tensor_noise(std::uint64_t seed, std::uint64_t step, int lanes,
-                                          const std::uint64_t *tag, double *const *lambda,
-                                          double *const *evec, const double *const *kappa,
-                                          const SDPDVE::PolymerParams *const *polymer, double dt,
-                                          int dimension, double source,
-                                          SDPDVE::StepStatus *half_step_status,
-                                          SDPDVE::StepStatus *status)
+SDPD_VE_CLONES __attribute__((flatten)) void simd_explicit_half_step_with_tensor_noise(
+    std::uint64_t seed, std::uint64_t step, int lanes, const std::uint64_t *tag,
+    double *const *lambda, double *const *evec, const double *const *kappa,
+    const SDPDVE::PolymerParams *const *polymer, double dt, int dimension, double source,
+    SDPDVE::StepStatus *half_step_status, SDPDVE::StepStatus *status)
 {
-  SDPDVE::explicit_half_step_with_tensor_noise(seed, step, lanes, tag, lambda, evec, kappa,
-                                               polymer, dt, dimension, source, half_step_status,
-                                               status);
+  SDPDVE::explicit_half_step_with_tensor_noise(seed, step, lanes, tag, lambda, evec, kappa, polymer,
+                                               dt, dimension, source, half_step_status, status);
 }
 }    // namespace
 
@@ -154,7 +164,8 @@ void FixSDPDVE::init()
   // solid particles (pair_coeff I I h solid) have no conformation and are moved by LAMMPS only
   int solid_type = 0;
   for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && pair->material().solid(atom->type[i])) solid_type = atom->type[i];
+    if ((atom->mask[i] & groupbit) && pair->material().solid(atom->type[i]))
+      solid_type = atom->type[i];
   int any = 0;
   MPI_Allreduce(&solid_type, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
@@ -229,8 +240,8 @@ void FixSDPDVE::conformation_half_step(bool implicit)
     for_polymer_atoms([&](const int *atoms, int n) {
       for (int a = 0; a < n; a++) {
         const int i = atoms[a];
-        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half, pair->material().polymer(type[i]),
-                                         dimension, source),
+        count_status(SDPDVE::cayley_step(lambda[i], evec[i], kappa[i], half,
+                                         pair->material().polymer(type[i]), dimension, source),
                      i);
       }
     });
@@ -273,7 +284,8 @@ void FixSDPDVE::conformation_noise_step()
     for (int a = 0; a < n; a++) {
       const int i = atoms[a];
       SDPDVE::CounterRandom rng(seed, SDPDVE::NoiseStream::CONFORMATION, step, tag[i], 0);
-      count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->material().polymer(type[i]), dimension, rng),
+      count_status(SDPDVE::eigen_noise_step(lambda[i], dtv, pair->material().polymer(type[i]),
+                                            dimension, rng),
                    i);
     }
   });

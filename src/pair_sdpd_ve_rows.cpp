@@ -1,5 +1,19 @@
 /* ----------------------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The row functions of pair sdpd/ve and their dispatch (pair_sdpd_ve_rows.h). The physics of a
@@ -74,9 +88,10 @@ SDPD_VE_CLONES double density_row(const double *xi, const double *__restrict x,
 // force_row. The atom arrays are the row's (x, v, stress, density, temperature: `in`'s) and the
 // noise numbers draw[c stride + k].
 template <SDPDVE::KernelType K, int D, bool NOISE, bool THERMAL, bool KAPPA>
-SDPD_VE_ROW_INLINE SDPDVE::PairInput gather_pair(const ForceRowInput &in, const double *__restrict x,
-                                     const double *__restrict s, const double *__restrict density,
-                                     std::int64_t j, int jt, const double *__restrict draw, int k)
+SDPD_VE_ROW_INLINE SDPDVE::PairInput
+gather_pair(const ForceRowInput &in, const double *__restrict x, const double *__restrict s,
+            const double *__restrict density, std::int64_t j, int jt, const double *__restrict draw,
+            int k)
 {
   constexpr int stride = ROW_CHUNK;
   constexpr int ndraws = SDPDVE::pair_noise_draws(D) + 1;    // with the heat noise
@@ -360,9 +375,7 @@ SDPD_VE_CLONES void wall_row(const WallRowInput &in, const int *__restrict fluid
     const SDPDVE::WallSumTerms o = SDPDVE::wall_sum_terms<K, STRESS6, HYDROSTATIC>(solid, fl);
     sw += o.w;
     p0 += o.p[0];
-    if constexpr (STRESS6) {
-      p1 += o.p[1], p2 += o.p[2], p3 += o.p[3], p4 += o.p[4], p5 += o.p[5];
-    }
+    if constexpr (STRESS6) { p1 += o.p[1], p2 += o.p[2], p3 += o.p[3], p4 += o.p[4], p5 += o.p[5]; }
     if constexpr (HYDROSTATIC) m0 += o.moment[0], m1 += o.moment[1], m2 += o.moment[2];
     fl0 += o.flux[0], fl1 += o.flux[1], fl2 += o.flux[2];
     g0 += o.gamma[0], g1 += o.gamma[1], g2 += o.gamma[2];
@@ -457,7 +470,7 @@ DensityRowFn SDPDVERows::density_row_for(SDPDVE::KernelType kernel, bool same_ty
     return same_types ? density_row<KernelType::QUINTIC, true>
                       : density_row<KernelType::QUINTIC, false>;
   return same_types ? density_row<KernelType::WENDLAND_C2, true>
-                 : density_row<KernelType::WENDLAND_C2, false>;
+                    : density_row<KernelType::WENDLAND_C2, false>;
 }
 
 ForceRowFn SDPDVERows::force_row_for(SDPDVE::KernelType kernel, int dimension, bool noise,

@@ -1,5 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The row functions of pair sdpd/ve: each sweeps the neighbours of one atom, in chunks of
@@ -130,8 +144,8 @@ namespace SDPDVERows {
     double slip[3], noise[3];       // of the solid atom: v - v_seen, y_w
     const double *s_all, *p_all;    // Pi_f/d_f^2 (6 per atom), P_f/d_f^2
   };
-  using WallForceRowFn = void (*)(const WallForceInput &in, const int *fluid, const int *tp,
-                                  int n, double *columns, double *on_wall);
+  using WallForceRowFn = void (*)(const WallForceInput &in, const int *fluid, const int *tp, int n,
+                                  double *columns, double *on_wall);
   WallForceRowFn wall_force_row_for(SDPDVE::KernelType kernel, bool noise, bool mirror);
 
   // The momentum-noise numbers of a chunk into the COL_DRAW columns: for each pair its

@@ -1,5 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The pair momentum noise over rows of pairs (sdpd_ve_noise.h): Philox4x32-10 of eight pairs per
@@ -140,7 +154,7 @@ pair_uniform_rows_avx2(std::uint32_t seed, std::uint64_t timestep, const std::ui
 // Bit-identical to the AVX2 and scalar paths.
 template <int N>
 __attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, std::uint32_t k0,
-                                                                   std::uint32_t k1)
+                                                                    std::uint32_t k1)
 {
   const __m512i m0 = _mm512_set1_epi64(0xD2511F53u), m1 = _mm512_set1_epi64(0xCD9E8D57u);
   constexpr __mmask16 odd = 0xAAAA;
@@ -169,7 +183,7 @@ __attribute__((target("avx512f"))) inline void philox4x32_10_avx512(__m512i *c, 
 
 // unit_halves_avx2 for sixteen words
 __attribute__((target("avx512f"))) inline void unit_halves_avx512(__m512i words, double *low,
-                                                                 double *high)
+                                                                  double *high)
 {
   const __m512i mask = _mm512_set1_epi32(0xFFFF), offset = _mm512_set1_epi32(32768);
   const __m512d scale = _mm512_set1_pd(1.7320508075688772935 * 0x1.0p-15);

@@ -1,5 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The physics of one SDPD pair i-j: reversible force, friction, momentum noise, the energy
@@ -143,7 +157,8 @@ inline PairOutput pair_interaction(const PairInput &p, double vx, double vy, dou
   out.f[1] = fy;
   out.f[2] = fz;
   out.de_i = out.de_j = out.ds_i = out.ds_j = 0.0;
-  if constexpr (THERMAL) pair_energy<D, NOISE>(p, wfric, fric, vx, vy, vz, vdotr, inv_r, noise, out);
+  if constexpr (THERMAL)
+    pair_energy<D, NOISE>(p, wfric, fric, vx, vy, vz, vdotr, inv_r, noise, out);
 
   // velocity gradient sums (Howto_sdpd_ve §2): v_ij (x) omega_ij, the same for i and j
   out.vw[0] = vx * wx;

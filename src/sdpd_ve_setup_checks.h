@@ -12,7 +12,8 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   Contributing authors: the sdpd-ve developers
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The checks pair_style sdpd/ve makes of a run's set-up (PairSDPDVE::setup): what would make it

@@ -1,5 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The virial of one SDPD pair (Howto_sdpd_ve §12). LAMMPS' ev_tally_xyz stores r_x f_y for xy,

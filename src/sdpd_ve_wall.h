@@ -1,5 +1,19 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   sdpd-ve: viscoelastic smoothed dissipative particle dynamics for LAMMPS
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
 ------------------------------------------------------------------------- */
 
 // The velocity boundary condition at solid atoms and its thermal noise (Howto_sdpd_ve §14).
@@ -194,8 +208,8 @@ inline WallPairForce wall_pair_force(const WallSolid &w, const WallFluid &f)
 // Jacobi rotations in SIMD lanes (sdpd_ve_conformation.h; Eigen's solver, one atom at a time,
 // cost five times as much); each atom gets the result it would get alone.
 inline void wall_slip_and_noise(int count, const double *const *gamma, const double *const *flux,
-                                double two_kT_over_dt, const double *const *xi,
-                                double *const *slip, double *const *noise)
+                                double two_kT_over_dt, const double *const *xi, double *const *slip,
+                                double *const *noise)
 {
   LaneMatrices m, q;
   double fl[3][LANES], x[3][LANES];
@@ -226,9 +240,9 @@ inline void wall_slip_and_noise(int count, const double *const *gamma, const dou
       const double q0 = q.e[element(0, k)][l], q1 = q.e[element(1, k)][l],
                    q2 = q.e[element(2, k)][l];
       const double along = kept ? (q0 * fl[0][l] + q1 * fl[1][l] + q2 * fl[2][l]) / safe : 0.0;
-      const double random =
-          kept ? std::sqrt(two_kT_over_dt / safe) * (q0 * x[0][l] + q1 * x[1][l] + q2 * x[2][l])
-               : 0.0;
+      const double random = kept
+          ? std::sqrt(two_kT_over_dt / safe) * (q0 * x[0][l] + q1 * x[1][l] + q2 * x[2][l])
+          : 0.0;
       s[0][l] += q0 * along;
       s[1][l] += q1 * along;
       s[2][l] += q2 * along;

@@ -1,3 +1,21 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
+------------------------------------------------------------------------- */
+
 // compute sdpd/ve/conformation: group averages of c, c_xx - c_yy and the polymer stress
 // tau_p = n kB T (f c - 1), n = N_p d (Howto_sdpd_ve §3), in 2D and 3D, on 1 and 2 ranks.
 // Homogeneous states are checked against the set values and the closed-form stress with the

@@ -1,3 +1,21 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
+------------------------------------------------------------------------- */
+
 // [mpi] Momentum conservation to round-off, and identical trajectories for 1 vs N ranks (ctest
 // runs N = 1, 2, 4, 8), newton on vs off, and a run split by write_restart/read_restart; without
 // noise, and with the momentum noise plus either conformation noise model (keyed on atom IDs and

@@ -1,3 +1,21 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
+------------------------------------------------------------------------- */
+
 // Validation of pair sdpd/ve + fix sdpd/ve against the closed forms of Howto_sdpd_ve §6.
 // Tolerances: see each test; they follow from the kernel resolution (Howto_sdpd_ve §8) and are
 // far above the time-discretisation error (second order, ~1e-5 here).

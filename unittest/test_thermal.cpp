@@ -1,3 +1,21 @@
+/* ----------------------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the sdpd-ve developers (SDPD-VE package: viscoelastic
+   smoothed dissipative particle dynamics)
+------------------------------------------------------------------------- */
+
 // [validation] The non-isothermal model (pair_style sdpd/ve ... thermal yes, sdpd_ve_thermal.h)
 // against Howto_sdpd_ve §4, §5 and §10: energy conservation and the second law, heat conduction,
 // viscous heating, and temperature fluctuations with noise.
