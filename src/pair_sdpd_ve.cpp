@@ -298,9 +298,13 @@ void PairSDPDVE::compute_density()
   row_columns.resize((size_t) NCOL * ROW_CHUNK);
   double *w = row_columns.data() + COL_W * ROW_CHUNK,
          *rsq = row_columns.data() + COL_RSQ * ROW_CHUNK;
-  const int stride = rows().stride;
+  const SDPDVEMaterial::Rows &r = rows();
+  const int stride = r.stride;
   const DensityRowFn density_rows[2] = {density_row_for(kernel_type, false),
                                         density_row_for(kernel_type, true)};
+  // W(0) of each type, the self term of its density
+  std::vector<double> self(stride, 0.0);
+  for (int t = 1; t < stride; t++) self[t] = material_table->kernel(t, t).value(0.0);
   static_assert(ROW_CHUNK % 64 == 0, "a chunk of a row fills whole words of in_range_bits");
 
   int next = 0;
@@ -309,14 +313,13 @@ void PairSDPDVE::compute_density()
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const double *inv_h = rows().inv_h.data() + (size_t) itype * stride;
-    const double *w0 = rows().w0.data() + (size_t) itype * stride;
-    const double *force_cutsq = rows().force_cutsq.data() + (size_t) itype * stride;
-    const bool uniform = rows().density_same[itype];
-    const DensityRowFn density_row = density_rows[uniform];
+    const double *inv_h = r.inv_h.data() + (size_t) itype * stride;
+    const double *w0 = r.w0.data() + (size_t) itype * stride;
+    const double *force_cutsq = r.force_cutsq.data() + (size_t) itype * stride;
+    const DensityRowFn density_row = density_rows[r.density_same[itype] != 0];
     in_range_first[ii] = next;
     uint64_t *bits = in_range_bits.data() + next;
-    double di = material_table->kernel(itype, itype).value(0.0);
+    double di = self[itype];
     for (int start = 0; start < jnum; start += ROW_CHUNK) {
       const int *chunk = jlist + start;
       const int m = std::min(ROW_CHUNK, jnum - start);
@@ -482,7 +485,8 @@ ForceRowInput PairSDPDVE::force_row_common() const
 void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
 {
   const int itype = atom->type[i];
-  const size_t row_offset = (size_t) itype * rows().stride;
+  const SDPDVEMaterial::Rows &r = rows();
+  const size_t row_offset = (size_t) itype * r.stride;
   for (int c = 0; c < 3; c++) {
     in.x[c] = in.x_all[3 * i + c];
     in.v[c] = in.v_all[3 * i + c];
@@ -490,16 +494,16 @@ void PairSDPDVE::set_force_row_atom(ForceRowInput &in, int i) const
   for (int c = 0; c < 6; c++) in.s[c] = stress_d2[i][c];
   in.d = avec->density[i];
   in.t = thermal_flag ? temperatures[i] : kT;
-  in.cv = rows().heat_capacity[itype];
+  in.cv = r.heat_capacity[itype];
   in.tag = atom->tag[i];
-  in.inv_h = rows().inv_h.data() + row_offset;
-  in.w0_over_h = rows().w0_over_h.data() + row_offset;
-  in.friction_a = rows().friction_a.data() + row_offset;
-  in.friction_b = rows().friction_b.data() + row_offset;
-  in.noise_a = rows().noise_a.data() + row_offset;
-  in.noise_b = rows().noise_b.data() + row_offset;
-  in.conductivity = rows().conductivity.data() + row_offset;
-  in.same_type = rows().force_type[itype];
+  in.inv_h = r.inv_h.data() + row_offset;
+  in.w0_over_h = r.w0_over_h.data() + row_offset;
+  in.friction_a = r.friction_a.data() + row_offset;
+  in.friction_b = r.friction_b.data() + row_offset;
+  in.noise_a = r.noise_a.data() + row_offset;
+  in.noise_b = r.noise_b.data() + row_offset;
+  in.conductivity = r.conductivity.data() + row_offset;
+  in.same_type = r.force_type[itype];
 }
 
 void PairSDPDVE::compute_forces()
@@ -521,6 +525,7 @@ void PairSDPDVE::compute_forces()
     for (int i = 0; i < nclear; i++) energy_rates[i] = entropy_rates[i] = 0.0;
 
   double *columns = row_columns.data();
+  const SDPDVEMaterial::Rows &r = rows();
   ForceRowInput in = force_row_common();
   const bool virial = vflag_either != 0;
   const ForceRowFn force_rows[2] = {
@@ -547,12 +552,11 @@ void PairSDPDVE::compute_forces()
         gaussian_noise_row(seed, step, tag[i], tag, jc, n, ndraws, columns);
 
       ForceRowSums sums;
-      force_rows[rows().force_same[itype]](in, jc, n, columns, sums);
+      force_rows[r.force_same[itype]](in, jc, n, columns, sums);
 
       // scatter to the neighbours (newton on, or owned j)
       scatter(jc, n, nclear, columns, f[0], kappa[0], energy_rates, entropy_rates);
-      if (virial)
-        tally_row_virial(i, jc, n, rows().virial_weight.data() + (size_t) itype * rows().stride);
+      if (virial) tally_row_virial(i, jc, n, r.virial_weight.data() + (size_t) itype * r.stride);
       for (int c = 0; c < 3; c++) f[i][c] += sums.f[c];
       if (kappa_flag)
         for (int c = 0; c < 9; c++) kappa[i][c] += sums.kappa[c];
