@@ -27,7 +27,7 @@ bugs=(
   "13|src/sdpd_ve_conformation_noise_lanes.h|s/      gamma\[l\] = g.d \* g.v;/      gamma[l] = 1.1 * g.d * g.v;/|test_noise|test_fluctuations"
   # issue 30: the audit's six (14-19), the wall virial (20), then the sweep over the terms
   "14|src/sdpd_ve_wall.h|s/const double rho_w = o.w \* f.mass \* f.d;/const double rho_w = o.w * f.d;/|test_walls"
-  "15|src/sdpd_ve_pair.h|s/^  out.f\[0\] = fx;/  out.f[0] = fx; out.f_rev[0] += px; out.f_rev[1] += py; out.f_rev[2] += pz;/|test_pair|test_stress"
+  "15|src/sdpd_ve_pair.h|s/^  out.f\[0\] = fx;/  out.f[0] = fx; out.f_rev[0] += noise.x; out.f_rev[1] += noise.y; out.f_rev[2] += noise.z;/|test_pair|test_stress"
   "16|src/sdpd_ve_virial.h|s/r\[2\] \* f\[2\], r\[1\] \* f\[0\], r\[2\] \* f\[0\]/r[2] * f[2], r[0] * f[1], r[2] * f[0]/|test_pair|test_stress"
   "17|src/sdpd_ve_pair.h|s/const double drift = kw \* conduction_fluctuation_term/const double drift = -kw * conduction_fluctuation_term/|test_pair|test_thermal"
   "18|src/fix_rigid_small_le.cpp|s/    for (int d = 0; d < 3; d++) x\[i\]\[d\] -= shift\[d\];/    for (int d = 0; d < 3; d++) x[i][d] += shift[d];/|test_colloid"
