@@ -24,27 +24,21 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix.h"
 #include "force.h"
-#include "group.h"
 #include "memory.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sdpd_ve_rows.h"
 #include "update.h"
 
-#include "sdpd_ve_eigenpairs.h"
+#include "sdpd_ve_friction.h"
 #include "sdpd_ve_in_range.h"
 #include "sdpd_ve_keywords.h"
-#include "sdpd_ve_noise.h"
 #include "sdpd_ve_setup_checks.h"
 #include "sdpd_ve_solid_boundary.h"
 #include "sdpd_ve_virial.h"
 
 #include "sdpd_ve_citation.h"
-
-#include <Eigen/Dense>
 
 #include <algorithm>
 #include <climits>
